@@ -1,0 +1,761 @@
+//! `Context`: one GL context's state, framebuffer, pending vertices and error flag, with
+//! one method per GL call.
+//!
+//! Every entry method follows the same steps (GL 1.5 §2.5): refuse calls the spec forbids
+//! between glBegin and glEnd, turn raw enums into typed ones and range-check values, and
+//! only then change anything; the first failure is recorded in the error flag and the call
+//! has no other effect. A state change that affects drawing first draws the vertices
+//! waiting in the batch, so that they are drawn with the state they were specified under
+//! (Mesa's FLUSH_VERTICES).
+
+use glam::{Mat4, Vec3, Vec4};
+
+use crate::consts::*;
+use crate::enums::{Capability, DepthFunc, HintMode, HintTarget, MatrixMode, PrimitiveMode, ShadeModel};
+use crate::error::{ErrorFlag, GlError, GlResult};
+use crate::framebuffer::{ClientLayout, Framebuffer, MAX_DIMENSION, PixelRect};
+use crate::matrix;
+use crate::pipeline::{self, Batch, BatchVertex, DrawState, Scratch};
+use crate::query::QueryValue;
+use crate::readpixels::{self, PixelStore};
+use crate::state::State;
+use crate::types::{GLbitfield, GLenum};
+
+/// What a context was created with (OSMesaCreateContextExt's arguments, mapped as Mesa maps
+/// them).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ContextConfig {
+    /// Depth buffer bits: 0, 16 or 24.
+    pub depth_bits: u32,
+    /// Stencil bits: 0 or 8.
+    pub stencil_bits: u32,
+    /// Accumulation buffer bits per channel: 0 or 16.
+    pub accum_bits: u32,
+}
+
+impl ContextConfig {
+    /// The buffers Mesa 22.3's OSMesa makes for a request (`osmesa.c`): depth ≥ 24 or any
+    /// depth with stencil gives 24 bits; 16..23 gives 16; less gives none. Any stencil gives
+    /// 8 bits; any accumulation buffer 16 bits per channel.
+    pub fn from_request(depth: i32, stencil: i32, accum: i32) -> Option<ContextConfig> {
+        if depth < 0 || stencil < 0 || accum < 0 {
+            return None;
+        }
+        let depth_bits = if depth > 0 && stencil > 0 || depth >= 24 {
+            24
+        } else if depth >= 16 {
+            16
+        } else {
+            0
+        };
+        Some(ContextConfig {
+            depth_bits,
+            stencil_bits: if stencil > 0 { 8 } else { 0 },
+            accum_bits: if accum > 0 { 16 } else { 0 },
+        })
+    }
+}
+
+impl Default for ContextConfig {
+    /// OSMesaCreateContext's buffers: 24 depth bits and 8 stencil bits.
+    fn default() -> Self {
+        ContextConfig {
+            depth_bits: 24,
+            stencil_bits: 8,
+            accum_bits: 0,
+        }
+    }
+}
+
+/// A GL context: everything one OSMesa context owns, usable from Rust directly.
+#[derive(Debug)]
+pub struct Context {
+    state: State,
+    errors: ErrorFlag,
+    config: ContextConfig,
+    fb: Framebuffer,
+    batch: Batch,
+    scratch: Scratch,
+    pixel_store: PixelStore,
+    ever_bound: bool,
+    dirty: bool,
+}
+
+/// The strings of glGetString.
+pub mod strings {
+    /// GL_VENDOR.
+    pub const VENDOR: &str = "litgl";
+    /// GL_RENDERER.
+    pub const RENDERER: &str = "litgl software rasterizer";
+    /// GL_VERSION, in the spec's "major.minor vendor-info" form. 1.1 is the version whose
+    /// features litgl covers without gaps that matter here; the text names the rest.
+    pub const VERSION: &str =
+        "1.1 litgl 0.1.0 (OpenGL 1.5 fixed-function subset: no textures, selection or feedback)";
+    /// GL_EXTENSIONS.
+    pub const EXTENSIONS: &str = "";
+}
+
+impl Context {
+    /// A new context with the spec's initial state and no framebuffer yet.
+    pub fn new(config: ContextConfig) -> Context {
+        Context {
+            state: State::default(),
+            errors: ErrorFlag::default(),
+            config,
+            fb: Framebuffer::default(),
+            batch: Batch::default(),
+            scratch: Scratch::default(),
+            pixel_store: PixelStore::default(),
+            ever_bound: false,
+            dirty: false,
+        }
+    }
+
+    /// The buffers this context was created with.
+    pub fn config(&self) -> ContextConfig {
+        self.config
+    }
+
+    /// All queryable state.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// The framebuffer (after `finish`, it holds everything drawn so far).
+    pub fn framebuffer(&self) -> &Framebuffer {
+        &self.fb
+    }
+
+    /// The pending error, without clearing it.
+    pub fn pending_error(&self) -> Option<GlError> {
+        self.errors.peek()
+    }
+
+    /// Puts the context back in a usable state after a call was abandoned by a panic:
+    /// drops the pending vertices and records GL_OUT_OF_MEMORY, the error whose meaning
+    /// ("the state of the GL is undefined") fits an abandoned command.
+    pub fn recover_after_panic(&mut self) {
+        self.batch.clear();
+        self.scratch = Scratch::default();
+        self.error(GlError::OutOfMemory);
+    }
+
+    fn error(&mut self, e: GlError) {
+        self.errors.record(e);
+    }
+
+    /// Records the error of a failed step.
+    fn check(&mut self, r: GlResult) {
+        if let Err(e) = r {
+            self.error(e);
+        }
+    }
+
+    fn outside_begin_end(&self) -> GlResult {
+        if self.batch.open_mode().is_some() {
+            Err(GlError::InvalidOperation)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Draws the vertices waiting in the batch.
+    pub fn flush_vertices(&mut self) {
+        if self.batch.is_empty() {
+            return;
+        }
+        let ds = DrawState::new(&self.state, &self.fb);
+        pipeline::draw_batch(&ds, &mut self.fb, &self.batch, &mut self.scratch);
+        self.batch.clear();
+        self.dirty = true;
+    }
+
+    // ---- Framebuffer binding (OSMesaMakeCurrent) -------------------------------------
+
+    /// Binds a framebuffer of `width` x `height` pixels. A different size makes a new,
+    /// zero-filled one (the old contents are lost, as in Mesa); the first binding sets the
+    /// viewport and scissor box to the whole buffer.
+    pub fn bind_framebuffer(&mut self, width: i32, height: i32) -> GlResult {
+        self.flush_vertices();
+        if width != self.fb.width() || height != self.fb.height() {
+            self.fb = Framebuffer::new(width, height, self.config.depth_bits)?;
+        }
+        if !self.ever_bound {
+            self.ever_bound = true;
+            let vp = &mut self.state.transform.viewport;
+            vp.width = width.min(MAX_DIMENSION);
+            vp.height = height.min(MAX_DIMENSION);
+            self.state.color.scissor = [0, 0, width, height];
+        }
+        Ok(())
+    }
+
+    /// Whether anything was drawn since the last `take_dirty`: Mesa copies to the client
+    /// buffer only then.
+    pub fn take_dirty(&mut self) -> bool {
+        std::mem::take(&mut self.dirty)
+    }
+
+    /// Copies the colour buffer into a client buffer.
+    pub fn copy_to_client(&self, dst: &mut [u8], layout: &ClientLayout) {
+        self.fb.copy_to_client(dst, layout);
+    }
+
+    // ---- Begin/End and vertex data (GL 1.5 §2.6, §2.7) -------------------------------
+
+    /// glBegin.
+    pub fn begin(&mut self, mode: GLenum) {
+        let r = (|| {
+            let mode = PrimitiveMode::try_from(mode)?;
+            self.outside_begin_end()?;
+            self.batch.begin(mode);
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glEnd.
+    pub fn end(&mut self) {
+        if self.batch.open_mode().is_none() {
+            self.error(GlError::InvalidOperation);
+            return;
+        }
+        self.batch.end();
+    }
+
+    /// glVertex4f (the other glVertex forms reach this with z = 0, w = 1 filled in).
+    /// Outside glBegin/glEnd it is ignored.
+    #[inline]
+    pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if self.batch.open_mode().is_none() {
+            return;
+        }
+        self.batch.push(BatchVertex {
+            position: Vec4::new(x, y, z, w),
+            color: self.state.current.color,
+            normal: self.state.current.normal,
+        });
+    }
+
+    /// glColor4f (integer forms are converted by `color_from_*` first).
+    #[inline]
+    pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.state.current.color = Vec4::new(r, g, b, a);
+    }
+
+    /// glNormal3f.
+    #[inline]
+    pub fn normal(&mut self, x: f32, y: f32, z: f32) {
+        self.state.current.normal = Vec3::new(x, y, z);
+    }
+
+    // ---- Matrices (GL 1.5 §2.11.2) ---------------------------------------------------
+
+    fn matrix_op(&mut self, f: impl FnOnce(&Mat4) -> Option<Mat4>) {
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
+        self.flush_vertices();
+        let top = self.state.transform.current_stack_mut().top_mut();
+        if let Some(m) = f(top) {
+            *top = m;
+        }
+    }
+
+    /// glMatrixMode.
+    pub fn matrix_mode(&mut self, mode: GLenum) {
+        let r = (|| {
+            let mode = MatrixMode::try_from(mode)?;
+            self.outside_begin_end()?;
+            self.state.transform.matrix_mode = mode;
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glLoadIdentity.
+    pub fn load_identity(&mut self) {
+        self.matrix_op(|_| Some(Mat4::IDENTITY));
+    }
+
+    /// glLoadMatrixf: `m` in GL's column-major order.
+    pub fn load_matrix(&mut self, m: &[f32; 16]) {
+        let m = Mat4::from_cols_array(m);
+        self.matrix_op(|_| Some(m));
+    }
+
+    /// glMultMatrixf: the current matrix becomes current × m.
+    pub fn mult_matrix(&mut self, m: &[f32; 16]) {
+        let m = Mat4::from_cols_array(m);
+        self.matrix_op(|top| Some(matrix::mul(top, &m)));
+    }
+
+    /// glTranslatef.
+    pub fn translate(&mut self, x: f32, y: f32, z: f32) {
+        self.matrix_op(|top| Some(matrix::translate(top, x, y, z)));
+    }
+
+    /// glScalef.
+    pub fn scale(&mut self, x: f32, y: f32, z: f32) {
+        self.matrix_op(|top| Some(matrix::scale(top, x, y, z)));
+    }
+
+    /// glRotatef: `angle` degrees about (x, y, z).
+    pub fn rotate(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        self.matrix_op(|top| matrix::rotation(angle, x, y, z).map(|r| matrix::mul(top, &r)));
+    }
+
+    /// glOrtho. GL_INVALID_VALUE when left = right, bottom = top or near = far.
+    pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if l == r || b == t || n == f {
+            self.outside_or(GlError::InvalidValue);
+            return;
+        }
+        let [l, r, b, t, n, f] = [l, r, b, t, n, f].map(|v| v as f32);
+        self.matrix_op(|top| Some(matrix::mul(top, &matrix::ortho(l, r, b, t, n, f))));
+    }
+
+    /// glFrustum. GL_INVALID_VALUE when near or far ≤ 0, left = right, bottom = top or
+    /// near = far.
+    pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
+            self.outside_or(GlError::InvalidValue);
+            return;
+        }
+        let [l, r, b, t, n, f] = [l, r, b, t, n, f].map(|v| v as f32);
+        self.matrix_op(|top| Some(matrix::mul(top, &matrix::frustum(l, r, b, t, n, f))));
+    }
+
+    /// Records GL_INVALID_OPERATION inside glBegin/glEnd, else `e`.
+    fn outside_or(&mut self, e: GlError) {
+        match self.outside_begin_end() {
+            Err(inside) => self.error(inside),
+            Ok(()) => self.error(e),
+        }
+    }
+
+    /// glPushMatrix.
+    pub fn push_matrix(&mut self) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            self.state.transform.current_stack_mut().push()
+        })();
+        self.check(r);
+    }
+
+    /// glPopMatrix.
+    pub fn pop_matrix(&mut self) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            if self.state.transform.current_stack().depth() > 1 {
+                self.flush_vertices();
+            }
+            self.state.transform.current_stack_mut().pop()
+        })();
+        self.check(r);
+    }
+
+    /// glViewport. Sizes are clamped to GL_MAX_VIEWPORT_DIMS; negative ones are
+    /// GL_INVALID_VALUE.
+    pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            if width < 0 || height < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            self.flush_vertices();
+            let vp = &mut self.state.transform.viewport;
+            vp.x = x;
+            vp.y = y;
+            vp.width = width.min(MAX_DIMENSION);
+            vp.height = height.min(MAX_DIMENSION);
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glDepthRange: both values clamped to [0, 1].
+    pub fn depth_range(&mut self, near: f64, far: f64) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            self.flush_vertices();
+            self.state.transform.depth_range.near = clamp01(near);
+            self.state.transform.depth_range.far = clamp01(far);
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    // ---- Enables (GL 1.5 §2.11.3 and the state tables) -------------------------------
+
+    /// glEnable / glDisable.
+    pub fn set_enabled(&mut self, cap: GLenum, on: bool) {
+        let r = (|| {
+            let cap = Capability::try_from(cap)?;
+            self.outside_begin_end()?;
+            if self.enabled(cap) != on {
+                self.flush_vertices();
+                *self.enable_flag(cap) = on;
+            }
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glIsEnabled.
+    pub fn is_enabled(&mut self, cap: GLenum) -> bool {
+        let r = (|| {
+            let cap = Capability::try_from(cap)?;
+            self.outside_begin_end()?;
+            Ok(self.enabled(cap))
+        })();
+        r.unwrap_or_else(|e| {
+            self.error(e);
+            false
+        })
+    }
+
+    fn enabled(&self, cap: Capability) -> bool {
+        self.state.enabled(cap)
+    }
+
+    fn enable_flag(&mut self, cap: Capability) -> &mut bool {
+        self.state.enable_flag(cap)
+    }
+
+    // ---- Rasterization state (GL 1.5 §3.3-3.5, §2.14.7) -----------------------------
+
+    /// glShadeModel.
+    pub fn shade_model(&mut self, mode: GLenum) {
+        let r = (|| {
+            let mode = ShadeModel::try_from(mode)?;
+            self.outside_begin_end()?;
+            if self.state.raster.shade_model != mode {
+                self.flush_vertices();
+                self.state.raster.shade_model = mode;
+            }
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glPointSize: GL_INVALID_VALUE unless size > 0.
+    pub fn point_size(&mut self, size: f32) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            if !(size > 0.0) {
+                return Err(GlError::InvalidValue);
+            }
+            if self.state.raster.point_size != size {
+                self.flush_vertices();
+                self.state.raster.point_size = size;
+            }
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glLineWidth: GL_INVALID_VALUE unless width > 0.
+    pub fn line_width(&mut self, width: f32) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            if !(width > 0.0) {
+                return Err(GlError::InvalidValue);
+            }
+            if self.state.raster.line_width != width {
+                self.flush_vertices();
+                self.state.raster.line_width = width;
+            }
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    // ---- Per-fragment state and buffers (GL 1.5 §4.1, §4.2) ---------------------------
+
+    /// glDepthFunc.
+    pub fn depth_func(&mut self, func: GLenum) {
+        let r = (|| {
+            let func = DepthFunc::try_from(func)?;
+            self.outside_begin_end()?;
+            if self.state.depth.func != func {
+                self.flush_vertices();
+                self.state.depth.func = func;
+            }
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glDepthMask.
+    pub fn depth_mask(&mut self, on: bool) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            if self.state.depth.write_mask != on {
+                self.flush_vertices();
+                self.state.depth.write_mask = on;
+            }
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glClearDepth: clamped to [0, 1].
+    pub fn clear_depth(&mut self, depth: f64) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            self.state.depth.clear = clamp01(depth);
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glClearColor: each channel clamped to [0, 1].
+    pub fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let res = (|| {
+            self.outside_begin_end()?;
+            self.state.color.clear_color = Vec4::new(r, g, b, a).map(|c| clamp01(c as f64) as f32);
+            Ok(())
+        })();
+        self.check(res);
+    }
+
+    /// glColorMask.
+    pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        let res = (|| {
+            self.outside_begin_end()?;
+            let mask = [r, g, b, a];
+            if self.state.color.color_mask != mask {
+                self.flush_vertices();
+                self.state.color.color_mask = mask;
+            }
+            Ok(())
+        })();
+        self.check(res);
+    }
+
+    /// glScissor: GL_INVALID_VALUE for a negative size.
+    pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            if width < 0 || height < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            let b = [x, y, width, height];
+            if self.state.color.scissor != b {
+                self.flush_vertices();
+                self.state.color.scissor = b;
+            }
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glClear: GL_INVALID_VALUE for bits other than the four buffer bits.
+    pub fn clear(&mut self, mask: GLbitfield) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            let known = GL_COLOR_BUFFER_BIT
+                | GL_DEPTH_BUFFER_BIT
+                | GL_STENCIL_BUFFER_BIT
+                | GL_ACCUM_BUFFER_BIT;
+            if mask & !known != 0 {
+                return Err(GlError::InvalidValue);
+            }
+            self.flush_vertices();
+            let rect: PixelRect = pipeline::clip_rect(&self.state, &self.fb);
+            if mask & GL_COLOR_BUFFER_BIT != 0 {
+                let c = self.state.color.clear_color.to_array();
+                let value = pipeline::fragment::unorm8x4(c);
+                self.fb.clear_color(rect, value, self.state.color.color_mask);
+            }
+            if mask & GL_DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask {
+                let max = self.fb.depth_max() as f32;
+                let value = pipeline::fragment::quantize_depth(self.state.depth.clear as f32, max);
+                self.fb.clear_depth(rect, value);
+            }
+            self.dirty = true;
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    // ---- Other state -----------------------------------------------------------------
+
+    /// glHint.
+    pub fn hint(&mut self, target: GLenum, mode: GLenum) {
+        let r = (|| {
+            let target = HintTarget::try_from(target)?;
+            let mode = HintMode::try_from(mode)?;
+            self.outside_begin_end()?;
+            let h = &mut self.state.hints;
+            *match target {
+                HintTarget::PerspectiveCorrection => &mut h.perspective_correction,
+                HintTarget::PointSmooth => &mut h.point_smooth,
+                HintTarget::LineSmooth => &mut h.line_smooth,
+                HintTarget::PolygonSmooth => &mut h.polygon_smooth,
+                HintTarget::Fog => &mut h.fog,
+            } = mode;
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glPixelStorei (the pack and unpack alignments and row lengths).
+    pub fn pixel_store(&mut self, pname: GLenum, value: i32) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            self.pixel_store.set(pname, value)
+        })();
+        self.check(r);
+    }
+
+    /// glFlush: draws everything pending.
+    pub fn flush(&mut self) {
+        match self.outside_begin_end() {
+            Ok(()) => self.flush_vertices(),
+            Err(e) => self.error(e),
+        }
+    }
+
+    /// glFinish: draws everything pending (drawing is synchronous, so this is glFlush).
+    pub fn finish(&mut self) {
+        self.flush();
+    }
+
+    /// glGetError: the pending error, cleared. Inside glBegin/glEnd it returns
+    /// GL_NO_ERROR and records GL_INVALID_OPERATION, as Mesa does.
+    pub fn get_error(&mut self) -> GLenum {
+        if self.outside_begin_end().is_err() {
+            self.error(GlError::InvalidOperation);
+            return GL_NO_ERROR;
+        }
+        self.errors.take()
+    }
+
+    /// glGetString: None (and GL_INVALID_ENUM) for an unknown name.
+    pub fn get_string(&mut self, name: GLenum) -> Option<&'static str> {
+        let r = (|| {
+            self.outside_begin_end()?;
+            match name {
+                GL_VENDOR => Ok(strings::VENDOR),
+                GL_RENDERER => Ok(strings::RENDERER),
+                GL_VERSION => Ok(strings::VERSION),
+                GL_EXTENSIONS => Ok(strings::EXTENSIONS),
+                _ => Err(GlError::InvalidEnum),
+            }
+        })();
+        r.map_err(|e| self.error(e)).ok()
+    }
+
+    /// glGet*v: the values of `pname`, or None (and the error recorded).
+    pub fn get(&mut self, pname: GLenum) -> Option<QueryValue> {
+        let r = (|| {
+            self.outside_begin_end()?;
+            crate::get::query(self, pname)
+        })();
+        r.map_err(|e| self.error(e)).ok()
+    }
+
+    pub(crate) fn pixel_store_state(&self) -> &PixelStore {
+        &self.pixel_store
+    }
+
+    /// glReadPixels, into `dst`. `dst_len` tells how many bytes the caller's buffer holds;
+    /// use `read_pixels_len` to learn how many the call needs.
+    #[allow(clippy::too_many_arguments)]
+    pub fn read_pixels(
+        &mut self,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        dst: &mut [u8],
+    ) {
+        let r = (|| {
+            self.outside_begin_end()?;
+            let req = readpixels::Request::new(x, y, width, height, format, ty, &self.fb)?;
+            self.flush_vertices();
+            req.read(&self.fb, &self.pixel_store, dst);
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// The number of bytes glReadPixels writes for these arguments (0 when they are in
+    /// error; the call itself then records the error).
+    pub fn read_pixels_len(&self, width: i32, height: i32, format: GLenum, ty: GLenum) -> usize {
+        readpixels::Request::new(0, 0, width, height, format, ty, &self.fb)
+            .map(|r| r.len(&self.pixel_store))
+            .unwrap_or(0)
+    }
+
+    /// litglWritePNG: draws everything pending and writes the colour buffer to `path`.
+    pub fn write_png(&mut self, path: &std::path::Path) -> Result<(), String> {
+        if self.outside_begin_end().is_err() {
+            self.error(GlError::InvalidOperation);
+            return Err("called between glBegin and glEnd".into());
+        }
+        self.flush_vertices();
+        if self.fb.width() == 0 {
+            return Err("no framebuffer is bound".into());
+        }
+        self.fb.write_png(path)
+    }
+}
+
+fn clamp01(v: f64) -> f64 {
+    if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) }
+}
+
+/// GL's integer-to-float colour conversions (GL 1.5 table 2.9), in the precision Mesa
+/// 22.3 uses for glColor (`macros.h`): unsigned c / (2^n − 1); signed (2c + 1) / (2^n − 1).
+pub mod color_conv {
+    /// GLubyte.
+    pub fn from_u8(c: u8) -> f32 {
+        c as f32 / 255.0
+    }
+    /// GLbyte.
+    pub fn from_i8(c: i8) -> f32 {
+        (2.0 * c as f32 + 1.0) * (1.0 / 255.0)
+    }
+    /// GLushort.
+    pub fn from_u16(c: u16) -> f32 {
+        c as f32 * (1.0 / 65535.0)
+    }
+    /// GLshort.
+    pub fn from_i16(c: i16) -> f32 {
+        (2.0 * c as f32 + 1.0) * (1.0 / 65535.0)
+    }
+    /// GLuint.
+    pub fn from_u32(c: u32) -> f32 {
+        (c as f64 * (1.0 / 4294967295.0)) as f32
+    }
+    /// GLint.
+    pub fn from_i32(c: i32) -> f32 {
+        ((2.0 * c as f64 + 1.0) * (1.0 / 4294967295.0)) as f32
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+        use crate::pipeline::fragment::unorm8;
+
+        #[test]
+        fn integer_colours_convert_as_mesa_draws_them() {
+            // glColor4b(127, 64, -128, 1) -> 255 129 0 3 (mesa-behavior.md §7).
+            let b = [127i8, 64, -128, 1].map(|c| unorm8(from_i8(c)));
+            assert_eq!(b, [255, 129, 0, 3]);
+            // glColor4s(16384, 32767, -1, 0) -> 128 255 0 0.
+            let s = [16384i16, 32767, -1, 0].map(|c| unorm8(from_i16(c)));
+            assert_eq!(s, [128, 255, 0, 0]);
+            // glColor4us(0x8080, 0x7f7f, 0x0101, 0xffff) -> 128 127 1 255.
+            let us = [0x8080u16, 0x7f7f, 0x0101, 0xffff].map(|c| unorm8(from_u16(c)));
+            assert_eq!(us, [128, 127, 1, 255]);
+            assert!((0..=255u8).all(|c| unorm8(from_u8(c)) == c));
+        }
+    }
+}

@@ -1,0 +1,886 @@
+//! The gl* entry points, grouped by GL 1.5 chapter. Each one converts its C arguments,
+//! finds the current context and calls one `Context` method; the suffix variants
+//! (2/3/4, s/i/f/d, v) all land in the same core method.
+//!
+//! Vector forms given a NULL pointer do nothing (the GL names no error for it; Mesa would
+//! crash). Doubles become floats before use, as Mesa converts them.
+
+#![allow(non_snake_case)]
+#![allow(clippy::missing_safety_doc)]
+
+use std::os::raw::{c_char, c_void};
+
+use super::{read_array, with_current, write_array};
+use crate::context::color_conv as cc;
+use crate::types::*;
+
+// ---- Begin/End (GL 1.5 §2.6) ----------------------------------------------------------
+
+/// Starts a primitive of the given mode.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBegin(mode: GLenum) {
+    with_current("glBegin", |c| c.begin(mode))
+}
+
+/// Ends the primitive started by glBegin.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnd() {
+    with_current("glEnd", |c| c.end())
+}
+
+
+// ---- Vertex specification (GL 1.5 §2.7) -------------------------------------------
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
+    with_current("glVertex2s", |c| c.vertex(x as f32, y as f32, 0.0, 1.0))
+}
+
+/// Specifies a vertex from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 2>(v) } {
+        with_current("glVertex2sv", |c| c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
+    with_current("glVertex2i", |c| c.vertex(x as f32, y as f32, 0.0, 1.0))
+}
+
+/// Specifies a vertex from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 2>(v) } {
+        with_current("glVertex2iv", |c| c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2f(x: GLfloat, y: GLfloat) {
+    with_current("glVertex2f", |c| c.vertex(x, y, 0.0, 1.0))
+}
+
+/// Specifies a vertex from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 2>(v) } {
+        with_current("glVertex2fv", |c| c.vertex(v[0], v[1], 0.0, 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
+    with_current("glVertex2d", |c| c.vertex(x as f32, y as f32, 0.0, 1.0))
+}
+
+/// Specifies a vertex from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 2>(v) } {
+        with_current("glVertex2dv", |c| c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
+    with_current("glVertex3s", |c| c.vertex(x as f32, y as f32, z as f32, 1.0))
+}
+
+/// Specifies a vertex from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 3>(v) } {
+        with_current("glVertex3sv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
+    with_current("glVertex3i", |c| c.vertex(x as f32, y as f32, z as f32, 1.0))
+}
+
+/// Specifies a vertex from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 3>(v) } {
+        with_current("glVertex3iv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current("glVertex3f", |c| c.vertex(x, y, z, 1.0))
+}
+
+/// Specifies a vertex from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 3>(v) } {
+        with_current("glVertex3fv", |c| c.vertex(v[0], v[1], v[2], 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current("glVertex3d", |c| c.vertex(x as f32, y as f32, z as f32, 1.0))
+}
+
+/// Specifies a vertex from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 3>(v) } {
+        with_current("glVertex3dv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    with_current("glVertex4s", |c| c.vertex(x as f32, y as f32, z as f32, w as f32))
+}
+
+/// Specifies a vertex from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 4>(v) } {
+        with_current("glVertex4sv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    with_current("glVertex4i", |c| c.vertex(x as f32, y as f32, z as f32, w as f32))
+}
+
+/// Specifies a vertex from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 4>(v) } {
+        with_current("glVertex4iv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    with_current("glVertex4f", |c| c.vertex(x, y, z, w))
+}
+
+/// Specifies a vertex from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 4>(v) } {
+        with_current("glVertex4fv", |c| c.vertex(v[0], v[1], v[2], v[3]))
+    }
+}
+
+/// Specifies a vertex.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    with_current("glVertex4d", |c| c.vertex(x as f32, y as f32, z as f32, w as f32))
+}
+
+/// Specifies a vertex from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 4>(v) } {
+        with_current("glVertex4dv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+    }
+}
+
+/// Sets the current normal.
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
+    with_current("glNormal3b", |c| c.normal(cc::from_i8(nx), cc::from_i8(ny), cc::from_i8(nz)))
+}
+
+/// Sets the current normal from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLbyte, 3>(v) } {
+        with_current("glNormal3bv", |c| c.normal(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2])))
+    }
+}
+
+/// Sets the current normal.
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
+    with_current("glNormal3s", |c| c.normal(cc::from_i16(nx), cc::from_i16(ny), cc::from_i16(nz)))
+}
+
+/// Sets the current normal from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 3>(v) } {
+        with_current("glNormal3sv", |c| c.normal(cc::from_i16(v[0]), cc::from_i16(v[1]), cc::from_i16(v[2])))
+    }
+}
+
+/// Sets the current normal.
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
+    with_current("glNormal3i", |c| c.normal(cc::from_i32(nx), cc::from_i32(ny), cc::from_i32(nz)))
+}
+
+/// Sets the current normal from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 3>(v) } {
+        with_current("glNormal3iv", |c| c.normal(cc::from_i32(v[0]), cc::from_i32(v[1]), cc::from_i32(v[2])))
+    }
+}
+
+/// Sets the current normal.
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
+    with_current("glNormal3f", |c| c.normal(nx, ny, nz))
+}
+
+/// Sets the current normal from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 3>(v) } {
+        with_current("glNormal3fv", |c| c.normal(v[0], v[1], v[2]))
+    }
+}
+
+/// Sets the current normal.
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
+    with_current("glNormal3d", |c| c.normal(nx as f32, ny as f32, nz as f32))
+}
+
+/// Sets the current normal from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 3>(v) } {
+        with_current("glNormal3dv", |c| c.normal(v[0] as f32, v[1] as f32, v[2] as f32))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    with_current("glColor3b", |c| c.color(cc::from_i8(red), cc::from_i8(green), cc::from_i8(blue), 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLbyte, 3>(v) } {
+        with_current("glColor3bv", |c| c.color(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2]), 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
+    with_current("glColor3s", |c| c.color(cc::from_i16(red), cc::from_i16(green), cc::from_i16(blue), 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 3>(v) } {
+        with_current("glColor3sv", |c| c.color(cc::from_i16(v[0]), cc::from_i16(v[1]), cc::from_i16(v[2]), 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
+    with_current("glColor3i", |c| c.color(cc::from_i32(red), cc::from_i32(green), cc::from_i32(blue), 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 3>(v) } {
+        with_current("glColor3iv", |c| c.color(cc::from_i32(v[0]), cc::from_i32(v[1]), cc::from_i32(v[2]), 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    with_current("glColor3f", |c| c.color(red, green, blue, 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 3>(v) } {
+        with_current("glColor3fv", |c| c.color(v[0], v[1], v[2], 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    with_current("glColor3d", |c| c.color(red as f32, green as f32, blue as f32, 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 3>(v) } {
+        with_current("glColor3dv", |c| c.color(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    with_current("glColor3ub", |c| c.color(cc::from_u8(red), cc::from_u8(green), cc::from_u8(blue), 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLubyte, 3>(v) } {
+        with_current("glColor3ubv", |c| c.color(cc::from_u8(v[0]), cc::from_u8(v[1]), cc::from_u8(v[2]), 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
+    with_current("glColor3us", |c| c.color(cc::from_u16(red), cc::from_u16(green), cc::from_u16(blue), 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLushort, 3>(v) } {
+        with_current("glColor3usv", |c| c.color(cc::from_u16(v[0]), cc::from_u16(v[1]), cc::from_u16(v[2]), 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
+    with_current("glColor3ui", |c| c.color(cc::from_u32(red), cc::from_u32(green), cc::from_u32(blue), 1.0))
+}
+
+/// Sets the current colour from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLuint, 3>(v) } {
+        with_current("glColor3uiv", |c| c.color(cc::from_u32(v[0]), cc::from_u32(v[1]), cc::from_u32(v[2]), 1.0))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
+    with_current("glColor4b", |c| c.color(cc::from_i8(red), cc::from_i8(green), cc::from_i8(blue), cc::from_i8(alpha)))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLbyte, 4>(v) } {
+        with_current("glColor4bv", |c| c.color(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2]), cc::from_i8(v[3])))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
+    with_current("glColor4s", |c| c.color(cc::from_i16(red), cc::from_i16(green), cc::from_i16(blue), cc::from_i16(alpha)))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 4>(v) } {
+        with_current("glColor4sv", |c| c.color(cc::from_i16(v[0]), cc::from_i16(v[1]), cc::from_i16(v[2]), cc::from_i16(v[3])))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
+    with_current("glColor4i", |c| c.color(cc::from_i32(red), cc::from_i32(green), cc::from_i32(blue), cc::from_i32(alpha)))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 4>(v) } {
+        with_current("glColor4iv", |c| c.color(cc::from_i32(v[0]), cc::from_i32(v[1]), cc::from_i32(v[2]), cc::from_i32(v[3])))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4f(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
+    with_current("glColor4f", |c| c.color(red, green, blue, alpha))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 4>(v) } {
+        with_current("glColor4fv", |c| c.color(v[0], v[1], v[2], v[3]))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
+    with_current("glColor4d", |c| c.color(red as f32, green as f32, blue as f32, alpha as f32))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 4>(v) } {
+        with_current("glColor4dv", |c| c.color(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
+    with_current("glColor4ub", |c| c.color(cc::from_u8(red), cc::from_u8(green), cc::from_u8(blue), cc::from_u8(alpha)))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLubyte, 4>(v) } {
+        with_current("glColor4ubv", |c| c.color(cc::from_u8(v[0]), cc::from_u8(v[1]), cc::from_u8(v[2]), cc::from_u8(v[3])))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
+    with_current("glColor4us", |c| c.color(cc::from_u16(red), cc::from_u16(green), cc::from_u16(blue), cc::from_u16(alpha)))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLushort, 4>(v) } {
+        with_current("glColor4usv", |c| c.color(cc::from_u16(v[0]), cc::from_u16(v[1]), cc::from_u16(v[2]), cc::from_u16(v[3])))
+    }
+}
+
+/// Sets the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
+    with_current("glColor4ui", |c| c.color(cc::from_u32(red), cc::from_u32(green), cc::from_u32(blue), cc::from_u32(alpha)))
+}
+
+/// Sets the current colour from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLuint, 4>(v) } {
+        with_current("glColor4uiv", |c| c.color(cc::from_u32(v[0]), cc::from_u32(v[1]), cc::from_u32(v[2]), cc::from_u32(v[3])))
+    }
+}
+
+
+// ---- Coordinate transformations (GL 1.5 §2.11) --------------------------------------
+
+/// Selects the matrix stack later matrix calls change.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMatrixMode(mode: GLenum) {
+    with_current("glMatrixMode", |c| c.matrix_mode(mode))
+}
+
+/// Replaces the current matrix with the identity.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadIdentity() {
+    with_current("glLoadIdentity", |c| c.load_identity())
+}
+
+/// Replaces the current matrix with 16 column-major values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    if let Some(m) = unsafe { read_array::<GLfloat, 16>(m) } {
+        with_current("glLoadMatrixf", |c| c.load_matrix(&m))
+    }
+}
+
+/// Replaces the current matrix with 16 column-major values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    if let Some(m) = unsafe { read_array::<GLdouble, 16>(m) } {
+        with_current("glLoadMatrixd", |c| c.load_matrix(&m.map(|v| v as f32)))
+    }
+}
+
+/// Multiplies the current matrix by 16 column-major values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    if let Some(m) = unsafe { read_array::<GLfloat, 16>(m) } {
+        with_current("glMultMatrixf", |c| c.mult_matrix(&m))
+    }
+}
+
+/// Multiplies the current matrix by 16 column-major values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 16 readable values.
+    if let Some(m) = unsafe { read_array::<GLdouble, 16>(m) } {
+        with_current("glMultMatrixd", |c| c.mult_matrix(&m.map(|v| v as f32)))
+    }
+}
+
+/// Multiplies the current matrix by a translation.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current("glTranslatef", |c| c.translate(x, y, z))
+}
+
+/// Multiplies the current matrix by a translation.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current("glTranslated", |c| c.translate(x as f32, y as f32, z as f32))
+}
+
+/// Multiplies the current matrix by a scale.
+#[unsafe(no_mangle)]
+pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current("glScalef", |c| c.scale(x, y, z))
+}
+
+/// Multiplies the current matrix by a scale.
+#[unsafe(no_mangle)]
+pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current("glScaled", |c| c.scale(x as f32, y as f32, z as f32))
+}
+
+/// Multiplies the current matrix by a rotation of `angle` degrees about (x, y, z).
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current("glRotatef", |c| c.rotate(angle, x, y, z))
+}
+
+/// Multiplies the current matrix by a rotation of `angle` degrees about (x, y, z).
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current("glRotated", |c| c.rotate(angle as f32, x as f32, y as f32, z as f32))
+}
+
+/// Multiplies the current matrix by a perspective projection.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrustum(
+    left: GLdouble,
+    right: GLdouble,
+    bottom: GLdouble,
+    top: GLdouble,
+    near_val: GLdouble,
+    far_val: GLdouble,
+) {
+    with_current("glFrustum", |c| c.frustum(left, right, bottom, top, near_val, far_val))
+}
+
+/// Multiplies the current matrix by an orthographic projection.
+#[unsafe(no_mangle)]
+pub extern "C" fn glOrtho(
+    left: GLdouble,
+    right: GLdouble,
+    bottom: GLdouble,
+    top: GLdouble,
+    near_val: GLdouble,
+    far_val: GLdouble,
+) {
+    with_current("glOrtho", |c| c.ortho(left, right, bottom, top, near_val, far_val))
+}
+
+/// Pushes a copy of the current matrix.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushMatrix() {
+    with_current("glPushMatrix", |c| c.push_matrix())
+}
+
+/// Pops the current matrix stack.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopMatrix() {
+    with_current("glPopMatrix", |c| c.pop_matrix())
+}
+
+/// Sets the viewport.
+#[unsafe(no_mangle)]
+pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    with_current("glViewport", |c| c.viewport(x, y, width, height))
+}
+
+/// Sets the window z of the near and far planes.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
+    with_current("glDepthRange", |c| c.depth_range(near_val, far_val))
+}
+
+// ---- Enables, queries and control (GL 1.5 §2.11.3, §5.5, §5.6, §6.1) ----------------
+
+/// Enables a capability.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnable(cap: GLenum) {
+    with_current("glEnable", |c| c.set_enabled(cap, true))
+}
+
+/// Disables a capability.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisable(cap: GLenum) {
+    with_current("glDisable", |c| c.set_enabled(cap, false))
+}
+
+/// Whether a capability is enabled.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    with_current("glIsEnabled", |c| c.is_enabled(cap) as GLboolean)
+}
+
+/// Returns and clears the first error recorded since the last call.
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetError() -> GLenum {
+    with_current("glGetError", |c| c.get_error())
+}
+
+/// Writes the values of a state variable as booleans. NULL `params` writes nothing.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
+    if let Some(v) = with_current("glGetBooleanv", |c| c.get(pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_bools().map(|b| b as GLboolean)) }
+    }
+}
+
+/// Writes the values of a state variable as integers. NULL `params` writes nothing.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
+    if let Some(v) = with_current("glGetIntegerv", |c| c.get(pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_ints()) }
+    }
+}
+
+/// Writes the values of a state variable as floats. NULL `params` writes nothing.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
+    if let Some(v) = with_current("glGetFloatv", |c| c.get(pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_f64().iter().map(|&f| f as f32)) }
+    }
+}
+
+/// Writes the values of a state variable as doubles. NULL `params` writes nothing.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
+    if let Some(v) = with_current("glGetDoublev", |c| c.get(pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_f64().iter().copied()) }
+    }
+}
+
+/// Returns a static string describing the implementation, or NULL for a bad name or
+/// without a current context.
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    let s = with_current("glGetString", |c| c.get_string(name));
+    match s {
+        Some(s) => super::procs::c_string(s).cast(),
+        None => std::ptr::null(),
+    }
+}
+
+/// Draws everything pending and copies it to the OSMesa buffer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFlush() {
+    with_current("glFlush", |c| c.flush());
+    super::osmesa::copy_current_to_client();
+}
+
+/// Draws everything pending and copies it to the OSMesa buffer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFinish() {
+    with_current("glFinish", |c| c.finish());
+    super::osmesa::copy_current_to_client();
+}
+
+/// Records a hint.
+#[unsafe(no_mangle)]
+pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
+    with_current("glHint", |c| c.hint(target, mode))
+}
+
+// ---- Rasterization (GL 1.5 chapter 3) -------------------------------------------------
+
+/// Selects flat or smooth shading.
+#[unsafe(no_mangle)]
+pub extern "C" fn glShadeModel(mode: GLenum) {
+    with_current("glShadeModel", |c| c.shade_model(mode))
+}
+
+/// Sets the point size in pixels.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPointSize(size: GLfloat) {
+    with_current("glPointSize", |c| c.point_size(size))
+}
+
+/// Sets the line width in pixels.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLineWidth(width: GLfloat) {
+    with_current("glLineWidth", |c| c.line_width(width))
+}
+
+// ---- Per-fragment operations and the framebuffer (GL 1.5 chapter 4) -----------------
+
+/// Sets the depth comparison.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthFunc(func: GLenum) {
+    with_current("glDepthFunc", |c| c.depth_func(func))
+}
+
+/// Enables or disables writing depth.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthMask(flag: GLboolean) {
+    with_current("glDepthMask", |c| c.depth_mask(flag != 0))
+}
+
+/// Sets the value glClear writes into the depth buffer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearDepth(depth: GLclampd) {
+    with_current("glClearDepth", |c| c.clear_depth(depth))
+}
+
+/// Sets the colour glClear writes.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    with_current("glClearColor", |c| c.clear_color(red, green, blue, alpha))
+}
+
+/// Clears the buffers named by `mask`.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    with_current("glClear", |c| c.clear(mask))
+}
+
+/// Enables or disables writing each colour channel.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
+    with_current("glColorMask", |c| {
+        c.color_mask(red != 0, green != 0, blue != 0, alpha != 0)
+    })
+}
+
+/// Sets the scissor box.
+#[unsafe(no_mangle)]
+pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    with_current("glScissor", |c| c.scissor(x, y, width, height))
+}
+
+/// Sets a pixel-store parameter.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    with_current("glPixelStorei", |c| c.pixel_store(pname, param))
+}
+
+/// Sets a pixel-store parameter (rounded to an integer).
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    let v = if param.is_nan() { -1 } else { param.round() as GLint };
+    with_current("glPixelStoref", |c| c.pixel_store(pname, v))
+}
+
+/// Reads a rectangle of pixels into `pixels`, laid out by the pack parameters.
+/// NULL `pixels` reads nothing.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut c_void,
+) {
+    with_current("glReadPixels", |c| {
+        let len = c.read_pixels_len(width, height, format, type_);
+        if pixels.is_null() || len == 0 {
+            // Validate and record any error; nothing to write into.
+            c.read_pixels(x, y, width, height, format, type_, &mut []);
+            return;
+        }
+        // SAFETY: the caller passes a buffer large enough for the pixels the arguments and
+        // the pack parameters describe, which is `len` bytes (GL 1.5 §4.3.2).
+        let dst = unsafe { std::slice::from_raw_parts_mut(pixels.cast::<u8>(), len) };
+        c.read_pixels(x, y, width, height, format, type_, dst);
+    })
+}
+
+// ---- litgl extensions ---------------------------------------------------------------
+
+/// Writes the current context's colour buffer to a PNG file at `path`, top row first.
+/// Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
+/// context, a NULL or non-UTF-8 path, or when the file cannot be written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn litglWritePNG(path: *const c_char) -> GLboolean {
+    if path.is_null() {
+        return 0;
+    }
+    // SAFETY: the caller passes a NUL-terminated string.
+    let path = unsafe { std::ffi::CStr::from_ptr(path) };
+    let Ok(path) = path.to_str() else {
+        return 0;
+    };
+    with_current("litglWritePNG", |c| match c.write_png(std::path::Path::new(path)) {
+        Ok(()) => 1,
+        Err(e) => {
+            eprintln!("litglWritePNG: {e}");
+            0
+        }
+    })
+}

@@ -1,0 +1,113 @@
+//! The C ABI: GL and OSMesa entry points, the current context, and the panic boundary.
+//!
+//! This module is the only place with `unsafe`. Each export has the same shape: read the
+//! C arguments into Rust values (pointers through the helpers below), find the current
+//! context, call one core method. With no current context every GL call is a silent
+//! no-op, as the GL leaves it undefined and Mesa does nothing.
+//!
+//! The current context is a thread-local pointer to a context owned by the OSMesa layer.
+//! A context is current on at most one thread at a time (OSMesaMakeCurrent refuses a
+//! context current elsewhere), so the `&mut` handed to the core is never shared. The core
+//! never calls back into C while it holds that borrow.
+
+pub mod gl;
+pub mod osmesa;
+pub mod procs;
+
+use std::cell::Cell;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use crate::context::Context;
+
+pub use osmesa::osmesa_context;
+
+thread_local! {
+    static CURRENT: Cell<*mut osmesa_context> = const { Cell::new(std::ptr::null_mut()) };
+}
+
+static PANICS: AtomicUsize = AtomicUsize::new(0);
+
+/// How many panics the C boundary has caught in this process (tests require 0).
+pub fn caught_panics() -> usize {
+    PANICS.load(Ordering::Relaxed)
+}
+
+fn report_panic(what: &str) {
+    if PANICS.fetch_add(1, Ordering::Relaxed) == 0 {
+        eprintln!("litgl: internal error (panic) in {what}; the call was abandoned");
+    }
+}
+
+/// Runs `f` and stops any panic from unwinding into C, returning `R::default()` instead.
+pub(crate) fn boundary<R: Default>(what: &str, f: impl FnOnce() -> R) -> R {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Ok(r) => r,
+        Err(_) => {
+            report_panic(what);
+            R::default()
+        }
+    }
+}
+
+/// The thread's current context pointer (null if none).
+pub(crate) fn current_ptr() -> *mut osmesa_context {
+    CURRENT.with(|c| c.get())
+}
+
+pub(crate) fn set_current_ptr(p: *mut osmesa_context) {
+    CURRENT.with(|c| c.set(p));
+}
+
+/// Runs `f` on the current context inside the panic boundary; without a current context
+/// it does nothing and returns `R::default()`.
+#[inline]
+pub(crate) fn with_current<R: Default>(what: &str, f: impl FnOnce(&mut Context) -> R) -> R {
+    let p = current_ptr();
+    if p.is_null() {
+        return R::default();
+    }
+    // SAFETY: a non-null current pointer refers to a live context (OSMesaDestroyContext
+    // clears it before freeing) that is current on this thread only, and no other borrow
+    // of it exists while an entry point runs.
+    let ctx = unsafe { &mut (*p).core };
+    match catch_unwind(AssertUnwindSafe(|| f(ctx))) {
+        Ok(r) => r,
+        Err(_) => {
+            report_panic(what);
+            // SAFETY: as above; the panicking borrow has ended.
+            let ctx = unsafe { &mut (*p).core };
+            let _ = catch_unwind(AssertUnwindSafe(|| ctx.recover_after_panic()));
+            R::default()
+        }
+    }
+}
+
+/// Reads `N` values from a C array, or None for a NULL pointer.
+///
+/// # Safety
+/// `p` is NULL or points to at least `N` readable values (the GL API's contract for the
+/// vector forms of its commands).
+#[inline]
+pub(crate) unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<[T; N]> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: the caller promises N readable values; read_unaligned tolerates any
+    // alignment a C caller might pass.
+    Some(std::array::from_fn(|i| unsafe { p.add(i).read_unaligned() }))
+}
+
+/// Writes `values` to a C array, doing nothing for a NULL pointer.
+///
+/// # Safety
+/// `p` is NULL or points to room for `values.len()` values.
+pub(crate) unsafe fn write_array<T: Copy>(p: *mut T, values: impl IntoIterator<Item = T>) {
+    if p.is_null() {
+        return;
+    }
+    for (i, v) in values.into_iter().enumerate() {
+        // SAFETY: the caller promises room for every value written.
+        unsafe { p.add(i).write_unaligned(v) };
+    }
+}

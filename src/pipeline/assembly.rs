@@ -1,0 +1,321 @@
+//! glBegin/glEnd bookkeeping: the batch of vertices waiting to be drawn, and how each
+//! primitive mode is decomposed into triangles and lines.
+//!
+//! A batch collects the vertices of successive glBegin/glEnd pairs until some state change
+//! makes the context draw it (Mesa's FLUSH_VERTICES). Like Mesa's vbo module
+//! (`vbo_exec.c`, `vbo_merge_draws`), a pair of the same mode as the previous one is merged
+//! into the previous draw when that draw holds whole primitives and the mode is one of
+//! POINTS, LINES, TRIANGLES or QUADS. The merge matters because the decision to clip is
+//! made per draw, and it changes how quads are split (see `Path`).
+
+use glam::{Vec3, Vec4};
+
+use crate::enums::PrimitiveMode;
+
+/// One vertex as glVertex captured it, with the current attributes of that moment.
+#[derive(Clone, Copy, Debug)]
+pub struct BatchVertex {
+    /// Object-space position (x, y, z, w).
+    pub position: Vec4,
+    /// The current colour, unclamped.
+    pub color: Vec4,
+    /// The current normal.
+    pub normal: Vec3,
+}
+
+/// A run of vertices drawn with one primitive mode.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Draw {
+    /// The primitive mode (GL_LINE_LOOP is stored as a strip closed by a copy of its
+    /// first vertex, as Mesa's vbo module does).
+    pub mode: PrimitiveMode,
+    /// Index of the first vertex in the batch.
+    pub start: usize,
+    /// Number of vertices.
+    pub count: usize,
+}
+
+/// Vertices and draws waiting to be drawn.
+#[derive(Clone, Debug, Default)]
+pub struct Batch {
+    vertices: Vec<BatchVertex>,
+    draws: Vec<Draw>,
+    open: Option<(PrimitiveMode, usize)>,
+}
+
+impl Batch {
+    /// Whether nothing is waiting to be drawn.
+    pub fn is_empty(&self) -> bool {
+        self.draws.is_empty()
+    }
+
+    /// The vertices of every draw.
+    pub fn vertices(&self) -> &[BatchVertex] {
+        &self.vertices
+    }
+
+    /// The draws, in call order.
+    pub fn draws(&self) -> &[Draw] {
+        &self.draws
+    }
+
+    /// The mode of the open glBegin, if any.
+    pub fn open_mode(&self) -> Option<PrimitiveMode> {
+        self.open.map(|(m, _)| m)
+    }
+
+    /// glBegin: starts collecting vertices for `mode`.
+    pub fn begin(&mut self, mode: PrimitiveMode) {
+        self.open = Some((mode, self.vertices.len()));
+    }
+
+    /// glVertex inside glBegin/glEnd.
+    #[inline]
+    pub fn push(&mut self, v: BatchVertex) {
+        self.vertices.push(v);
+    }
+
+    /// glEnd: closes the open primitive and records (or merges) its draw.
+    pub fn end(&mut self) {
+        let Some((mut mode, start)) = self.open.take() else {
+            return;
+        };
+        let mut count = self.vertices.len() - start;
+        if mode == PrimitiveMode::LineLoop {
+            if count >= 2 {
+                let first = self.vertices[start];
+                self.vertices.push(first);
+                count += 1;
+            }
+            mode = PrimitiveMode::LineStrip;
+        }
+        if count == 0 {
+            return;
+        }
+        if let Some(last) = self.draws.last_mut() {
+            let whole = match mode {
+                PrimitiveMode::Points => Some(1),
+                PrimitiveMode::Lines => Some(2),
+                PrimitiveMode::Triangles => Some(3),
+                PrimitiveMode::Quads => Some(4),
+                _ => None,
+            };
+            if let Some(n) = whole {
+                if last.mode == mode && last.start + last.count == start && last.count % n == 0 {
+                    last.count += count;
+                    return;
+                }
+            }
+        }
+        self.draws.push(Draw { mode, start, count });
+    }
+
+    /// Forgets everything drawn (the batch has been drawn).
+    pub fn clear(&mut self) {
+        self.vertices.clear();
+        self.draws.clear();
+        self.open = None;
+    }
+}
+
+/// Which decomposition a draw of polygons gets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Path {
+    /// Every vertex passed the clip test: llvmpipe's own decomposition (`lp_setup_vbuf.c`).
+    Direct,
+    /// Some vertex needs clipping: the draw module's decomposition (`draw_decompose_tmp.h`).
+    Pipeline,
+}
+
+/// Calls `emit(a, b)` for each line segment of a lines mode, with b the provoking vertex.
+pub fn for_each_line(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(usize, usize)) {
+    match mode {
+        PrimitiveMode::Lines => {
+            for i in (0..count / 2).map(|k| 2 * k) {
+                emit(i, i + 1);
+            }
+        }
+        PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
+            for i in 1..count {
+                emit(i - 1, i);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Calls `emit([a, b, c], provoking)` for each triangle of a polygon mode, in Mesa's order
+/// and vertex order. `provoking` is the vertex whose colour flat shading uses (GL 1.5
+/// table 2.7; the polygon's is its first vertex).
+pub fn for_each_triangle(
+    mode: PrimitiveMode,
+    count: usize,
+    path: Path,
+    flat: bool,
+    mut emit: impl FnMut([usize; 3], usize),
+) {
+    match mode {
+        PrimitiveMode::Triangles => {
+            for i in (0..count / 3).map(|k| 3 * k) {
+                emit([i, i + 1, i + 2], i + 2);
+            }
+        }
+        PrimitiveMode::TriangleStrip => {
+            for i in 0..count.saturating_sub(2) {
+                // Odd triangles swap their first two vertices so that every triangle of
+                // the strip has the winding of the first.
+                let t = if i % 2 == 0 {
+                    [i, i + 1, i + 2]
+                } else {
+                    [i + 1, i, i + 2]
+                };
+                emit(t, i + 2);
+            }
+        }
+        PrimitiveMode::TriangleFan => {
+            for i in 2..count {
+                emit([0, i - 1, i], i);
+            }
+        }
+        PrimitiveMode::Polygon => {
+            for i in 2..count {
+                emit([i - 1, i, 0], 0);
+            }
+        }
+        PrimitiveMode::Quads => {
+            for q in (0..count / 4).map(|k| 4 * k) {
+                let [v0, v1, v2, v3] = [q, q + 1, q + 2, q + 3];
+                if path == Path::Direct && !flat {
+                    // lp_setup_vbuf.c splits smooth quads on the v0-v2 diagonal.
+                    emit([v0, v1, v2], v3);
+                    emit([v0, v2, v3], v3);
+                } else {
+                    // Flat quads, and every quad on the draw pipeline, on v1-v3.
+                    emit([v0, v1, v3], v3);
+                    emit([v1, v2, v3], v3);
+                }
+            }
+        }
+        PrimitiveMode::QuadStrip => {
+            for q in (0..count.saturating_sub(2) / 2).map(|k| 2 * k) {
+                let [a, b, c, d] = [q, q + 1, q + 2, q + 3];
+                if path == Path::Direct {
+                    emit([a, b, d], d);
+                    emit([c, a, d], d);
+                } else {
+                    emit([c, a, d], d);
+                    emit([a, b, d], d);
+                }
+            }
+        }
+        PrimitiveMode::Points
+        | PrimitiveMode::Lines
+        | PrimitiveMode::LineLoop
+        | PrimitiveMode::LineStrip => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tris(mode: PrimitiveMode, n: usize, path: Path, flat: bool) -> Vec<([usize; 3], usize)> {
+        let mut out = Vec::new();
+        for_each_triangle(mode, n, path, flat, |t, p| out.push((t, p)));
+        out
+    }
+
+    fn vertex() -> BatchVertex {
+        BatchVertex {
+            position: Vec4::W,
+            color: Vec4::ONE,
+            normal: Vec3::Z,
+        }
+    }
+
+    #[test]
+    fn smooth_quads_split_on_v0_v2_directly_and_on_v1_v3_when_clipped() {
+        assert_eq!(
+            tris(PrimitiveMode::Quads, 4, Path::Direct, false),
+            vec![([0, 1, 2], 3), ([0, 2, 3], 3)]
+        );
+        assert_eq!(
+            tris(PrimitiveMode::Quads, 4, Path::Pipeline, false),
+            vec![([0, 1, 3], 3), ([1, 2, 3], 3)]
+        );
+        assert_eq!(
+            tris(PrimitiveMode::Quads, 4, Path::Direct, true),
+            vec![([0, 1, 3], 3), ([1, 2, 3], 3)]
+        );
+    }
+
+    #[test]
+    fn provoking_vertex_follows_the_last_vertex_convention() {
+        assert_eq!(tris(PrimitiveMode::Triangles, 6, Path::Direct, true)[1].1, 5);
+        assert_eq!(
+            tris(PrimitiveMode::TriangleStrip, 4, Path::Direct, true),
+            vec![([0, 1, 2], 2), ([2, 1, 3], 3)]
+        );
+        assert_eq!(
+            tris(PrimitiveMode::TriangleFan, 4, Path::Direct, true),
+            vec![([0, 1, 2], 2), ([0, 2, 3], 3)]
+        );
+        // The polygon's provoking vertex is its first (GL 1.5 table 2.7).
+        assert_eq!(
+            tris(PrimitiveMode::Polygon, 5, Path::Direct, true),
+            vec![([1, 2, 0], 0), ([2, 3, 0], 0), ([3, 4, 0], 0)]
+        );
+        assert_eq!(
+            tris(PrimitiveMode::QuadStrip, 6, Path::Direct, true),
+            vec![([0, 1, 3], 3), ([2, 0, 3], 3), ([2, 3, 5], 5), ([4, 2, 5], 5)]
+        );
+    }
+
+    #[test]
+    fn incomplete_primitives_are_dropped() {
+        assert!(tris(PrimitiveMode::Triangles, 2, Path::Direct, false).is_empty());
+        assert_eq!(tris(PrimitiveMode::Quads, 7, Path::Direct, false).len(), 2);
+        assert!(tris(PrimitiveMode::QuadStrip, 3, Path::Direct, false).is_empty());
+    }
+
+    #[test]
+    fn same_mode_pairs_merge_only_when_whole() {
+        let mut b = Batch::default();
+        for n in [3, 3] {
+            b.begin(PrimitiveMode::Triangles);
+            for _ in 0..n {
+                b.push(vertex());
+            }
+            b.end();
+        }
+        assert_eq!(b.draws().len(), 1);
+        assert_eq!(b.draws()[0].count, 6);
+        b.clear();
+        for n in [2, 3] {
+            b.begin(PrimitiveMode::Triangles);
+            for _ in 0..n {
+                b.push(vertex());
+            }
+            b.end();
+        }
+        assert_eq!(b.draws().len(), 2);
+    }
+
+    #[test]
+    fn line_loop_becomes_a_closed_strip() {
+        let mut b = Batch::default();
+        b.begin(PrimitiveMode::LineLoop);
+        for _ in 0..3 {
+            b.push(vertex());
+        }
+        b.end();
+        assert_eq!(
+            b.draws(),
+            &[Draw {
+                mode: PrimitiveMode::LineStrip,
+                start: 0,
+                count: 4
+            }]
+        );
+    }
+}

@@ -1,0 +1,213 @@
+//! What glGet can return, grouped the way the GL 1.5 state tables (§6.2) group it.
+//!
+//! Each group's `Default` holds the specification's initial values. Values derived from
+//! this state for drawing (the combined matrix, the viewport transform) are computed by
+//! `pipeline::DrawState` when a batch is drawn, never stored here.
+
+pub mod transform;
+
+use glam::{Vec3, Vec4};
+
+use crate::enums::{Capability, DepthFunc, HintMode, ShadeModel};
+
+pub use transform::{DepthRange, MatrixStack, TransformState, Viewport};
+
+/// The current vertex attributes (GL 1.5 table 6.5): what glColor and glNormal set.
+#[derive(Clone, Copy, Debug)]
+pub struct CurrentState {
+    /// GL_CURRENT_COLOR. Default: (1, 1, 1, 1). Stored unclamped.
+    pub color: Vec4,
+    /// GL_CURRENT_NORMAL. Default: (0, 0, 1).
+    pub normal: Vec3,
+}
+
+impl Default for CurrentState {
+    fn default() -> Self {
+        CurrentState {
+            color: Vec4::ONE,
+            normal: Vec3::Z,
+        }
+    }
+}
+
+/// Point, line and polygon rasterization state (GL 1.5 tables 6.11-6.13).
+#[derive(Clone, Copy, Debug)]
+pub struct RasterState {
+    /// GL_SHADE_MODEL. Default: GL_SMOOTH.
+    pub shade_model: ShadeModel,
+    /// GL_POINT_SIZE. Default: 1.
+    pub point_size: f32,
+    /// GL_LINE_WIDTH. Default: 1.
+    pub line_width: f32,
+    /// GL_POINT_SMOOTH. Default: off.
+    pub point_smooth: bool,
+    /// GL_LINE_SMOOTH. Default: off.
+    pub line_smooth: bool,
+    /// GL_POLYGON_SMOOTH. Default: off.
+    pub polygon_smooth: bool,
+    /// GL_CULL_FACE. Default: off.
+    pub cull_enabled: bool,
+}
+
+impl Default for RasterState {
+    fn default() -> Self {
+        RasterState {
+            shade_model: ShadeModel::Smooth,
+            point_size: 1.0,
+            line_width: 1.0,
+            point_smooth: false,
+            line_smooth: false,
+            polygon_smooth: false,
+            cull_enabled: false,
+        }
+    }
+}
+
+/// The depth buffer's state (GL 1.5 tables 6.18, 6.19).
+#[derive(Clone, Copy, Debug)]
+pub struct DepthState {
+    /// GL_DEPTH_TEST. Default: off.
+    pub test: bool,
+    /// GL_DEPTH_FUNC. Default: GL_LESS.
+    pub func: DepthFunc,
+    /// GL_DEPTH_WRITEMASK. Default: GL_TRUE.
+    pub write_mask: bool,
+    /// GL_DEPTH_CLEAR_VALUE, clamped to [0, 1]. Default: 1.
+    pub clear: f64,
+}
+
+impl Default for DepthState {
+    fn default() -> Self {
+        DepthState {
+            test: false,
+            func: DepthFunc::Less,
+            write_mask: true,
+            clear: 1.0,
+        }
+    }
+}
+
+/// The colour buffer's state (GL 1.5 table 6.19) and the scissor (table 6.17).
+#[derive(Clone, Copy, Debug)]
+pub struct ColorBufferState {
+    /// GL_COLOR_CLEAR_VALUE, clamped to [0, 1]. Default: (0, 0, 0, 0).
+    pub clear_color: Vec4,
+    /// GL_COLOR_WRITEMASK (r, g, b, a). Default: all true.
+    pub color_mask: [bool; 4],
+    /// GL_DITHER. Default: on (it has no visible effect here, as in Mesa llvmpipe).
+    pub dither: bool,
+    /// GL_SCISSOR_TEST. Default: off.
+    pub scissor_test: bool,
+    /// GL_SCISSOR_BOX (x, y, width, height). Default: the window, set at first make-current.
+    pub scissor: [i32; 4],
+}
+
+impl Default for ColorBufferState {
+    fn default() -> Self {
+        ColorBufferState {
+            clear_color: Vec4::ZERO,
+            color_mask: [true; 4],
+            dither: true,
+            scissor_test: false,
+            scissor: [0, 0, 0, 0],
+        }
+    }
+}
+
+/// Hints (GL 1.5 table 6.37). They are recorded and returned; none changes the pixels.
+#[derive(Clone, Copy, Debug)]
+pub struct HintState {
+    /// GL_PERSPECTIVE_CORRECTION_HINT. Default: GL_DONT_CARE.
+    pub perspective_correction: HintMode,
+    /// GL_POINT_SMOOTH_HINT. Default: GL_DONT_CARE.
+    pub point_smooth: HintMode,
+    /// GL_LINE_SMOOTH_HINT. Default: GL_DONT_CARE.
+    pub line_smooth: HintMode,
+    /// GL_POLYGON_SMOOTH_HINT. Default: GL_DONT_CARE.
+    pub polygon_smooth: HintMode,
+    /// GL_FOG_HINT. Default: GL_DONT_CARE.
+    pub fog: HintMode,
+}
+
+impl Default for HintState {
+    fn default() -> Self {
+        HintState {
+            perspective_correction: HintMode::DontCare,
+            point_smooth: HintMode::DontCare,
+            line_smooth: HintMode::DontCare,
+            polygon_smooth: HintMode::DontCare,
+            fog: HintMode::DontCare,
+        }
+    }
+}
+
+/// All GL state of a context that glGet can return.
+#[derive(Clone, Debug, Default)]
+pub struct State {
+    /// Matrices, viewport and depth range.
+    pub transform: TransformState,
+    /// Current colour and normal.
+    pub current: CurrentState,
+    /// Shading, point size, line width.
+    pub raster: RasterState,
+    /// Depth test, function, mask and clear value.
+    pub depth: DepthState,
+    /// Clear colour, colour mask, scissor.
+    pub color: ColorBufferState,
+    /// Hints.
+    pub hints: HintState,
+    /// GL_LIGHTING. Default: off.
+    pub lighting_enabled: bool,
+    /// GL_LIGHT0..GL_LIGHT7. Default: all off.
+    pub lights_enabled: [bool; 8],
+    /// GL_NORMALIZE. Default: off.
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL. Default: off.
+    pub rescale_normal: bool,
+    /// GL_COLOR_MATERIAL. Default: off.
+    pub color_material: bool,
+}
+
+/// Maps each capability to the flag that holds it, once for shared and once for
+/// exclusive access.
+macro_rules! capability_flags {
+    ($($cap:ident => $($field:ident).+ $([$index:expr])?),+ $(,)?) => {
+        impl State {
+            /// Whether `cap` is enabled (glIsEnabled).
+            pub fn enabled(&self, cap: Capability) -> bool {
+                match cap {
+                    $(Capability::$cap => self.$($field).+ $([$index])?),+
+                }
+            }
+
+            /// The flag of `cap`, for glEnable and glDisable.
+            pub fn enable_flag(&mut self, cap: Capability) -> &mut bool {
+                match cap {
+                    $(Capability::$cap => &mut self.$($field).+ $([$index])?),+
+                }
+            }
+        }
+    };
+}
+
+capability_flags! {
+    DepthTest => depth.test,
+    ScissorTest => color.scissor_test,
+    Dither => color.dither,
+    CullFace => raster.cull_enabled,
+    PointSmooth => raster.point_smooth,
+    LineSmooth => raster.line_smooth,
+    PolygonSmooth => raster.polygon_smooth,
+    Lighting => lighting_enabled,
+    Normalize => normalize,
+    RescaleNormal => rescale_normal,
+    ColorMaterial => color_material,
+    Light0 => lights_enabled[0],
+    Light1 => lights_enabled[1],
+    Light2 => lights_enabled[2],
+    Light3 => lights_enabled[3],
+    Light4 => lights_enabled[4],
+    Light5 => lights_enabled[5],
+    Light6 => lights_enabled[6],
+    Light7 => lights_enabled[7],
+}

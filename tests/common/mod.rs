@@ -1,0 +1,201 @@
+//! Shared helpers of the integration tests: building C programs against litgl and Mesa,
+//! reading and writing images, and comparing them.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The directory holding liblitgl.so for this build (target/<profile>).
+pub fn lib_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable path");
+    // target/<profile>/deps/<test>-<hash>
+    exe.parent().and_then(Path::parent).expect("target profile dir").to_path_buf()
+}
+
+/// A scratch directory under target/ for this test binary's outputs.
+pub fn out_dir(name: &str) -> PathBuf {
+    let d = lib_dir().join("litgl-tests").join(name);
+    std::fs::create_dir_all(&d).expect("create output dir");
+    d
+}
+
+/// Whether Mesa's OSMesa (headers and library) is installed.
+pub fn have_osmesa() -> bool {
+    Path::new("/usr/include/GL/osmesa.h").exists()
+        && ["/usr/lib/x86_64-linux-gnu/libOSMesa.so", "/usr/lib/libOSMesa.so", "/usr/lib64/libOSMesa.so"]
+            .iter()
+            .any(|p| Path::new(p).exists())
+}
+
+/// Whether the environment demands OSMesa (CI sets LITGL_REQUIRE_OSMESA=1).
+pub fn require_osmesa() -> bool {
+    std::env::var("LITGL_REQUIRE_OSMESA").is_ok_and(|v| v == "1")
+}
+
+/// Which headers and library a C program is built with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Build {
+    /// litgl's headers, linked against liblitgl.
+    Litgl,
+    /// Mesa's system headers, linked against libOSMesa.
+    Mesa,
+    /// Mesa's system headers, linked against liblitgl (ABI compatibility).
+    MesaHeadersLitgl,
+}
+
+/// Compiles `src` (with `include_dirs` added) to `exe`; panics with the compiler's output
+/// on failure.
+pub fn compile_c(src: &Path, exe: &Path, build: Build, include_dirs: &[PathBuf]) {
+    let mut cmd = Command::new("gcc");
+    cmd.args(["-std=c99", "-O1", "-Wall", "-Wextra", "-pedantic", "-Werror"]);
+    if build == Build::Litgl {
+        cmd.arg("-I").arg(root().join("include"));
+    }
+    for d in include_dirs {
+        cmd.arg("-I").arg(d);
+    }
+    cmd.arg(src).arg("-o").arg(exe);
+    match build {
+        Build::Litgl | Build::MesaHeadersLitgl => {
+            let lib = lib_dir();
+            cmd.arg("-L").arg(&lib).arg("-llitgl");
+            cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
+        }
+        Build::Mesa => {
+            cmd.arg("-lOSMesa");
+        }
+    }
+    cmd.arg("-lm");
+    let out = cmd.output().expect("run gcc");
+    assert!(
+        out.status.success(),
+        "gcc failed for {} ({build:?}):\n{}",
+        src.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// Runs `exe` with `args`, asserting exit status 0; returns stderr.
+pub fn run(exe: &Path, args: &[&Path]) -> String {
+    let out = Command::new(exe).args(args).output().expect("run program");
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(
+        out.status.success(),
+        "{} exited with {:?}:\n{}",
+        exe.display(),
+        out.status,
+        stderr
+    );
+    stderr
+}
+
+/// An RGBA image, rows in file order.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Image {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// RGBA bytes.
+    pub rgba: Vec<u8>,
+}
+
+/// Reads the P7 RGB_ALPHA PAM file scene.h writes.
+pub fn read_pam(path: &Path) -> Image {
+    let data = std::fs::read(path).unwrap_or_else(|e| panic!("read {}: {e}", path.display()));
+    let end = data
+        .windows(7)
+        .position(|w| w == b"ENDHDR\n")
+        .expect("PAM header end")
+        + 7;
+    let header = std::str::from_utf8(&data[..end]).expect("PAM header text");
+    let field = |name: &str| -> u32 {
+        header
+            .lines()
+            .find_map(|l| l.strip_prefix(name).map(|v| v.trim().parse().expect("PAM number")))
+            .expect("PAM field")
+    };
+    let (width, height) = (field("WIDTH "), field("HEIGHT "));
+    let rgba = data[end..].to_vec();
+    assert_eq!(rgba.len(), (width * height * 4) as usize, "PAM size");
+    Image { width, height, rgba }
+}
+
+/// Reads a PNG as RGBA.
+pub fn read_png(path: &Path) -> Option<Image> {
+    let img = image::open(path).ok()?.to_rgba8();
+    Some(Image {
+        width: img.width(),
+        height: img.height(),
+        rgba: img.into_raw(),
+    })
+}
+
+/// Writes an image as PNG.
+pub fn write_png(path: &Path, img: &Image) {
+    image::save_buffer(path, &img.rgba, img.width, img.height, image::ColorType::Rgba8)
+        .unwrap_or_else(|e| panic!("write {}: {e}", path.display()));
+}
+
+/// The outcome of comparing two images pixel by pixel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Diff {
+    /// Pixels whose largest channel difference is at least 1.
+    pub differing: usize,
+    /// Pixels whose largest channel difference is more than 1.
+    pub off_by_more_than_one: usize,
+    /// The largest channel difference.
+    pub max: u8,
+    /// The number of pixels.
+    pub pixels: usize,
+}
+
+/// Compares two images of the same size; None if the sizes differ.
+pub fn compare(a: &Image, b: &Image) -> Option<Diff> {
+    if a.width != b.width || a.height != b.height {
+        return None;
+    }
+    let mut d = Diff {
+        differing: 0,
+        off_by_more_than_one: 0,
+        max: 0,
+        pixels: (a.width * a.height) as usize,
+    };
+    for (p, q) in a.rgba.chunks_exact(4).zip(b.rgba.chunks_exact(4)) {
+        let m = p.iter().zip(q).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        if m > 0 {
+            d.differing += 1;
+        }
+        if m > 1 {
+            d.off_by_more_than_one += 1;
+        }
+        d.max = d.max.max(m);
+    }
+    Some(d)
+}
+
+/// An image showing where two images differ: white where any channel differs by more
+/// than 1, grey where by 1, the reference darkened elsewhere.
+pub fn diff_image(a: &Image, b: &Image) -> Image {
+    let mut rgba = Vec::with_capacity(a.rgba.len());
+    for (p, q) in a.rgba.chunks_exact(4).zip(b.rgba.chunks_exact(4)) {
+        let m = p.iter().zip(q).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        let px = match m {
+            0 => [q[0] / 4, q[1] / 4, q[2] / 4, 255],
+            1 => [128, 128, 128, 255],
+            _ => [255, 255, 255, 255],
+        };
+        rgba.extend_from_slice(&px);
+    }
+    Image {
+        width: a.width,
+        height: a.height,
+        rgba,
+    }
+}

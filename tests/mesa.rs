@@ -1,0 +1,209 @@
+//! The comparison against Mesa: every C scene in tests/scenes/ is built against litgl and
+//! its image compared pixel by pixel with Mesa 22.3.6 llvmpipe's, committed as
+//! tests/mesa/<scene>.png (see tests/mesa/README.md for how they were made).
+//!
+//! Where Mesa's libOSMesa is installed, each scene is also built against Mesa and run, and
+//! the test fails when a committed reference is stale (LITGL_UPDATE_MESA=1 rewrites them);
+//! and it is built with Mesa's own headers but linked against litgl, which must give the
+//! same image as litgl's headers (ABI compatibility). With LITGL_REQUIRE_OSMESA=1 (CI) a
+//! missing OSMesa is a failure, never a skip.
+//!
+//! Tolerance (the core issue's target): a scene passes when at most 0.1% of its pixels
+//! differ and none by more than 1 in any channel. One level of difference is the
+//! rounding of a value that lands within about 1e-5 of a half-way point, where Mesa's
+//! float arithmetic and litgl's double-precision evaluation may round apart
+//! (mesa-behavior.md §6). Scenes with a known, explained difference are listed in
+//! tests/mesa/known_differences.txt with their own bounds and the reason.
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use common::*;
+
+/// Allowed differences of a scene.
+#[derive(Clone, Copy, Debug)]
+struct Tolerance {
+    /// Pixels that may differ at all.
+    differing: usize,
+    /// The largest channel difference allowed.
+    max: u8,
+}
+
+fn default_tolerance(pixels: usize) -> Tolerance {
+    Tolerance {
+        differing: pixels / 1000,
+        max: 1,
+    }
+}
+
+/// Parses known_differences.txt: `scene differing max  reason...` per line.
+fn known_differences() -> BTreeMap<String, (Tolerance, String)> {
+    let path = root().join("tests/mesa/known_differences.txt");
+    let text = std::fs::read_to_string(path).unwrap_or_default();
+    let mut out = BTreeMap::new();
+    for line in text.lines() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let mut parts = line.splitn(4, char::is_whitespace);
+        let name = parts.next().expect("scene name").to_string();
+        let differing = parts.next().and_then(|v| v.parse().ok()).expect("pixel count");
+        let max = parts.next().and_then(|v| v.parse().ok()).expect("max difference");
+        let reason = parts.next().unwrap_or("").trim().to_string();
+        assert!(!reason.is_empty(), "known difference {name} needs a reason");
+        out.insert(name, (Tolerance { differing, max }, reason));
+    }
+    out
+}
+
+fn scenes() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("tests/scenes"))
+        .expect("tests/scenes")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "c"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// Builds and runs `src` with `build`, returning its image.
+fn render(src: &Path, build: Build, out: &Path) -> Image {
+    let name = src.file_stem().unwrap().to_string_lossy().to_string();
+    let tag = format!("{build:?}").to_lowercase();
+    let exe = out.join(format!("{name}.{tag}"));
+    let pam = out.join(format!("{name}.{tag}.pam"));
+    compile_c(src, &exe, build, &[root().join("tests/scenes")]);
+    run(&exe, &[&pam]);
+    read_pam(&pam)
+}
+
+struct Outcome {
+    name: String,
+    line: String,
+    failure: Option<String>,
+}
+
+fn check_scene(src: &Path, known: &BTreeMap<String, (Tolerance, String)>, osmesa: bool) -> Outcome {
+    let name = src.file_stem().unwrap().to_string_lossy().to_string();
+    let out = out_dir("mesa");
+    let reference_path = root().join("tests/mesa").join(format!("{name}.png"));
+    let update = std::env::var("LITGL_UPDATE_MESA").is_ok_and(|v| v == "1");
+    let mut failures = Vec::new();
+
+    let mut reference = read_png(&reference_path);
+    if osmesa {
+        let fresh = render(src, Build::Mesa, &out);
+        if update {
+            write_png(&reference_path, &fresh);
+            reference = Some(fresh);
+        } else if reference.as_ref() != Some(&fresh) {
+            failures.push(format!(
+                "committed Mesa image {} is missing or stale: re-run with LITGL_UPDATE_MESA=1",
+                reference_path.display()
+            ));
+        }
+    }
+    let Some(reference) = reference else {
+        return Outcome {
+            name: name.clone(),
+            line: format!("{name:32} no Mesa reference"),
+            failure: Some(format!("{name}: no Mesa reference image")),
+        };
+    };
+
+    let ours = render(src, Build::Litgl, &out);
+    if osmesa {
+        let abi = render(src, Build::MesaHeadersLitgl, &out);
+        if abi != ours {
+            failures.push("built with Mesa's headers, litgl draws a different image".into());
+        }
+    }
+    let diff = compare(&ours, &reference);
+    let (tol, known_reason) = match known.get(&name) {
+        Some((t, r)) => (*t, Some(r.as_str())),
+        None => (default_tolerance((reference.width * reference.height) as usize), None),
+    };
+    let line = match diff {
+        Some(d) => format!(
+            "{name:32} {:6} px  differing {:5} ({:6.3}%)  >1: {:5}  max {:3}{}",
+            d.pixels,
+            d.differing,
+            100.0 * d.differing as f64 / d.pixels as f64,
+            d.off_by_more_than_one,
+            d.max,
+            known_reason.map_or(String::new(), |r| format!("  [known: {r}]"))
+        ),
+        None => format!("{name:32} size differs"),
+    };
+    match diff {
+        Some(d) if d.differing <= tol.differing && d.max <= tol.max => {}
+        _ => {
+            write_png(&out.join(format!("{name}.litgl.png")), &ours);
+            write_png(&out.join(format!("{name}.mesa.png")), &reference);
+            if diff.is_some() {
+                write_png(&out.join(format!("{name}.diff.png")), &diff_image(&ours, &reference));
+            }
+            failures.push(format!(
+                "outside tolerance ({} px, max {}); images in {}",
+                tol.differing,
+                tol.max,
+                out.display()
+            ));
+        }
+    }
+    Outcome {
+        name: name.clone(),
+        line,
+        failure: (!failures.is_empty()).then(|| format!("{name}: {}", failures.join("; "))),
+    }
+}
+
+#[test]
+fn every_scene_matches_mesa() {
+    let osmesa = have_osmesa();
+    if !osmesa {
+        assert!(
+            !require_osmesa(),
+            "LITGL_REQUIRE_OSMESA=1 but Mesa's OSMesa (libosmesa6-dev) is not installed"
+        );
+        eprintln!("note: OSMesa not installed; comparing with the committed Mesa images only");
+    }
+    let known = known_differences();
+    let scenes = scenes();
+    assert!(!scenes.is_empty(), "no scenes found");
+    for name in known.keys() {
+        assert!(
+            scenes.iter().any(|s| s.file_stem().is_some_and(|f| f == name.as_str())),
+            "known_differences.txt names {name}, which is not a scene"
+        );
+    }
+    let outcomes: Vec<Outcome> = std::thread::scope(|s| {
+        let workers = 2;
+        let handles: Vec<_> = (0..workers)
+            .map(|w| {
+                let scenes = &scenes;
+                let known = &known;
+                s.spawn(move || {
+                    scenes
+                        .iter()
+                        .skip(w)
+                        .step_by(workers)
+                        .map(|src| check_scene(src, known, osmesa))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles.into_iter().flat_map(|h| h.join().expect("worker")).collect()
+    });
+    let mut outcomes = outcomes;
+    outcomes.sort_by(|a, b| a.name.cmp(&b.name));
+    println!("scene                                pixels  differing            >1       max");
+    for o in &outcomes {
+        println!("{}", o.line);
+    }
+    let failures: Vec<&String> = outcomes.iter().filter_map(|o| o.failure.as_ref()).collect();
+    assert!(failures.is_empty(), "{} scene(s) failed:\n{}", failures.len(), failures.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+}
