@@ -100,8 +100,10 @@ fn procs_table(out: &Path) {
             }
             if exported {
                 if let Some(rest) = t.split("extern \"C\" fn ").nth(1) {
-                    let name: String =
-                        rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+                    let name: String = rest
+                        .chars()
+                        .take_while(|c| c.is_alphanumeric() || *c == '_')
+                        .collect();
                     entries.push_str(&format!(
                         "    (b\"{name}\", Proc(super::{module}::{name} as *const ())),\n"
                     ));

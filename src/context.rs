@@ -11,7 +11,9 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::consts::*;
-use crate::enums::{Capability, DepthFunc, HintMode, HintTarget, MatrixMode, PrimitiveMode, ShadeModel};
+use crate::enums::{
+    Capability, DepthFunc, HintMode, HintTarget, MatrixMode, PrimitiveMode, ShadeModel,
+};
 use crate::error::{ErrorFlag, GlError, GlResult};
 use crate::framebuffer::{ClientLayout, Framebuffer, MAX_DIMENSION, PixelRect};
 use crate::matrix;
@@ -568,7 +570,8 @@ impl Context {
             if mask & GL_COLOR_BUFFER_BIT != 0 {
                 let c = self.state.color.clear_color.to_array();
                 let value = pipeline::fragment::unorm8x4(c);
-                self.fb.clear_color(rect, value, self.state.color.color_mask);
+                self.fb
+                    .clear_color(rect, value, self.state.color.color_mask);
             }
             if mask & GL_DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask {
                 let max = self.fb.depth_max() as f32;

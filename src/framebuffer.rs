@@ -346,6 +346,9 @@ mod tests {
             Framebuffer::new(MAX_DIMENSION + 1, 1, 24).unwrap_err(),
             GlError::InvalidValue
         );
-        assert_eq!(Framebuffer::new(0, 1, 24).unwrap_err(), GlError::InvalidValue);
+        assert_eq!(
+            Framebuffer::new(0, 1, 24).unwrap_err(),
+            GlError::InvalidValue
+        );
     }
 }

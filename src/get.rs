@@ -56,11 +56,11 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
         GL_SHADE_MODEL => enum_(s.raster.shade_model.raw()),
         GL_POINT_SIZE => Ok(QueryValue::floats(&[s.raster.point_size])),
         GL_LINE_WIDTH => Ok(QueryValue::floats(&[s.raster.line_width])),
-        GL_POINT_SIZE_RANGE | GL_LINE_WIDTH_RANGE | GL_ALIASED_POINT_SIZE_RANGE
+        GL_POINT_SIZE_RANGE
+        | GL_LINE_WIDTH_RANGE
+        | GL_ALIASED_POINT_SIZE_RANGE
         | GL_ALIASED_LINE_WIDTH_RANGE => Ok(QueryValue::floats(&WIDTH_RANGE)),
-        GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => {
-            Ok(QueryValue::floats(&[0.1]))
-        }
+        GL_POINT_SIZE_GRANULARITY | GL_LINE_WIDTH_GRANULARITY => Ok(QueryValue::floats(&[0.1])),
         GL_DEPTH_FUNC => enum_(s.depth.func.raw()),
         GL_DEPTH_WRITEMASK => Ok(QueryValue::bools(&[s.depth.write_mask])),
         GL_DEPTH_CLEAR_VALUE => Ok(QueryValue::new(

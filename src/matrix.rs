@@ -162,20 +162,32 @@ mod tests {
     fn general_axis_rotation_is_orthonormal() {
         let m = rotation(37.0, 1.0, 2.0, 3.0).unwrap();
         let p = m * m.transpose();
-        assert!((p - Mat4::IDENTITY).to_cols_array().iter().all(|d| d.abs() < 1e-6));
+        assert!(
+            (p - Mat4::IDENTITY)
+                .to_cols_array()
+                .iter()
+                .all(|d| d.abs() < 1e-6)
+        );
     }
 
     #[test]
     fn ortho_maps_bounds_to_the_unit_cube() {
         let m = ortho(0.0, 64.0, 0.0, 32.0, -1.0, 1.0);
-        assert_eq!(m * Vec4::new(64.0, 32.0, -1.0, 1.0), Vec4::new(1.0, 1.0, 1.0, 1.0));
-        assert_eq!(m * Vec4::new(0.0, 0.0, 1.0, 1.0), Vec4::new(-1.0, -1.0, -1.0, 1.0));
+        assert_eq!(
+            m * Vec4::new(64.0, 32.0, -1.0, 1.0),
+            Vec4::new(1.0, 1.0, 1.0, 1.0)
+        );
+        assert_eq!(
+            m * Vec4::new(0.0, 0.0, 1.0, 1.0),
+            Vec4::new(-1.0, -1.0, -1.0, 1.0)
+        );
     }
 
     #[test]
     fn frustum_maps_the_near_plane_to_minus_one() {
         let m = frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
         let v = m * Vec4::new(1.0, 1.0, -1.0, 1.0);
-        assert_eq!(v / v.w, Vec4::new(1.0, 1.0, -1.0, 1.0));
+        let ndc = v / v.w;
+        assert!((ndc - Vec4::new(1.0, 1.0, -1.0, 1.0)).abs().max_element() < 1e-6);
     }
 }

@@ -62,7 +62,13 @@ impl PixelStore {
                 Err(GlError::InvalidValue)
             }
         };
-        let count = |v: i32| if v < 0 { Err(GlError::InvalidValue) } else { Ok(v) };
+        let count = |v: i32| {
+            if v < 0 {
+                Err(GlError::InvalidValue)
+            } else {
+                Ok(v)
+            }
+        };
         match pname {
             GL_PACK_ALIGNMENT => self.pack_alignment = alignment(value)?,
             GL_UNPACK_ALIGNMENT => self.unpack_alignment = alignment(value)?,
@@ -245,7 +251,9 @@ impl Request {
                         }
                     }
                     Source::Depth => {
-                        let Some(z) = fb.depth_at(gx, gy) else { continue };
+                        let Some(z) = fb.depth_at(gx, gy) else {
+                            continue;
+                        };
                         write_unorm(out, self.ty, z, depth_bits);
                     }
                     Source::Stencil => {
@@ -277,7 +285,9 @@ fn write_unorm(out: &mut [u8], ty: GLenum, v: u32, bits: u32) {
     let f = v as f32 * (1.0 / max);
     match ty {
         GL_UNSIGNED_BYTE => out[0] = replicate(v, bits, 8) as u8,
-        GL_UNSIGNED_SHORT => out[..2].copy_from_slice(&(replicate(v, bits, 16) as u16).to_ne_bytes()),
+        GL_UNSIGNED_SHORT => {
+            out[..2].copy_from_slice(&(replicate(v, bits, 16) as u16).to_ne_bytes())
+        }
         GL_UNSIGNED_INT => out[..4].copy_from_slice(&(replicate(v, bits, 32) as u32).to_ne_bytes()),
         GL_FLOAT => out[..4].copy_from_slice(&f.to_ne_bytes()),
         GL_BYTE => out[0] = (f * 127.0).round() as i8 as u8,
@@ -327,6 +337,9 @@ mod tests {
         assert_eq!(e(GL_RGBA, GL_LINES, 1), GlError::InvalidEnum);
         assert_eq!(e(GL_TRIANGLES, GL_FLOAT, 1), GlError::InvalidEnum);
         assert_eq!(e(GL_RGBA, GL_FLOAT, -1), GlError::InvalidValue);
-        assert_eq!(e(GL_DEPTH_COMPONENT, GL_FLOAT, 1), GlError::InvalidOperation);
+        assert_eq!(
+            e(GL_DEPTH_COMPONENT, GL_FLOAT, 1),
+            GlError::InvalidOperation
+        );
     }
 }

@@ -50,8 +50,14 @@ fn known_differences() -> BTreeMap<String, (Tolerance, String)> {
         }
         let mut parts = line.splitn(4, char::is_whitespace);
         let name = parts.next().expect("scene name").to_string();
-        let differing = parts.next().and_then(|v| v.parse().ok()).expect("pixel count");
-        let max = parts.next().and_then(|v| v.parse().ok()).expect("max difference");
+        let differing = parts
+            .next()
+            .and_then(|v| v.parse().ok())
+            .expect("pixel count");
+        let max = parts
+            .next()
+            .and_then(|v| v.parse().ok())
+            .expect("max difference");
         let reason = parts.next().unwrap_or("").trim().to_string();
         assert!(!reason.is_empty(), "known difference {name} needs a reason");
         out.insert(name, (Tolerance { differing, max }, reason));
@@ -124,7 +130,10 @@ fn check_scene(src: &Path, known: &BTreeMap<String, (Tolerance, String)>, osmesa
     let diff = compare(&ours, &reference);
     let (tol, known_reason) = match known.get(&name) {
         Some((t, r)) => (*t, Some(r.as_str())),
-        None => (default_tolerance((reference.width * reference.height) as usize), None),
+        None => (
+            default_tolerance((reference.width * reference.height) as usize),
+            None,
+        ),
     };
     let line = match diff {
         Some(d) => format!(
@@ -144,7 +153,10 @@ fn check_scene(src: &Path, known: &BTreeMap<String, (Tolerance, String)>, osmesa
             write_png(&out.join(format!("{name}.litgl.png")), &ours);
             write_png(&out.join(format!("{name}.mesa.png")), &reference);
             if diff.is_some() {
-                write_png(&out.join(format!("{name}.diff.png")), &diff_image(&ours, &reference));
+                write_png(
+                    &out.join(format!("{name}.diff.png")),
+                    &diff_image(&ours, &reference),
+                );
             }
             failures.push(format!(
                 "outside tolerance ({} px, max {}); images in {}",
@@ -176,7 +188,9 @@ fn every_scene_matches_mesa() {
     assert!(!scenes.is_empty(), "no scenes found");
     for name in known.keys() {
         assert!(
-            scenes.iter().any(|s| s.file_stem().is_some_and(|f| f == name.as_str())),
+            scenes
+                .iter()
+                .any(|s| s.file_stem().is_some_and(|f| f == name.as_str())),
             "known_differences.txt names {name}, which is not a scene"
         );
     }
@@ -196,7 +210,10 @@ fn every_scene_matches_mesa() {
                 })
             })
             .collect();
-        handles.into_iter().flat_map(|h| h.join().expect("worker")).collect()
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("worker"))
+            .collect()
     });
     let mut outcomes = outcomes;
     outcomes.sort_by(|a, b| a.name.cmp(&b.name));
@@ -205,5 +222,14 @@ fn every_scene_matches_mesa() {
         println!("{}", o.line);
     }
     let failures: Vec<&String> = outcomes.iter().filter_map(|o| o.failure.as_ref()).collect();
-    assert!(failures.is_empty(), "{} scene(s) failed:\n{}", failures.len(), failures.iter().map(|s| s.as_str()).collect::<Vec<_>>().join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} scene(s) failed:\n{}",
+        failures.len(),
+        failures
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
 }

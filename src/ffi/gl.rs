@@ -28,7 +28,6 @@ pub extern "C" fn glEnd() {
     with_current("glEnd", |c| c.end())
 }
 
-
 // ---- Vertex specification (GL 1.5 §2.7) -------------------------------------------
 
 /// Specifies a vertex.
@@ -42,7 +41,9 @@ pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
 pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
     // SAFETY: the caller passes NULL or 2 readable values.
     if let Some(v) = unsafe { read_array::<GLshort, 2>(v) } {
-        with_current("glVertex2sv", |c| c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0))
+        with_current("glVertex2sv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0)
+        })
     }
 }
 
@@ -57,7 +58,9 @@ pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
 pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
     // SAFETY: the caller passes NULL or 2 readable values.
     if let Some(v) = unsafe { read_array::<GLint, 2>(v) } {
-        with_current("glVertex2iv", |c| c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0))
+        with_current("glVertex2iv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0)
+        })
     }
 }
 
@@ -87,14 +90,18 @@ pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
 pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
     // SAFETY: the caller passes NULL or 2 readable values.
     if let Some(v) = unsafe { read_array::<GLdouble, 2>(v) } {
-        with_current("glVertex2dv", |c| c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0))
+        with_current("glVertex2dv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0)
+        })
     }
 }
 
 /// Specifies a vertex.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
-    with_current("glVertex3s", |c| c.vertex(x as f32, y as f32, z as f32, 1.0))
+    with_current("glVertex3s", |c| {
+        c.vertex(x as f32, y as f32, z as f32, 1.0)
+    })
 }
 
 /// Specifies a vertex from an array of 3 values.
@@ -102,14 +109,18 @@ pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
 pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLshort, 3>(v) } {
-        with_current("glVertex3sv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+        with_current("glVertex3sv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0)
+        })
     }
 }
 
 /// Specifies a vertex.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
-    with_current("glVertex3i", |c| c.vertex(x as f32, y as f32, z as f32, 1.0))
+    with_current("glVertex3i", |c| {
+        c.vertex(x as f32, y as f32, z as f32, 1.0)
+    })
 }
 
 /// Specifies a vertex from an array of 3 values.
@@ -117,7 +128,9 @@ pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
 pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLint, 3>(v) } {
-        with_current("glVertex3iv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+        with_current("glVertex3iv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0)
+        })
     }
 }
 
@@ -139,7 +152,9 @@ pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
 /// Specifies a vertex.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_current("glVertex3d", |c| c.vertex(x as f32, y as f32, z as f32, 1.0))
+    with_current("glVertex3d", |c| {
+        c.vertex(x as f32, y as f32, z as f32, 1.0)
+    })
 }
 
 /// Specifies a vertex from an array of 3 values.
@@ -147,14 +162,18 @@ pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
 pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLdouble, 3>(v) } {
-        with_current("glVertex3dv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+        with_current("glVertex3dv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0)
+        })
     }
 }
 
 /// Specifies a vertex.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
-    with_current("glVertex4s", |c| c.vertex(x as f32, y as f32, z as f32, w as f32))
+    with_current("glVertex4s", |c| {
+        c.vertex(x as f32, y as f32, z as f32, w as f32)
+    })
 }
 
 /// Specifies a vertex from an array of 4 values.
@@ -162,14 +181,18 @@ pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
 pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLshort, 4>(v) } {
-        with_current("glVertex4sv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+        with_current("glVertex4sv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
+        })
     }
 }
 
 /// Specifies a vertex.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
-    with_current("glVertex4i", |c| c.vertex(x as f32, y as f32, z as f32, w as f32))
+    with_current("glVertex4i", |c| {
+        c.vertex(x as f32, y as f32, z as f32, w as f32)
+    })
 }
 
 /// Specifies a vertex from an array of 4 values.
@@ -177,7 +200,9 @@ pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
 pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLint, 4>(v) } {
-        with_current("glVertex4iv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+        with_current("glVertex4iv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
+        })
     }
 }
 
@@ -199,7 +224,9 @@ pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
 /// Specifies a vertex.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
-    with_current("glVertex4d", |c| c.vertex(x as f32, y as f32, z as f32, w as f32))
+    with_current("glVertex4d", |c| {
+        c.vertex(x as f32, y as f32, z as f32, w as f32)
+    })
 }
 
 /// Specifies a vertex from an array of 4 values.
@@ -207,14 +234,18 @@ pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble)
 pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLdouble, 4>(v) } {
-        with_current("glVertex4dv", |c| c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+        with_current("glVertex4dv", |c| {
+            c.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
+        })
     }
 }
 
 /// Sets the current normal.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
-    with_current("glNormal3b", |c| c.normal(cc::from_i8(nx), cc::from_i8(ny), cc::from_i8(nz)))
+    with_current("glNormal3b", |c| {
+        c.normal(cc::from_i8(nx), cc::from_i8(ny), cc::from_i8(nz))
+    })
 }
 
 /// Sets the current normal from an array of 3 values.
@@ -222,14 +253,18 @@ pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
 pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLbyte, 3>(v) } {
-        with_current("glNormal3bv", |c| c.normal(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2])))
+        with_current("glNormal3bv", |c| {
+            c.normal(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2]))
+        })
     }
 }
 
 /// Sets the current normal.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
-    with_current("glNormal3s", |c| c.normal(cc::from_i16(nx), cc::from_i16(ny), cc::from_i16(nz)))
+    with_current("glNormal3s", |c| {
+        c.normal(cc::from_i16(nx), cc::from_i16(ny), cc::from_i16(nz))
+    })
 }
 
 /// Sets the current normal from an array of 3 values.
@@ -237,14 +272,18 @@ pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
 pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLshort, 3>(v) } {
-        with_current("glNormal3sv", |c| c.normal(cc::from_i16(v[0]), cc::from_i16(v[1]), cc::from_i16(v[2])))
+        with_current("glNormal3sv", |c| {
+            c.normal(cc::from_i16(v[0]), cc::from_i16(v[1]), cc::from_i16(v[2]))
+        })
     }
 }
 
 /// Sets the current normal.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
-    with_current("glNormal3i", |c| c.normal(cc::from_i32(nx), cc::from_i32(ny), cc::from_i32(nz)))
+    with_current("glNormal3i", |c| {
+        c.normal(cc::from_i32(nx), cc::from_i32(ny), cc::from_i32(nz))
+    })
 }
 
 /// Sets the current normal from an array of 3 values.
@@ -252,7 +291,9 @@ pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
 pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLint, 3>(v) } {
-        with_current("glNormal3iv", |c| c.normal(cc::from_i32(v[0]), cc::from_i32(v[1]), cc::from_i32(v[2])))
+        with_current("glNormal3iv", |c| {
+            c.normal(cc::from_i32(v[0]), cc::from_i32(v[1]), cc::from_i32(v[2]))
+        })
     }
 }
 
@@ -282,14 +323,18 @@ pub extern "C" fn glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
 pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLdouble, 3>(v) } {
-        with_current("glNormal3dv", |c| c.normal(v[0] as f32, v[1] as f32, v[2] as f32))
+        with_current("glNormal3dv", |c| {
+            c.normal(v[0] as f32, v[1] as f32, v[2] as f32)
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
-    with_current("glColor3b", |c| c.color(cc::from_i8(red), cc::from_i8(green), cc::from_i8(blue), 1.0))
+    with_current("glColor3b", |c| {
+        c.color(cc::from_i8(red), cc::from_i8(green), cc::from_i8(blue), 1.0)
+    })
 }
 
 /// Sets the current colour from an array of 3 values.
@@ -297,14 +342,23 @@ pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
 pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLbyte, 3>(v) } {
-        with_current("glColor3bv", |c| c.color(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2]), 1.0))
+        with_current("glColor3bv", |c| {
+            c.color(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2]), 1.0)
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
-    with_current("glColor3s", |c| c.color(cc::from_i16(red), cc::from_i16(green), cc::from_i16(blue), 1.0))
+    with_current("glColor3s", |c| {
+        c.color(
+            cc::from_i16(red),
+            cc::from_i16(green),
+            cc::from_i16(blue),
+            1.0,
+        )
+    })
 }
 
 /// Sets the current colour from an array of 3 values.
@@ -312,14 +366,28 @@ pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
 pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLshort, 3>(v) } {
-        with_current("glColor3sv", |c| c.color(cc::from_i16(v[0]), cc::from_i16(v[1]), cc::from_i16(v[2]), 1.0))
+        with_current("glColor3sv", |c| {
+            c.color(
+                cc::from_i16(v[0]),
+                cc::from_i16(v[1]),
+                cc::from_i16(v[2]),
+                1.0,
+            )
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
-    with_current("glColor3i", |c| c.color(cc::from_i32(red), cc::from_i32(green), cc::from_i32(blue), 1.0))
+    with_current("glColor3i", |c| {
+        c.color(
+            cc::from_i32(red),
+            cc::from_i32(green),
+            cc::from_i32(blue),
+            1.0,
+        )
+    })
 }
 
 /// Sets the current colour from an array of 3 values.
@@ -327,7 +395,14 @@ pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
 pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLint, 3>(v) } {
-        with_current("glColor3iv", |c| c.color(cc::from_i32(v[0]), cc::from_i32(v[1]), cc::from_i32(v[2]), 1.0))
+        with_current("glColor3iv", |c| {
+            c.color(
+                cc::from_i32(v[0]),
+                cc::from_i32(v[1]),
+                cc::from_i32(v[2]),
+                1.0,
+            )
+        })
     }
 }
 
@@ -349,7 +424,9 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
-    with_current("glColor3d", |c| c.color(red as f32, green as f32, blue as f32, 1.0))
+    with_current("glColor3d", |c| {
+        c.color(red as f32, green as f32, blue as f32, 1.0)
+    })
 }
 
 /// Sets the current colour from an array of 3 values.
@@ -357,14 +434,18 @@ pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
 pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLdouble, 3>(v) } {
-        with_current("glColor3dv", |c| c.color(v[0] as f32, v[1] as f32, v[2] as f32, 1.0))
+        with_current("glColor3dv", |c| {
+            c.color(v[0] as f32, v[1] as f32, v[2] as f32, 1.0)
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
-    with_current("glColor3ub", |c| c.color(cc::from_u8(red), cc::from_u8(green), cc::from_u8(blue), 1.0))
+    with_current("glColor3ub", |c| {
+        c.color(cc::from_u8(red), cc::from_u8(green), cc::from_u8(blue), 1.0)
+    })
 }
 
 /// Sets the current colour from an array of 3 values.
@@ -372,14 +453,23 @@ pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
 pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLubyte, 3>(v) } {
-        with_current("glColor3ubv", |c| c.color(cc::from_u8(v[0]), cc::from_u8(v[1]), cc::from_u8(v[2]), 1.0))
+        with_current("glColor3ubv", |c| {
+            c.color(cc::from_u8(v[0]), cc::from_u8(v[1]), cc::from_u8(v[2]), 1.0)
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
-    with_current("glColor3us", |c| c.color(cc::from_u16(red), cc::from_u16(green), cc::from_u16(blue), 1.0))
+    with_current("glColor3us", |c| {
+        c.color(
+            cc::from_u16(red),
+            cc::from_u16(green),
+            cc::from_u16(blue),
+            1.0,
+        )
+    })
 }
 
 /// Sets the current colour from an array of 3 values.
@@ -387,14 +477,28 @@ pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
 pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLushort, 3>(v) } {
-        with_current("glColor3usv", |c| c.color(cc::from_u16(v[0]), cc::from_u16(v[1]), cc::from_u16(v[2]), 1.0))
+        with_current("glColor3usv", |c| {
+            c.color(
+                cc::from_u16(v[0]),
+                cc::from_u16(v[1]),
+                cc::from_u16(v[2]),
+                1.0,
+            )
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
-    with_current("glColor3ui", |c| c.color(cc::from_u32(red), cc::from_u32(green), cc::from_u32(blue), 1.0))
+    with_current("glColor3ui", |c| {
+        c.color(
+            cc::from_u32(red),
+            cc::from_u32(green),
+            cc::from_u32(blue),
+            1.0,
+        )
+    })
 }
 
 /// Sets the current colour from an array of 3 values.
@@ -402,14 +506,28 @@ pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
 pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
     // SAFETY: the caller passes NULL or 3 readable values.
     if let Some(v) = unsafe { read_array::<GLuint, 3>(v) } {
-        with_current("glColor3uiv", |c| c.color(cc::from_u32(v[0]), cc::from_u32(v[1]), cc::from_u32(v[2]), 1.0))
+        with_current("glColor3uiv", |c| {
+            c.color(
+                cc::from_u32(v[0]),
+                cc::from_u32(v[1]),
+                cc::from_u32(v[2]),
+                1.0,
+            )
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
-    with_current("glColor4b", |c| c.color(cc::from_i8(red), cc::from_i8(green), cc::from_i8(blue), cc::from_i8(alpha)))
+    with_current("glColor4b", |c| {
+        c.color(
+            cc::from_i8(red),
+            cc::from_i8(green),
+            cc::from_i8(blue),
+            cc::from_i8(alpha),
+        )
+    })
 }
 
 /// Sets the current colour from an array of 4 values.
@@ -417,14 +535,28 @@ pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLb
 pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLbyte, 4>(v) } {
-        with_current("glColor4bv", |c| c.color(cc::from_i8(v[0]), cc::from_i8(v[1]), cc::from_i8(v[2]), cc::from_i8(v[3])))
+        with_current("glColor4bv", |c| {
+            c.color(
+                cc::from_i8(v[0]),
+                cc::from_i8(v[1]),
+                cc::from_i8(v[2]),
+                cc::from_i8(v[3]),
+            )
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
-    with_current("glColor4s", |c| c.color(cc::from_i16(red), cc::from_i16(green), cc::from_i16(blue), cc::from_i16(alpha)))
+    with_current("glColor4s", |c| {
+        c.color(
+            cc::from_i16(red),
+            cc::from_i16(green),
+            cc::from_i16(blue),
+            cc::from_i16(alpha),
+        )
+    })
 }
 
 /// Sets the current colour from an array of 4 values.
@@ -432,14 +564,28 @@ pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: 
 pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLshort, 4>(v) } {
-        with_current("glColor4sv", |c| c.color(cc::from_i16(v[0]), cc::from_i16(v[1]), cc::from_i16(v[2]), cc::from_i16(v[3])))
+        with_current("glColor4sv", |c| {
+            c.color(
+                cc::from_i16(v[0]),
+                cc::from_i16(v[1]),
+                cc::from_i16(v[2]),
+                cc::from_i16(v[3]),
+            )
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
-    with_current("glColor4i", |c| c.color(cc::from_i32(red), cc::from_i32(green), cc::from_i32(blue), cc::from_i32(alpha)))
+    with_current("glColor4i", |c| {
+        c.color(
+            cc::from_i32(red),
+            cc::from_i32(green),
+            cc::from_i32(blue),
+            cc::from_i32(alpha),
+        )
+    })
 }
 
 /// Sets the current colour from an array of 4 values.
@@ -447,7 +593,14 @@ pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint)
 pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLint, 4>(v) } {
-        with_current("glColor4iv", |c| c.color(cc::from_i32(v[0]), cc::from_i32(v[1]), cc::from_i32(v[2]), cc::from_i32(v[3])))
+        with_current("glColor4iv", |c| {
+            c.color(
+                cc::from_i32(v[0]),
+                cc::from_i32(v[1]),
+                cc::from_i32(v[2]),
+                cc::from_i32(v[3]),
+            )
+        })
     }
 }
 
@@ -469,7 +622,9 @@ pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
-    with_current("glColor4d", |c| c.color(red as f32, green as f32, blue as f32, alpha as f32))
+    with_current("glColor4d", |c| {
+        c.color(red as f32, green as f32, blue as f32, alpha as f32)
+    })
 }
 
 /// Sets the current colour from an array of 4 values.
@@ -477,14 +632,23 @@ pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alph
 pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLdouble, 4>(v) } {
-        with_current("glColor4dv", |c| c.color(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32))
+        with_current("glColor4dv", |c| {
+            c.color(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
-    with_current("glColor4ub", |c| c.color(cc::from_u8(red), cc::from_u8(green), cc::from_u8(blue), cc::from_u8(alpha)))
+    with_current("glColor4ub", |c| {
+        c.color(
+            cc::from_u8(red),
+            cc::from_u8(green),
+            cc::from_u8(blue),
+            cc::from_u8(alpha),
+        )
+    })
 }
 
 /// Sets the current colour from an array of 4 values.
@@ -492,14 +656,28 @@ pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha:
 pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLubyte, 4>(v) } {
-        with_current("glColor4ubv", |c| c.color(cc::from_u8(v[0]), cc::from_u8(v[1]), cc::from_u8(v[2]), cc::from_u8(v[3])))
+        with_current("glColor4ubv", |c| {
+            c.color(
+                cc::from_u8(v[0]),
+                cc::from_u8(v[1]),
+                cc::from_u8(v[2]),
+                cc::from_u8(v[3]),
+            )
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
-    with_current("glColor4us", |c| c.color(cc::from_u16(red), cc::from_u16(green), cc::from_u16(blue), cc::from_u16(alpha)))
+    with_current("glColor4us", |c| {
+        c.color(
+            cc::from_u16(red),
+            cc::from_u16(green),
+            cc::from_u16(blue),
+            cc::from_u16(alpha),
+        )
+    })
 }
 
 /// Sets the current colour from an array of 4 values.
@@ -507,14 +685,28 @@ pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alp
 pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLushort, 4>(v) } {
-        with_current("glColor4usv", |c| c.color(cc::from_u16(v[0]), cc::from_u16(v[1]), cc::from_u16(v[2]), cc::from_u16(v[3])))
+        with_current("glColor4usv", |c| {
+            c.color(
+                cc::from_u16(v[0]),
+                cc::from_u16(v[1]),
+                cc::from_u16(v[2]),
+                cc::from_u16(v[3]),
+            )
+        })
     }
 }
 
 /// Sets the current colour.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
-    with_current("glColor4ui", |c| c.color(cc::from_u32(red), cc::from_u32(green), cc::from_u32(blue), cc::from_u32(alpha)))
+    with_current("glColor4ui", |c| {
+        c.color(
+            cc::from_u32(red),
+            cc::from_u32(green),
+            cc::from_u32(blue),
+            cc::from_u32(alpha),
+        )
+    })
 }
 
 /// Sets the current colour from an array of 4 values.
@@ -522,10 +714,16 @@ pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GL
 pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
     // SAFETY: the caller passes NULL or 4 readable values.
     if let Some(v) = unsafe { read_array::<GLuint, 4>(v) } {
-        with_current("glColor4uiv", |c| c.color(cc::from_u32(v[0]), cc::from_u32(v[1]), cc::from_u32(v[2]), cc::from_u32(v[3])))
+        with_current("glColor4uiv", |c| {
+            c.color(
+                cc::from_u32(v[0]),
+                cc::from_u32(v[1]),
+                cc::from_u32(v[2]),
+                cc::from_u32(v[3]),
+            )
+        })
     }
 }
-
 
 // ---- Coordinate transformations (GL 1.5 §2.11) --------------------------------------
 
@@ -586,7 +784,9 @@ pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
 /// Multiplies the current matrix by a translation.
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_current("glTranslated", |c| c.translate(x as f32, y as f32, z as f32))
+    with_current("glTranslated", |c| {
+        c.translate(x as f32, y as f32, z as f32)
+    })
 }
 
 /// Multiplies the current matrix by a scale.
@@ -610,7 +810,9 @@ pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) 
 /// Multiplies the current matrix by a rotation of `angle` degrees about (x, y, z).
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_current("glRotated", |c| c.rotate(angle as f32, x as f32, y as f32, z as f32))
+    with_current("glRotated", |c| {
+        c.rotate(angle as f32, x as f32, y as f32, z as f32)
+    })
 }
 
 /// Multiplies the current matrix by a perspective projection.
@@ -623,7 +825,9 @@ pub extern "C" fn glFrustum(
     near_val: GLdouble,
     far_val: GLdouble,
 ) {
-    with_current("glFrustum", |c| c.frustum(left, right, bottom, top, near_val, far_val))
+    with_current("glFrustum", |c| {
+        c.frustum(left, right, bottom, top, near_val, far_val)
+    })
 }
 
 /// Multiplies the current matrix by an orthographic projection.
@@ -636,7 +840,9 @@ pub extern "C" fn glOrtho(
     near_val: GLdouble,
     far_val: GLdouble,
 ) {
-    with_current("glOrtho", |c| c.ortho(left, right, bottom, top, near_val, far_val))
+    with_current("glOrtho", |c| {
+        c.ortho(left, right, bottom, top, near_val, far_val)
+    })
 }
 
 /// Pushes a copy of the current matrix.
@@ -831,7 +1037,11 @@ pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
 /// Sets a pixel-store parameter (rounded to an integer).
 #[unsafe(no_mangle)]
 pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
-    let v = if param.is_nan() { -1 } else { param.round() as GLint };
+    let v = if param.is_nan() {
+        -1
+    } else {
+        param.round() as GLint
+    };
     with_current("glPixelStoref", |c| c.pixel_store(pname, v))
 }
 
@@ -876,11 +1086,13 @@ pub unsafe extern "C" fn litglWritePNG(path: *const c_char) -> GLboolean {
     let Ok(path) = path.to_str() else {
         return 0;
     };
-    with_current("litglWritePNG", |c| match c.write_png(std::path::Path::new(path)) {
-        Ok(()) => 1,
-        Err(e) => {
-            eprintln!("litglWritePNG: {e}");
-            0
+    with_current("litglWritePNG", |c| {
+        match c.write_png(std::path::Path::new(path)) {
+            Ok(()) => 1,
+            Err(e) => {
+                eprintln!("litglWritePNG: {e}");
+                0
+            }
         }
     })
 }

@@ -95,7 +95,9 @@ pub(crate) unsafe fn read_array<T: Copy, const N: usize>(p: *const T) -> Option<
     }
     // SAFETY: the caller promises N readable values; read_unaligned tolerates any
     // alignment a C caller might pass.
-    Some(std::array::from_fn(|i| unsafe { p.add(i).read_unaligned() }))
+    Some(std::array::from_fn(|i| unsafe {
+        p.add(i).read_unaligned()
+    }))
 }
 
 /// Writes `values` to a C array, doing nothing for a NULL pointer.

@@ -100,7 +100,11 @@ pub type OSMESAproc = Option<unsafe extern "C" fn()>;
 static LIVE: Mutex<Vec<usize>> = Mutex::new(Vec::new());
 
 fn is_live(p: OSMesaContext) -> bool {
-    !p.is_null() && LIVE.lock().map(|l| l.contains(&(p as usize))).unwrap_or(false)
+    !p.is_null()
+        && LIVE
+            .lock()
+            .map(|l| l.contains(&(p as usize)))
+            .unwrap_or(false)
 }
 
 fn thread_id() -> u64 {
@@ -361,7 +365,10 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         }
         // SAFETY: `ctx` is live and not current on any other thread.
         let c = unsafe { &mut *ctx };
-        if c.owner.compare_exchange(owner, me, Ordering::AcqRel, Ordering::Acquire).is_err() {
+        if c.owner
+            .compare_exchange(owner, me, Ordering::AcqRel, Ordering::Acquire)
+            .is_err()
+        {
             return GL_FALSE;
         }
         if c.core.bind_framebuffer(width, height).is_err() {
@@ -458,10 +465,17 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
         if fb.depth_bits() == 0 || fb.width() == 0 {
             return None;
         }
-        let (w, h, bytes) = (fb.width(), fb.height(), if fb.depth_bits() == 16 { 2 } else { 4 });
+        let (w, h, bytes) = (
+            fb.width(),
+            fb.height(),
+            if fb.depth_bits() == 16 { 2 } else { 4 },
+        );
         ctx.core.flush_vertices();
         ctx.refresh_depth_copy();
-        let ptr = ctx.depth_copy.as_mut().map(|v| v.as_mut_ptr().cast::<c_void>())?;
+        let ptr = ctx
+            .depth_copy
+            .as_mut()
+            .map(|v| v.as_mut_ptr().cast::<c_void>())?;
         Some((w, h, bytes, ptr))
     });
     let (w, h, b, p, ok) = match result {
@@ -496,7 +510,12 @@ pub unsafe extern "C" fn OSMesaGetColorBuffer(
         // SAFETY: `c` is live; only plain fields are read.
         let ctx = unsafe { &*c };
         (!ctx.buffer.is_null()).then(|| {
-            (ctx.width, ctx.height, ctx.format as GLint, ctx.buffer.cast::<c_void>())
+            (
+                ctx.width,
+                ctx.height,
+                ctx.format as GLint,
+                ctx.buffer.cast::<c_void>(),
+            )
         })
     });
     let (w, h, f, p, ok) = match info {

@@ -27,7 +27,9 @@ pub fn lookup(name: &[u8]) -> OSMESAproc {
 
 /// The names of every exported function.
 pub fn names() -> impl Iterator<Item = &'static str> {
-    PROCS.iter().filter_map(|(n, _)| std::str::from_utf8(n).ok())
+    PROCS
+        .iter()
+        .filter_map(|(n, _)| std::str::from_utf8(n).ok())
 }
 
 /// A NUL-terminated copy of one of glGetString's static strings, made once.

@@ -251,7 +251,10 @@ mod tests {
 
     #[test]
     fn provoking_vertex_follows_the_last_vertex_convention() {
-        assert_eq!(tris(PrimitiveMode::Triangles, 6, Path::Direct, true)[1].1, 5);
+        assert_eq!(
+            tris(PrimitiveMode::Triangles, 6, Path::Direct, true)[1].1,
+            5
+        );
         assert_eq!(
             tris(PrimitiveMode::TriangleStrip, 4, Path::Direct, true),
             vec![([0, 1, 2], 2), ([2, 1, 3], 3)]
@@ -267,7 +270,12 @@ mod tests {
         );
         assert_eq!(
             tris(PrimitiveMode::QuadStrip, 6, Path::Direct, true),
-            vec![([0, 1, 3], 3), ([2, 0, 3], 3), ([2, 3, 5], 5), ([4, 2, 5], 5)]
+            vec![
+                ([0, 1, 3], 3),
+                ([2, 0, 3], 3),
+                ([2, 3, 5], 5),
+                ([4, 2, 5], 5)
+            ]
         );
     }
 

@@ -103,7 +103,10 @@ mod tests {
         // GL's lower-left corner is storage row 32 (the bottom edge), depth 0.
         assert_eq!((lower_left.x, lower_left.y, lower_left.z), (0.0, 32.0, 0.0));
         let upper_right = t.to_window(&[1.0, 1.0, 1.0, 1.0], [0.0; 4]);
-        assert_eq!((upper_right.x, upper_right.y, upper_right.z), (64.0, 0.0, 1.0));
+        assert_eq!(
+            (upper_right.x, upper_right.y, upper_right.z),
+            (64.0, 0.0, 1.0)
+        );
     }
 
     #[test]
@@ -114,7 +117,14 @@ mod tests {
             width: 20,
             height: 10,
         };
-        let t = ViewportTransform::new(&vp, &DepthRange { near: 0.2, far: 0.8 }, 100);
+        let t = ViewportTransform::new(
+            &vp,
+            &DepthRange {
+                near: 0.2,
+                far: 0.8,
+            },
+            100,
+        );
         let c = t.to_window(&[0.0, 0.0, 0.0, 1.0], [0.0; 4]);
         // Centre of the viewport: x = 20, GL y = 10, storage y = 100 - 10 = 90, z = 0.5.
         assert_eq!((c.x, c.y, c.z), (20.0, 90.0, 0.5));

@@ -34,7 +34,9 @@ impl MatrixStack {
 
     /// The current matrix, to be changed in place.
     pub fn top_mut(&mut self) -> &mut Mat4 {
-        self.stack.last_mut().expect("a matrix stack is never empty")
+        self.stack
+            .last_mut()
+            .expect("a matrix stack is never empty")
     }
 
     /// The number of matrices on the stack (GL_*_STACK_DEPTH).
@@ -91,7 +93,10 @@ pub struct DepthRange {
 
 impl Default for DepthRange {
     fn default() -> Self {
-        DepthRange { near: 0.0, far: 1.0 }
+        DepthRange {
+            near: 0.0,
+            far: 1.0,
+        }
     }
 }
 

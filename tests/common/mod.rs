@@ -15,7 +15,10 @@ pub fn root() -> PathBuf {
 pub fn lib_dir() -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
     // target/<profile>/deps/<test>-<hash>
-    exe.parent().and_then(Path::parent).expect("target profile dir").to_path_buf()
+    exe.parent()
+        .and_then(Path::parent)
+        .expect("target profile dir")
+        .to_path_buf()
 }
 
 /// A scratch directory under target/ for this test binary's outputs.
@@ -28,9 +31,13 @@ pub fn out_dir(name: &str) -> PathBuf {
 /// Whether Mesa's OSMesa (headers and library) is installed.
 pub fn have_osmesa() -> bool {
     Path::new("/usr/include/GL/osmesa.h").exists()
-        && ["/usr/lib/x86_64-linux-gnu/libOSMesa.so", "/usr/lib/libOSMesa.so", "/usr/lib64/libOSMesa.so"]
-            .iter()
-            .any(|p| Path::new(p).exists())
+        && [
+            "/usr/lib/x86_64-linux-gnu/libOSMesa.so",
+            "/usr/lib/libOSMesa.so",
+            "/usr/lib64/libOSMesa.so",
+        ]
+        .iter()
+        .any(|p| Path::new(p).exists())
 }
 
 /// Whether the environment demands OSMesa (CI sets LITGL_REQUIRE_OSMESA=1).
@@ -53,7 +60,14 @@ pub enum Build {
 /// on failure.
 pub fn compile_c(src: &Path, exe: &Path, build: Build, include_dirs: &[PathBuf]) {
     let mut cmd = Command::new("gcc");
-    cmd.args(["-std=c99", "-O1", "-Wall", "-Wextra", "-pedantic", "-Werror"]);
+    cmd.args([
+        "-std=c99",
+        "-O1",
+        "-Wall",
+        "-Wextra",
+        "-pedantic",
+        "-Werror",
+    ]);
     if build == Build::Litgl {
         cmd.arg("-I").arg(root().join("include"));
     }
@@ -118,13 +132,20 @@ pub fn read_pam(path: &Path) -> Image {
     let field = |name: &str| -> u32 {
         header
             .lines()
-            .find_map(|l| l.strip_prefix(name).map(|v| v.trim().parse().expect("PAM number")))
+            .find_map(|l| {
+                l.strip_prefix(name)
+                    .map(|v| v.trim().parse().expect("PAM number"))
+            })
             .expect("PAM field")
     };
     let (width, height) = (field("WIDTH "), field("HEIGHT "));
     let rgba = data[end..].to_vec();
     assert_eq!(rgba.len(), (width * height * 4) as usize, "PAM size");
-    Image { width, height, rgba }
+    Image {
+        width,
+        height,
+        rgba,
+    }
 }
 
 /// Reads a PNG as RGBA.
@@ -139,8 +160,14 @@ pub fn read_png(path: &Path) -> Option<Image> {
 
 /// Writes an image as PNG.
 pub fn write_png(path: &Path, img: &Image) {
-    image::save_buffer(path, &img.rgba, img.width, img.height, image::ColorType::Rgba8)
-        .unwrap_or_else(|e| panic!("write {}: {e}", path.display()));
+    image::save_buffer(
+        path,
+        &img.rgba,
+        img.width,
+        img.height,
+        image::ColorType::Rgba8,
+    )
+    .unwrap_or_else(|e| panic!("write {}: {e}", path.display()));
 }
 
 /// The outcome of comparing two images pixel by pixel.
@@ -168,7 +195,12 @@ pub fn compare(a: &Image, b: &Image) -> Option<Diff> {
         pixels: (a.width * a.height) as usize,
     };
     for (p, q) in a.rgba.chunks_exact(4).zip(b.rgba.chunks_exact(4)) {
-        let m = p.iter().zip(q).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        let m = p
+            .iter()
+            .zip(q)
+            .map(|(x, y)| x.abs_diff(*y))
+            .max()
+            .unwrap_or(0);
         if m > 0 {
             d.differing += 1;
         }
@@ -185,7 +217,12 @@ pub fn compare(a: &Image, b: &Image) -> Option<Diff> {
 pub fn diff_image(a: &Image, b: &Image) -> Image {
     let mut rgba = Vec::with_capacity(a.rgba.len());
     for (p, q) in a.rgba.chunks_exact(4).zip(b.rgba.chunks_exact(4)) {
-        let m = p.iter().zip(q).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+        let m = p
+            .iter()
+            .zip(q)
+            .map(|(x, y)| x.abs_diff(*y))
+            .max()
+            .unwrap_or(0);
         let px = match m {
             0 => [q[0] / 4, q[1] / 4, q[2] / 4, 255],
             1 => [128, 128, 128, 255],

@@ -165,7 +165,8 @@ mod tests {
         ];
         for t in tris {
             let mut t = t;
-            let area = (t[0].0 - t[1].0) * (t[2].1 - t[0].1) - (t[2].0 - t[0].0) * (t[0].1 - t[1].1);
+            let area =
+                (t[0].0 - t[1].0) * (t[2].1 - t[0].1) - (t[2].0 - t[0].0) * (t[0].1 - t[1].1);
             if area < 0 {
                 t.swap(0, 1);
             }

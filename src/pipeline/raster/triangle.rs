@@ -44,7 +44,10 @@ fn plane(pos: &[(f64, f64); 3], det: f64, a: [f64; 3]) -> Plane {
 /// Rasterizes one triangle. `flat` is the colour of the whole triangle under GL_FLAT;
 /// otherwise the vertex colours are interpolated.
 pub fn draw_triangle(target: &mut Target, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
-    if !v.iter().all(|w| w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD) {
+    if !v
+        .iter()
+        .all(|w| w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
+    {
         return;
     }
     let mut x = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
@@ -97,8 +100,7 @@ pub fn draw_triangle(target: &mut Target, v: [&WinVertex; 3], flat: Option<[f32;
         None => {
             let w = [v[0].inv_w as f64, v[1].inv_w as f64, v[2].inv_w as f64];
             let q = make(w);
-            let channel =
-                |k: usize| make([0, 1, 2].map(|i| v[i].color[k] as f64 * w[i]));
+            let channel = |k: usize| make([0, 1, 2].map(|i| v[i].color[k] as f64 * w[i]));
             let planes = [channel(0), channel(1), channel(2), channel(3)];
             for_each_span(&edges, bounds, |py, x0, x1| {
                 let mut zv = z.at(x0, py);
@@ -153,7 +155,9 @@ mod tests {
 
     #[test]
     fn square_from_2_5_to_10_5_covers_columns_2_to_9() {
-        // Edges through pixel centres: left and top (storage y-down) edges are inside.
+        // Edges through pixel centres: left edges and GL-bottom edges are inside. In
+        // storage rows (y down) the GL-bottom edge is the one at y = 10.5, so storage rows
+        // 3..=10 are covered (GL rows 2..=9 of a 13-row window would be the same pixels).
         let mut fb = Framebuffer::new(16, 16, 0).unwrap();
         let st = fragment_state(&fb);
         let mut t = Target::new(&mut fb, &st);
@@ -168,7 +172,7 @@ mod tests {
         let cov = coverage(&fb);
         for y in 0..16 {
             for x in 0..16 {
-                let inside = (2..10).contains(&x) && (2..10).contains(&y);
+                let inside = (2..10).contains(&x) && (3..11).contains(&y);
                 assert_eq!(cov[y * 16 + x] == 1, inside, "pixel {x},{y}");
             }
         }
