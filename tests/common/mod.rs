@@ -109,16 +109,7 @@ pub fn run(exe: &Path, args: &[&Path]) -> String {
     stderr
 }
 
-/// An RGBA image, rows in file order.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Image {
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-    /// RGBA bytes.
-    pub rgba: Vec<u8>,
-}
+pub use litgl::compare::{Diff, Image, compare, diff_image};
 
 /// Reads the P7 RGB_ALPHA PAM file scene.h writes.
 pub fn read_pam(path: &Path) -> Image {
@@ -148,91 +139,12 @@ pub fn read_pam(path: &Path) -> Image {
     }
 }
 
-/// Reads a PNG as RGBA.
+/// Reads a PNG as RGBA, or None if it is missing.
 pub fn read_png(path: &Path) -> Option<Image> {
-    let img = image::open(path).ok()?.to_rgba8();
-    Some(Image {
-        width: img.width(),
-        height: img.height(),
-        rgba: img.into_raw(),
-    })
+    Image::read(path).ok()
 }
 
 /// Writes an image as PNG.
 pub fn write_png(path: &Path, img: &Image) {
-    image::save_buffer(
-        path,
-        &img.rgba,
-        img.width,
-        img.height,
-        image::ColorType::Rgba8,
-    )
-    .unwrap_or_else(|e| panic!("write {}: {e}", path.display()));
-}
-
-/// The outcome of comparing two images pixel by pixel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Diff {
-    /// Pixels whose largest channel difference is at least 1.
-    pub differing: usize,
-    /// Pixels whose largest channel difference is more than 1.
-    pub off_by_more_than_one: usize,
-    /// The largest channel difference.
-    pub max: u8,
-    /// The number of pixels.
-    pub pixels: usize,
-}
-
-/// Compares two images of the same size; None if the sizes differ.
-pub fn compare(a: &Image, b: &Image) -> Option<Diff> {
-    if a.width != b.width || a.height != b.height {
-        return None;
-    }
-    let mut d = Diff {
-        differing: 0,
-        off_by_more_than_one: 0,
-        max: 0,
-        pixels: (a.width * a.height) as usize,
-    };
-    for (p, q) in a.rgba.chunks_exact(4).zip(b.rgba.chunks_exact(4)) {
-        let m = p
-            .iter()
-            .zip(q)
-            .map(|(x, y)| x.abs_diff(*y))
-            .max()
-            .unwrap_or(0);
-        if m > 0 {
-            d.differing += 1;
-        }
-        if m > 1 {
-            d.off_by_more_than_one += 1;
-        }
-        d.max = d.max.max(m);
-    }
-    Some(d)
-}
-
-/// An image showing where two images differ: white where any channel differs by more
-/// than 1, grey where by 1, the reference darkened elsewhere.
-pub fn diff_image(a: &Image, b: &Image) -> Image {
-    let mut rgba = Vec::with_capacity(a.rgba.len());
-    for (p, q) in a.rgba.chunks_exact(4).zip(b.rgba.chunks_exact(4)) {
-        let m = p
-            .iter()
-            .zip(q)
-            .map(|(x, y)| x.abs_diff(*y))
-            .max()
-            .unwrap_or(0);
-        let px = match m {
-            0 => [q[0] / 4, q[1] / 4, q[2] / 4, 255],
-            1 => [128, 128, 128, 255],
-            _ => [255, 255, 255, 255],
-        };
-        rgba.extend_from_slice(&px);
-    }
-    Image {
-        width: a.width,
-        height: a.height,
-        rgba,
-    }
+    img.write_png(path).unwrap_or_else(|e| panic!("{e}"));
 }
