@@ -27,8 +27,14 @@ impl Image {
 
     /// Writes the image as PNG.
     pub fn write_png(&self, path: &std::path::Path) -> Result<(), String> {
-        image::save_buffer(path, &self.rgba, self.width, self.height, image::ColorType::Rgba8)
-            .map_err(|e| format!("{}: {e}", path.display()))
+        image::save_buffer(
+            path,
+            &self.rgba,
+            self.width,
+            self.height,
+            image::ColorType::Rgba8,
+        )
+        .map_err(|e| format!("{}: {e}", path.display()))
     }
 }
 
@@ -46,7 +52,11 @@ pub struct Diff {
 }
 
 fn pixel_difference(p: &[u8], q: &[u8]) -> u8 {
-    p.iter().zip(q).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0)
+    p.iter()
+        .zip(q)
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap_or(0)
 }
 
 /// Compares two images; None if their sizes differ.

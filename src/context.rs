@@ -446,7 +446,7 @@ impl Context {
     pub fn point_size(&mut self, size: f32) {
         let r = (|| {
             self.outside_begin_end()?;
-            if !(size > 0.0) {
+            if size.is_nan() || size <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
             if self.state.raster.point_size != size {
@@ -462,7 +462,7 @@ impl Context {
     pub fn line_width(&mut self, width: f32) {
         let r = (|| {
             self.outside_begin_end()?;
-            if !(width > 0.0) {
+            if width.is_nan() || width <= 0.0 {
                 return Err(GlError::InvalidValue);
             }
             if self.state.raster.line_width != width {

@@ -115,7 +115,11 @@ fn render(args: &[String]) -> Result<ExitCode, String> {
         return Err(format!("{} exited with {status}", program.display()));
     }
     if !output.exists() {
-        return Err(format!("{} wrote no image to {}", program.display(), output.display()));
+        return Err(format!(
+            "{} wrote no image to {}",
+            program.display(),
+            output.display()
+        ));
     }
     println!("{}", output.display());
     Ok(ExitCode::SUCCESS)

@@ -26,7 +26,8 @@ pub fn mul(a: &Mat4, b: &Mat4) -> Mat4 {
 pub fn translate(m: &Mat4, x: f32, y: f32, z: f32) -> Mat4 {
     let mut a = m.to_cols_array();
     for i in 0..4 {
-        a[12 + i] = a[i] * x + a[4 + i] * y + a[8 + i] * z + a[12 + i];
+        // Mesa sums ((m0·x + m4·y) + m8·z) + m12; addition commutes exactly.
+        a[12 + i] += a[i] * x + a[4 + i] * y + a[8 + i] * z;
     }
     Mat4::from_cols_array(&a)
 }
@@ -85,7 +86,7 @@ pub fn rotation(angle: f32, x: f32, y: f32, z: f32) -> Option<Mat4> {
         }
     } else {
         let mag = (x * x + y * y + z * z).sqrt();
-        if !(mag > 1.0e-4) {
+        if mag.is_nan() || mag <= 1.0e-4 {
             return None;
         }
         let (x, y, z) = (x / mag, y / mag, z / mag);

@@ -287,6 +287,9 @@ pub unsafe extern "C" fn OSMesaCreateContextAttribs(
 /// Destroys a context. NULL or a pointer that is not a live context does nothing. If the
 /// context is current on this thread, nothing is current afterwards (pending drawing is
 /// not copied, as in Mesa); a context current on another thread is not destroyed.
+// The pointer is looked up in the registry of live contexts before it is dereferenced,
+// so any value a caller passes is safe.
+#[allow(clippy::not_unsafe_ptr_arg_deref)]
 #[unsafe(no_mangle)]
 pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
     boundary("OSMesaDestroyContext", || {

@@ -100,11 +100,13 @@ impl Batch {
                 PrimitiveMode::Quads => Some(4),
                 _ => None,
             };
-            if let Some(n) = whole {
-                if last.mode == mode && last.start + last.count == start && last.count % n == 0 {
-                    last.count += count;
-                    return;
-                }
+            if let Some(n) = whole
+                && last.mode == mode
+                && last.start + last.count == start
+                && last.count % n == 0
+            {
+                last.count += count;
+                return;
             }
         }
         self.draws.push(Draw { mode, start, count });

@@ -102,8 +102,7 @@ pub fn clip_triangle(
         }
         input[n] = input[0];
         let mut count = 0;
-        for i in 1..=n {
-            let vert = input[i];
+        for &vert in &input[1..=n] {
             let dp = distance(&vert.clip, plane);
             if !dp.is_finite() {
                 return false;
@@ -144,8 +143,8 @@ pub fn clip_triangle(
         return false;
     }
     out.len = n;
-    for i in 0..n {
-        out.vertices[i] = input[i].win;
+    for (o, p) in out.vertices.iter_mut().zip(&input[..n]) {
+        *o = p.win;
     }
     true
 }

@@ -109,6 +109,7 @@ pub fn run(exe: &Path, args: &[&Path]) -> String {
     stderr
 }
 
+#[allow(unused_imports)]
 pub use litgl::compare::{Diff, Image, compare, diff_image};
 
 /// Reads the P7 RGB_ALPHA PAM file scene.h writes.

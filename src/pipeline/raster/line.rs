@@ -69,9 +69,7 @@ fn parallelogram(a: &WinVertex, b: &WinVertex, width: f32) -> Option<([i64; 4], 
             let t = (y1 - y1.floor()) + x1d * m;
             t < 1.0 && t > 0.0
         };
-        let draw_end = if x2d.abs() + y2d.abs() < 0.5 {
-            false
-        } else if sgn(x2d) != sgn(-dx) {
+        let draw_end = if x2d.abs() + y2d.abs() < 0.5 || sgn(x2d) != sgn(-dx) {
             false
         } else if sgn(-y2d) == sgn(dy) {
             true
@@ -125,15 +123,13 @@ fn parallelogram(a: &WinVertex, b: &WinVertex, width: f32) -> Option<([i64; 4], 
             let t = (x1 - x1.floor()) + y1d * m;
             t < 1.0 && t > 0.0
         };
-        let draw_end = if x2d.abs() + y2d.abs() < 0.5 {
-            false
-        } else if sgn(-y2d) != sgn(dy) {
+        let draw_end = if x2d.abs() + y2d.abs() < 0.5 || sgn(-y2d) != sgn(dy) {
             false
         } else if sgn(x2d) == sgn(-dx) {
             true
         } else {
             let t = (x2 - x2.floor()) + y2d * m;
-            t < 1.0 && t >= 0.0
+            (0.0..1.0).contains(&t)
         };
         let will_start = sgn(y1d) == sgn(dy);
         let will_end = sgn(-y2d) == sgn(dy) || y2d == 0.0;

@@ -180,26 +180,21 @@ mod tests {
 
     #[test]
     fn shared_edges_cover_each_pixel_once() {
-        let mut fb = Framebuffer::new(16, 16, 0).unwrap();
-        let st = fragment_state(&fb);
-        let mut t = Target::new(&mut fb, &st);
         let p = [
             vertex(0.3, 0.7),
             vertex(15.2, 1.9),
             vertex(14.6, 15.1),
             vertex(1.1, 13.3),
         ];
-        // Additive count: each triangle adds 1 to red.
         let mut counts = vec![0u8; 256];
         for tri in [[0, 1, 2], [0, 2, 3]] {
-            t.state.color_mask = [true; 4];
+            let mut fb = Framebuffer::new(16, 16, 0).unwrap();
+            let st = fragment_state(&fb);
+            let mut t = Target::new(&mut fb, &st);
             draw_triangle(&mut t, [&p[tri[0]], &p[tri[1]], &p[tri[2]]], Some([1.0; 4]));
-            drop(t);
-            for (c, px) in counts.iter_mut().zip(fb.color()) {
-                *c += px[0] / 255;
+            for (c, px) in counts.iter_mut().zip(coverage(&fb)) {
+                *c += px;
             }
-            fb.clear_color(fb.bounds(), [0; 4], [true; 4]);
-            t = Target::new(&mut fb, &st);
         }
         assert!(counts.iter().all(|&c| c <= 1));
         assert!(counts.iter().filter(|&&c| c == 1).count() > 150);
