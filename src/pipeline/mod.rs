@@ -15,6 +15,7 @@
 pub mod assembly;
 pub mod clip;
 pub mod fragment;
+pub mod lighting;
 pub mod raster;
 pub mod transform;
 pub mod viewport;

@@ -4,6 +4,7 @@
 //! this state for drawing (the combined matrix, the viewport transform) are computed by
 //! `pipeline::DrawState` when a batch is drawn, never stored here.
 
+pub mod lighting;
 pub mod transform;
 
 use glam::{Vec3, Vec4};

@@ -1,0 +1,310 @@
+//! The lighting equation of GL 1.5 §2.14.1, per vertex, as pure functions.
+//!
+//! Mesa evaluates it in float in its fixed-function vertex program (`ffvertex_prog.c`);
+//! a double-precision evaluation of the same equation reproduces its 8-bit results
+//! exactly (mesa-behavior.md §1.2, probe p08), so this module works in f64 and hands
+//! f32 colours on. Per-light values that do not depend on the vertex (eye-space vectors,
+//! cos(cutoff), the half vector of a directional light seen by a viewer at infinity) are
+//! computed once per batch in `LightingSetup`.
+//!
+//! Symbols follow the specification: `vp` is the unit vector from the vertex to the
+//! light, `h` the half vector, `n_dot_vp` and `n_dot_h` the cosines, `spot` the spot
+//! factor and `attenuation` the distance attenuation.
+
+use glam::{DVec3, DVec4, Vec4};
+
+use crate::state::lighting::{ColorControl, LightingState, Material};
+
+/// One enabled light, in the form the equation uses.
+#[derive(Clone, Copy, Debug)]
+pub struct EyeLight {
+    /// Eye-space position; w = 0 for a directional light.
+    pub position: DVec4,
+    /// Unit spot direction.
+    pub spot_direction: DVec3,
+    /// cos(GL_SPOT_CUTOFF), or None for cutoff 180 (no spot).
+    pub cos_cutoff: Option<f64>,
+    /// GL_SPOT_EXPONENT.
+    pub spot_exponent: f64,
+    /// Constant, linear and quadratic attenuation.
+    pub attenuation: [f64; 3],
+    /// Light ambient, diffuse and specular colours.
+    pub ambient: DVec4,
+    /// Light diffuse colour.
+    pub diffuse: DVec4,
+    /// Light specular colour.
+    pub specular: DVec4,
+}
+
+/// The lighting state of a batch, prepared for per-vertex evaluation.
+#[derive(Clone, Debug)]
+pub struct LightingSetup {
+    /// The enabled lights, in index order.
+    pub lights: Vec<EyeLight>,
+    /// GL_LIGHT_MODEL_AMBIENT.
+    pub model_ambient: DVec4,
+    /// GL_LIGHT_MODEL_LOCAL_VIEWER.
+    pub local_viewer: bool,
+    /// GL_SEPARATE_SPECULAR_COLOR.
+    pub separate_specular: bool,
+    /// GL_LIGHT_MODEL_TWO_SIDE.
+    pub two_side: bool,
+}
+
+fn d4(v: Vec4) -> DVec4 {
+    v.as_dvec4()
+}
+
+impl LightingSetup {
+    /// Prepares the enabled lights of `state`.
+    pub fn new(state: &LightingState) -> LightingSetup {
+        let lights = state
+            .lights
+            .iter()
+            .zip(state.light_enabled)
+            .filter(|(_, on)| *on)
+            .map(|(l, _)| EyeLight {
+                position: d4(l.position),
+                spot_direction: l.spot_direction.as_dvec3().normalize_or_zero(),
+                cos_cutoff: (l.spot_cutoff != 180.0)
+                    .then(|| (l.spot_cutoff as f64).to_radians().cos()),
+                spot_exponent: l.spot_exponent as f64,
+                attenuation: [
+                    l.constant_attenuation as f64,
+                    l.linear_attenuation as f64,
+                    l.quadratic_attenuation as f64,
+                ],
+                ambient: d4(l.ambient),
+                diffuse: d4(l.diffuse),
+                specular: d4(l.specular),
+            })
+            .collect();
+        LightingSetup {
+            lights,
+            model_ambient: d4(state.model.ambient),
+            local_viewer: state.model.local_viewer,
+            separate_specular: state.model.color_control == ColorControl::SeparateSpecular,
+            two_side: state.model.two_side,
+        }
+    }
+}
+
+/// The lit colours of one side of a vertex.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LitColor {
+    /// The primary colour (RGBA), not yet clamped; alpha is the material's diffuse alpha.
+    pub primary: DVec4,
+    /// The secondary (specular) colour with GL_SEPARATE_SPECULAR_COLOR, else zero.
+    pub secondary: DVec4,
+}
+
+/// Normalizes `v`, leaving a zero vector as it is.
+fn unit(v: DVec3) -> DVec3 {
+    let len = v.length();
+    if len > 0.0 { v / len } else { v }
+}
+
+/// Lights a vertex at eye position `eye` with (already transformed and, if asked,
+/// normalized) normal `n` and material `m`. For the back side the caller passes −n and
+/// the back material.
+pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -> LitColor {
+    let (m_ambient, m_diffuse, m_specular) = (d4(m.ambient), d4(m.diffuse), d4(m.specular));
+    let shininess = m.shininess as f64;
+    let mut primary = d4(m.emission) + m_ambient * setup.model_ambient;
+    let mut secondary = DVec4::ZERO;
+    for l in &setup.lights {
+        let (vp, attenuation) = if l.position.w != 0.0 {
+            let to_light = l.position.truncate() / l.position.w - eye;
+            let d = to_light.length();
+            let [k0, k1, k2] = l.attenuation;
+            (unit(to_light), 1.0 / (k0 + k1 * d + k2 * d * d))
+        } else {
+            (unit(l.position.truncate()), 1.0)
+        };
+        let spot = match l.cos_cutoff {
+            None => 1.0,
+            Some(cos_cutoff) => {
+                let cos_angle = -vp.dot(l.spot_direction);
+                if cos_angle >= cos_cutoff {
+                    cos_angle.powf(l.spot_exponent)
+                } else {
+                    0.0
+                }
+            }
+        };
+        let n_dot_vp = n.dot(vp);
+        let h = if setup.local_viewer {
+            unit(vp + unit(-eye))
+        } else {
+            unit(vp + DVec3::Z)
+        };
+        let n_dot_h = n.dot(h);
+        // The specular term is zero where the light is behind the surface (f = 0 for
+        // n·VP ≤ 0); 0^0 counts as 1.
+        let specular_factor = if n_dot_vp > 0.0 {
+            if n_dot_h > 0.0 {
+                n_dot_h.powf(shininess)
+            } else if shininess == 0.0 {
+                1.0
+            } else {
+                0.0
+            }
+        } else {
+            0.0
+        };
+        let scale = attenuation * spot;
+        let ambient_diffuse = m_ambient * l.ambient + m_diffuse * l.diffuse * n_dot_vp.max(0.0);
+        let specular = m_specular * l.specular * specular_factor;
+        if setup.separate_specular {
+            primary += ambient_diffuse * scale;
+            secondary += specular * scale;
+        } else {
+            primary += (ambient_diffuse + specular) * scale;
+        }
+    }
+    // The lit alpha is the diffuse alpha (GL 1.5 §2.14.1); emission, ambient and specular
+    // alphas do not enter it.
+    primary.w = m_diffuse.w;
+    secondary.w = 0.0;
+    LitColor { primary, secondary }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::lighting::Light;
+
+    fn state_with(lights: &[(usize, Light)]) -> LightingState {
+        let mut s = LightingState::default();
+        for &(i, l) in lights {
+            s.lights[i] = l;
+            s.light_enabled[i] = true;
+        }
+        s
+    }
+
+    fn close(a: DVec4, b: [f64; 4]) -> bool {
+        (a - DVec4::from_array(b)).abs().max_element() < 1e-5
+    }
+
+    #[test]
+    fn default_light_facing_the_normal_gives_0_84() {
+        // emission 0 + 0.2 (material ambient) * 0.2 (model ambient)
+        //   + light 0: ambient 0 + 1 (n·L) * 0.8 (material diffuse) * 1 (light diffuse)
+        // = 0.04 + 0.8 = 0.84, alpha = diffuse alpha 1.
+        let s = state_with(&[(0, Light::new(0))]);
+        let c = light_vertex(&LightingSetup::new(&s), &Material::default(), DVec3::ZERO, DVec3::Z);
+        assert!(close(c.primary, [0.84, 0.84, 0.84, 1.0]));
+    }
+
+    #[test]
+    fn normal_at_90_degrees_leaves_the_ambient_0_04() {
+        // n·L = 0: only 0.2 * 0.2 = 0.04 of scene ambient remains.
+        let s = state_with(&[(0, Light::new(0))]);
+        let c = light_vertex(&LightingSetup::new(&s), &Material::default(), DVec3::ZERO, DVec3::X);
+        assert!(close(c.primary, [0.04, 0.04, 0.04, 1.0]));
+    }
+
+    fn spot_light() -> Light {
+        // At (0, 0, 10), pointing down -z, cutoff 45, exponent 2, white diffuse.
+        Light {
+            position: Vec4::new(0.0, 0.0, 10.0, 1.0),
+            spot_direction: -glam::Vec3::Z,
+            spot_cutoff: 45.0,
+            spot_exponent: 2.0,
+            ..Light::new(0)
+        }
+    }
+
+    fn diffuse_only() -> Material {
+        Material {
+            ambient: Vec4::ZERO,
+            diffuse: Vec4::ONE,
+            ..Material::default()
+        }
+    }
+
+    #[test]
+    fn spot_light_30_degrees_off_axis_gives_cos_squared() {
+        // The vertex sits 30° off the spot axis: spot = cos²30° = 0.75. The normal points
+        // at the light, so n·VP = 1; no ambient: colour = 0.75.
+        let mut s = state_with(&[(0, spot_light())]);
+        s.model.ambient = Vec4::ZERO;
+        let eye = DVec3::new(10.0 * 30f64.to_radians().tan(), 0.0, 0.0);
+        let n = (DVec3::new(0.0, 0.0, 10.0) - eye).normalize();
+        let c = light_vertex(&LightingSetup::new(&s), &diffuse_only(), eye, n);
+        assert!(close(c.primary, [0.75, 0.75, 0.75, 1.0]), "{:?}", c.primary);
+    }
+
+    #[test]
+    fn spot_outside_cutoff_contributes_nothing() {
+        // 60° off the axis of a 45° cone.
+        let mut s = state_with(&[(0, spot_light())]);
+        s.model.ambient = Vec4::ZERO;
+        let eye = DVec3::new(10.0 * 60f64.to_radians().tan(), 0.0, 0.0);
+        let n = (DVec3::new(0.0, 0.0, 10.0) - eye).normalize();
+        let c = light_vertex(&LightingSetup::new(&s), &diffuse_only(), eye, n);
+        assert!(close(c.primary, [0.0, 0.0, 0.0, 1.0]));
+    }
+
+    #[test]
+    fn attenuation_1_half_0_at_distance_2_halves_the_light() {
+        // 1 / (1 + 0.5 * 2 + 0 * 4) = 0.5.
+        let l = Light {
+            position: Vec4::new(0.0, 0.0, 2.0, 1.0),
+            linear_attenuation: 0.5,
+            ..Light::new(0)
+        };
+        let mut s = state_with(&[(0, l)]);
+        s.model.ambient = Vec4::ZERO;
+        let c = light_vertex(&LightingSetup::new(&s), &diffuse_only(), DVec3::ZERO, DVec3::Z);
+        assert!(close(c.primary, [0.5, 0.5, 0.5, 1.0]));
+    }
+
+    #[test]
+    fn shininess_0_facing_the_light_gives_full_specular() {
+        // n·L = 1 > 0 and shininess 0: (n·h)^0 = 1, so specular = 1 * 1 * 1 = 1 on top of
+        // diffuse 0 and ambient 0.
+        let mut s = state_with(&[(0, Light::new(0))]);
+        s.model.ambient = Vec4::ZERO;
+        let m = Material {
+            ambient: Vec4::ZERO,
+            diffuse: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            specular: Vec4::ONE,
+            ..Material::default()
+        };
+        let c = light_vertex(&LightingSetup::new(&s), &m, DVec3::ZERO, DVec3::Z);
+        assert!(close(c.primary, [1.0, 1.0, 1.0, 1.0]));
+        // And with the normal away from the light, no specular at all.
+        let c = light_vertex(&LightingSetup::new(&s), &m, DVec3::ZERO, -DVec3::Z);
+        assert!(close(c.primary, [0.0, 0.0, 0.0, 1.0]));
+    }
+
+    #[test]
+    fn separate_specular_goes_to_the_secondary_colour() {
+        let mut s = state_with(&[(0, Light::new(0))]);
+        s.model.color_control = ColorControl::SeparateSpecular;
+        let m = Material {
+            specular: Vec4::ONE,
+            shininess: 10.0,
+            ..Material::default()
+        };
+        let c = light_vertex(&LightingSetup::new(&s), &m, DVec3::ZERO, DVec3::Z);
+        // Facing the light with the viewer at infinity along +z, h = n: (n·h)^10 = 1.
+        assert!(close(c.primary, [0.84, 0.84, 0.84, 1.0]));
+        assert!(close(c.secondary, [1.0, 1.0, 1.0, 0.0]));
+    }
+
+    #[test]
+    fn lit_alpha_is_the_diffuse_alpha() {
+        let s = state_with(&[(0, Light::new(0))]);
+        let m = Material {
+            diffuse: Vec4::new(0.5, 0.5, 0.5, 0.25),
+            ambient: Vec4::new(0.5, 0.5, 0.5, 0.75),
+            emission: Vec4::new(0.0, 0.0, 0.0, 0.9),
+            ..Material::default()
+        };
+        let c = light_vertex(&LightingSetup::new(&s), &m, DVec3::ZERO, DVec3::Z);
+        assert_eq!(c.primary.w, 0.25);
+    }
+}
