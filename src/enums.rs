@@ -92,6 +92,9 @@ gl_enum! {
         Flat = GL_FLAT,
         /// GL_SMOOTH: colours interpolated across the primitive (Gouraud).
         Smooth = GL_SMOOTH,
+        /// GL_PHONG_WIN (GL_WIN_phong_shading): the lighting equation evaluated per
+        /// fragment from interpolated normals and positions.
+        Phong = GL_PHONG_WIN,
     }
 }
 
@@ -175,6 +178,12 @@ gl_enum! {
         LineSmooth = GL_LINE_SMOOTH,
         /// GL_POLYGON_SMOOTH (accepted and queryable; polygons stay aliased)
         PolygonSmooth = GL_POLYGON_SMOOTH,
+        /// GL_POLYGON_OFFSET_POINT
+        PolygonOffsetPoint = GL_POLYGON_OFFSET_POINT,
+        /// GL_POLYGON_OFFSET_LINE
+        PolygonOffsetLine = GL_POLYGON_OFFSET_LINE,
+        /// GL_POLYGON_OFFSET_FILL
+        PolygonOffsetFill = GL_POLYGON_OFFSET_FILL,
     }
 }
 
@@ -203,5 +212,39 @@ gl_enum! {
         Nicest = GL_NICEST,
         /// GL_DONT_CARE
         DontCare = GL_DONT_CARE,
+    }
+}
+
+gl_enum! {
+    /// The argument of glCullFace (GL 1.5 §3.5.1).
+    CullFaceMode {
+        /// GL_FRONT
+        Front = GL_FRONT,
+        /// GL_BACK
+        Back = GL_BACK,
+        /// GL_FRONT_AND_BACK
+        FrontAndBack = GL_FRONT_AND_BACK,
+    }
+}
+
+gl_enum! {
+    /// The argument of glFrontFace (GL 1.5 §2.14.1).
+    FrontFace {
+        /// GL_CW: clockwise polygons face the viewer.
+        Cw = GL_CW,
+        /// GL_CCW: counter-clockwise polygons face the viewer.
+        Ccw = GL_CCW,
+    }
+}
+
+gl_enum! {
+    /// The mode of glPolygonMode (GL 1.5 §3.5.4).
+    PolygonMode {
+        /// GL_POINT: the polygon's vertices as points.
+        Point = GL_POINT,
+        /// GL_LINE: the polygon's edges as lines.
+        Line = GL_LINE,
+        /// GL_FILL: the polygon's interior.
+        Fill = GL_FILL,
     }
 }

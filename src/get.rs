@@ -23,6 +23,9 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
     if let Ok(cap) = Capability::try_from(pname) {
         return Ok(QueryValue::bools(&[s.enabled(cap)]));
     }
+    if let Some(v) = ctx.query_lighting(pname) {
+        return v;
+    }
     if let Some(v) = ctx.pixel_store_state().get(pname) {
         return Ok(QueryValue::ints(&[v]));
     }
@@ -84,7 +87,7 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
         GL_DOUBLEBUFFER | GL_STEREO | GL_INDEX_MODE => Ok(QueryValue::bools(&[false])),
         GL_RGBA_MODE => Ok(QueryValue::bools(&[true])),
         GL_DRAW_BUFFER | GL_READ_BUFFER => enum_(GL_FRONT),
-        GL_MAX_LIGHTS => ints(&[8]),
+        GL_MAX_LIGHTS => ints(&[crate::state::lighting::MAX_LIGHTS as i64]),
         GL_MAX_CLIP_PLANES => ints(&[8]),
         GL_PERSPECTIVE_CORRECTION_HINT => enum_(s.hints.perspective_correction.raw()),
         GL_POINT_SMOOTH_HINT => enum_(s.hints.point_smooth.raw()),

@@ -2160,6 +2160,113 @@ void glReadPixels(GLint x,
  */
 GLboolean litglWritePNG(const char *path);
 
+/*
+ Sets a single-valued light parameter.
+ */
+void glLightf(GLenum light, GLenum pname, GLfloat param);
+
+/*
+ Sets a single-valued light parameter.
+ */
+void glLighti(GLenum light, GLenum pname, GLint param);
+
+/*
+ Sets a light parameter from an array.
+ */
+void glLightfv(GLenum light, GLenum pname, const GLfloat *params);
+
+/*
+ Sets a light parameter from an integer array (colours map [-2^31, 2^31-1] to [-1, 1]).
+ */
+void glLightiv(GLenum light, GLenum pname, const GLint *params);
+
+/*
+ Writes a light parameter as floats.
+ */
+void glGetLightfv(GLenum light, GLenum pname, GLfloat *params);
+
+/*
+ Writes a light parameter as integers.
+ */
+void glGetLightiv(GLenum light, GLenum pname, GLint *params);
+
+/*
+ Sets a single-valued light-model parameter.
+ */
+void glLightModelf(GLenum pname, GLfloat param);
+
+/*
+ Sets a single-valued light-model parameter.
+ */
+void glLightModeli(GLenum pname, GLint param);
+
+/*
+ Sets a light-model parameter from an array.
+ */
+void glLightModelfv(GLenum pname, const GLfloat *params);
+
+/*
+ Sets a light-model parameter from an integer array (the ambient colour maps
+ [-2^31, 2^31-1] to [-1, 1]).
+ */
+void glLightModeliv(GLenum pname, const GLint *params);
+
+/*
+ Sets GL_SHININESS.
+ */
+void glMaterialf(GLenum face, GLenum pname, GLfloat param);
+
+/*
+ Sets GL_SHININESS.
+ */
+void glMateriali(GLenum face, GLenum pname, GLint param);
+
+/*
+ Sets a material parameter from an array.
+ */
+void glMaterialfv(GLenum face, GLenum pname, const GLfloat *params);
+
+/*
+ Sets a material parameter from an integer array (colours map [-2^31, 2^31-1] to
+ [-1, 1]).
+ */
+void glMaterialiv(GLenum face, GLenum pname, const GLint *params);
+
+/*
+ Writes a material parameter of GL_FRONT or GL_BACK as floats.
+ */
+void glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params);
+
+/*
+ Writes a material parameter of GL_FRONT or GL_BACK as integers.
+ */
+void glGetMaterialiv(GLenum face, GLenum pname, GLint *params);
+
+/*
+ Selects which material parameters track the current colour.
+ */
+void glColorMaterial(GLenum face, GLenum mode);
+
+/*
+ Selects which faces culling removes.
+ */
+void glCullFace(GLenum mode);
+
+/*
+ Selects which winding faces the viewer.
+ */
+void glFrontFace(GLenum mode);
+
+/*
+ Selects how front or back polygons are drawn: points, edges or filled.
+ */
+void glPolygonMode(GLenum face, GLenum mode);
+
+/*
+ Sets the depth offset of polygons.
+ */
+void glPolygonOffset(GLfloat factor, GLfloat units);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1096,3 +1096,193 @@ pub unsafe extern "C" fn litglWritePNG(path: *const c_char) -> GLboolean {
         }
     })
 }
+
+// ---- Lighting (GL 1.5 §2.14) ----------------------------------------------------------
+
+/// Reads the `n` values a parameter name takes from a C array, or None for NULL.
+///
+/// # Safety
+/// `p` is NULL or points to at least `n` values (`n` is at most 4).
+unsafe fn read_params<T: Copy + Default>(p: *const T, n: usize) -> Option<[T; 4]> {
+    if p.is_null() {
+        return None;
+    }
+    let mut out = [T::default(); 4];
+    for (i, o) in out.iter_mut().enumerate().take(n.min(4)) {
+        // SAFETY: the caller promises `n` readable values.
+        *o = unsafe { p.add(i).read_unaligned() };
+    }
+    Some(out)
+}
+
+/// Sets a single-valued light parameter.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
+    with_current("glLightf", |c| c.light_scalar(light, pname, param))
+}
+
+/// Sets a single-valued light parameter.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
+    with_current("glLighti", |c| c.light_scalar(light, pname, param as f32))
+}
+
+/// Sets a light parameter from an array.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const GLfloat) {
+    let n = crate::state::lighting::light_param_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        with_current("glLightfv", |c| c.light(light, pname, &v[..n]))
+    }
+}
+
+/// Sets a light parameter from an integer array (colours map [-2^31, 2^31-1] to [-1, 1]).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const GLint) {
+    let n = crate::state::lighting::light_param_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        let color = crate::state::lighting::light_param_is_color(pname);
+        let f = v.map(|i| if color { cc::from_i32(i) } else { i as f32 });
+        with_current("glLightiv", |c| c.light(light, pname, &f[..n]))
+    }
+}
+
+/// Writes a light parameter as floats.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetLightfv(light: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if let Some(v) = with_current("glGetLightfv", |c| c.get_light(light, pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_f64().iter().map(|&f| f as f32)) }
+    }
+}
+
+/// Writes a light parameter as integers.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut GLint) {
+    if let Some(v) = with_current("glGetLightiv", |c| c.get_light(light, pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_ints()) }
+    }
+}
+
+/// Sets a single-valued light-model parameter.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
+    with_current("glLightModelf", |c| c.light_model(pname, &[param]))
+}
+
+/// Sets a single-valued light-model parameter.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
+    with_current("glLightModeli", |c| c.light_model(pname, &[param as f32]))
+}
+
+/// Sets a light-model parameter from an array.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
+    let n = crate::state::lighting::light_model_param_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        with_current("glLightModelfv", |c| c.light_model(pname, &v[..n]))
+    }
+}
+
+/// Sets a light-model parameter from an integer array (the ambient colour maps
+/// [-2^31, 2^31-1] to [-1, 1]).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
+    let n = crate::state::lighting::light_model_param_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        let color = pname == crate::consts::GL_LIGHT_MODEL_AMBIENT;
+        let f = v.map(|i| if color { cc::from_i32(i) } else { i as f32 });
+        with_current("glLightModeliv", |c| c.light_model(pname, &f[..n]))
+    }
+}
+
+/// Sets GL_SHININESS.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
+    with_current("glMaterialf", |c| c.material_scalar(face, pname, param))
+}
+
+/// Sets GL_SHININESS.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
+    with_current("glMateriali", |c| c.material_scalar(face, pname, param as f32))
+}
+
+/// Sets a material parameter from an array.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
+    let n = crate::state::lighting::material_param_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        with_current("glMaterialfv", |c| c.material(face, pname, &v[..n]))
+    }
+}
+
+/// Sets a material parameter from an integer array (colours map [-2^31, 2^31-1] to
+/// [-1, 1]).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *const GLint) {
+    let n = crate::state::lighting::material_param_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        let color = pname != crate::consts::GL_SHININESS;
+        let f = v.map(|i| if color { cc::from_i32(i) } else { i as f32 });
+        with_current("glMaterialiv", |c| c.material(face, pname, &f[..n]))
+    }
+}
+
+/// Writes a material parameter of GL_FRONT or GL_BACK as floats.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
+    if let Some(v) = with_current("glGetMaterialfv", |c| c.get_material(face, pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_f64().iter().map(|&f| f as f32)) }
+    }
+}
+
+/// Writes a material parameter of GL_FRONT or GL_BACK as integers.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
+    if let Some(v) = with_current("glGetMaterialiv", |c| c.get_material(face, pname)) {
+        // SAFETY: the caller passes NULL or room for every value of `pname`.
+        unsafe { write_array(params, v.as_ints()) }
+    }
+}
+
+/// Selects which material parameters track the current colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
+    with_current("glColorMaterial", |c| c.color_material(face, mode))
+}
+
+// ---- Faces and polygons (GL 1.5 §3.5) -------------------------------------------------
+
+/// Selects which faces culling removes.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCullFace(mode: GLenum) {
+    with_current("glCullFace", |c| c.cull_face(mode))
+}
+
+/// Selects which winding faces the viewer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrontFace(mode: GLenum) {
+    with_current("glFrontFace", |c| c.front_face(mode))
+}
+
+/// Selects how front or back polygons are drawn: points, edges or filled.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
+    with_current("glPolygonMode", |c| c.polygon_mode(face, mode))
+}
+
+/// Sets the depth offset of polygons.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
+    with_current("glPolygonOffset", |c| c.polygon_offset(factor, units))
+}

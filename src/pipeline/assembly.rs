@@ -11,6 +11,7 @@
 use glam::{Vec3, Vec4};
 
 use crate::enums::PrimitiveMode;
+use crate::state::lighting::{Material, MaterialFace, MaterialParam};
 
 /// One vertex as glVertex captured it, with the current attributes of that moment.
 #[derive(Clone, Copy, Debug)]
@@ -21,6 +22,19 @@ pub struct BatchVertex {
     pub color: Vec4,
     /// The current normal.
     pub normal: Vec3,
+}
+
+/// A glMaterial call made between glBegin and glEnd: it applies from the next vertex on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MaterialChange {
+    /// The index in the batch of the first vertex it applies to.
+    pub vertex: usize,
+    /// The faces it changes.
+    pub face: MaterialFace,
+    /// The parameter.
+    pub param: MaterialParam,
+    /// The value (shininess in x).
+    pub value: Vec4,
 }
 
 /// A run of vertices drawn with one primitive mode.
@@ -41,6 +55,9 @@ pub struct Batch {
     vertices: Vec<BatchVertex>,
     draws: Vec<Draw>,
     open: Option<(PrimitiveMode, usize)>,
+    /// The front and back materials as they were before the first change in the batch.
+    materials_at_start: Option<[Material; 2]>,
+    material_changes: Vec<MaterialChange>,
 }
 
 impl Batch {
@@ -67,6 +84,30 @@ impl Batch {
     /// glBegin: starts collecting vertices for `mode`.
     pub fn begin(&mut self, mode: PrimitiveMode) {
         self.open = Some((mode, self.vertices.len()));
+    }
+
+    /// glMaterial between glBegin and glEnd: `materials` are the materials before the
+    /// change; the change applies from the next vertex on.
+    pub fn change_material(
+        &mut self,
+        materials: [Material; 2],
+        face: MaterialFace,
+        param: MaterialParam,
+        value: Vec4,
+    ) {
+        self.materials_at_start.get_or_insert(materials);
+        self.material_changes.push(MaterialChange {
+            vertex: self.vertices.len(),
+            face,
+            param,
+            value,
+        });
+    }
+
+    /// The materials the batch starts with (None: the context's current ones) and the
+    /// changes made between its vertices.
+    pub fn material_changes(&self) -> (Option<&[Material; 2]>, &[MaterialChange]) {
+        (self.materials_at_start.as_ref(), &self.material_changes)
     }
 
     /// glVertex inside glBegin/glEnd.
@@ -117,6 +158,8 @@ impl Batch {
         self.vertices.clear();
         self.draws.clear();
         self.open = None;
+        self.materials_at_start = None;
+        self.material_changes.clear();
     }
 }
 

@@ -9,8 +9,9 @@ pub mod transform;
 
 use glam::{Vec3, Vec4};
 
-use crate::enums::{Capability, DepthFunc, HintMode, ShadeModel};
+use crate::enums::{Capability, CullFaceMode, DepthFunc, FrontFace, HintMode, PolygonMode, ShadeModel};
 
+pub use lighting::LightingState;
 pub use transform::{DepthRange, MatrixStack, TransformState, Viewport};
 
 /// The current vertex attributes (GL 1.5 table 6.5): what glColor and glNormal set.
@@ -48,6 +49,18 @@ pub struct RasterState {
     pub polygon_smooth: bool,
     /// GL_CULL_FACE. Default: off.
     pub cull_enabled: bool,
+    /// GL_CULL_FACE_MODE. Default: GL_BACK.
+    pub cull_face: CullFaceMode,
+    /// GL_FRONT_FACE. Default: GL_CCW.
+    pub front_face: FrontFace,
+    /// GL_POLYGON_MODE for front (0) and back (1) faces. Default: GL_FILL, GL_FILL.
+    pub polygon_mode: [PolygonMode; 2],
+    /// GL_POLYGON_OFFSET_FACTOR. Default: 0.
+    pub offset_factor: f32,
+    /// GL_POLYGON_OFFSET_UNITS. Default: 0.
+    pub offset_units: f32,
+    /// GL_POLYGON_OFFSET_POINT, _LINE, _FILL. Default: all off.
+    pub offset_enabled: [bool; 3],
 }
 
 impl Default for RasterState {
@@ -60,6 +73,12 @@ impl Default for RasterState {
             line_smooth: false,
             polygon_smooth: false,
             cull_enabled: false,
+            cull_face: CullFaceMode::Back,
+            front_face: FrontFace::Ccw,
+            polygon_mode: [PolygonMode::Fill; 2],
+            offset_factor: 0.0,
+            offset_units: 0.0,
+            offset_enabled: [false; 3],
         }
     }
 }
@@ -157,16 +176,8 @@ pub struct State {
     pub color: ColorBufferState,
     /// Hints.
     pub hints: HintState,
-    /// GL_LIGHTING. Default: off.
-    pub lighting_enabled: bool,
-    /// GL_LIGHT0..GL_LIGHT7. Default: all off.
-    pub lights_enabled: [bool; 8],
-    /// GL_NORMALIZE. Default: off.
-    pub normalize: bool,
-    /// GL_RESCALE_NORMAL. Default: off.
-    pub rescale_normal: bool,
-    /// GL_COLOR_MATERIAL. Default: off.
-    pub color_material: bool,
+    /// Lights, materials and the light model.
+    pub lighting: LightingState,
 }
 
 /// Maps each capability to the flag that holds it, once for shared and once for
@@ -199,16 +210,19 @@ capability_flags! {
     PointSmooth => raster.point_smooth,
     LineSmooth => raster.line_smooth,
     PolygonSmooth => raster.polygon_smooth,
-    Lighting => lighting_enabled,
-    Normalize => normalize,
-    RescaleNormal => rescale_normal,
-    ColorMaterial => color_material,
-    Light0 => lights_enabled[0],
-    Light1 => lights_enabled[1],
-    Light2 => lights_enabled[2],
-    Light3 => lights_enabled[3],
-    Light4 => lights_enabled[4],
-    Light5 => lights_enabled[5],
-    Light6 => lights_enabled[6],
-    Light7 => lights_enabled[7],
+    Lighting => lighting.enabled,
+    Normalize => lighting.normalize,
+    RescaleNormal => lighting.rescale_normal,
+    ColorMaterial => lighting.color_material_enabled,
+    Light0 => lighting.light_enabled[0],
+    Light1 => lighting.light_enabled[1],
+    Light2 => lighting.light_enabled[2],
+    Light3 => lighting.light_enabled[3],
+    Light4 => lighting.light_enabled[4],
+    Light5 => lighting.light_enabled[5],
+    Light6 => lighting.light_enabled[6],
+    Light7 => lighting.light_enabled[7],
+    PolygonOffsetPoint => raster.offset_enabled[0],
+    PolygonOffsetLine => raster.offset_enabled[1],
+    PolygonOffsetFill => raster.offset_enabled[2],
 }

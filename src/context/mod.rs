@@ -8,6 +8,8 @@
 //! waiting in the batch, so that they are drawn with the state they were specified under
 //! (Mesa's FLUSH_VERTICES).
 
+mod lighting;
+
 use glam::{Mat4, Vec3, Vec4};
 
 use crate::consts::*;
@@ -243,6 +245,9 @@ impl Context {
     #[inline]
     pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
         self.state.current.color = Vec4::new(r, g, b, a);
+        if self.state.lighting.color_material_enabled {
+            self.track_color();
+        }
     }
 
     /// glNormal3f.
@@ -399,6 +404,12 @@ impl Context {
             if self.enabled(cap) != on {
                 self.flush_vertices();
                 *self.enable_flag(cap) = on;
+                // Enabling colour material makes the tracked parameters take the current
+                // colour at once (GL 1.5 §2.14.3; Mesa 22.3 waits for the next glColor,
+                // which draws the same pixels but reads back differently).
+                if cap == Capability::ColorMaterial && on {
+                    self.track_color();
+                }
             }
             Ok(())
         })();
