@@ -31,7 +31,9 @@ fn transform_point(m: &glam::Mat4, p: Vec4) -> Vec4 {
 /// The upper 3×3 of `m` times a direction, summed left to right in float.
 fn transform_direction(m: &glam::Mat4, d: Vec3) -> Vec3 {
     let a = m.to_cols_array();
-    Vec3::from_array(std::array::from_fn(|i| a[i] * d.x + a[4 + i] * d.y + a[8 + i] * d.z))
+    Vec3::from_array(std::array::from_fn(|i| {
+        a[i] * d.x + a[4 + i] * d.y + a[8 + i] * d.z
+    }))
 }
 
 impl Context {
@@ -303,14 +305,13 @@ impl Context {
                 ColorControl::SeparateSpecular => GL_SEPARATE_SPECULAR_COLOR,
             } as i64]),
             GL_COLOR_MATERIAL_FACE => QueryValue::ints(&[l.color_material.face.raw() as i64]),
-            GL_COLOR_MATERIAL_PARAMETER => {
-                QueryValue::ints(&[l.color_material.mode.raw() as i64])
-            }
+            GL_COLOR_MATERIAL_PARAMETER => QueryValue::ints(&[l.color_material.mode.raw() as i64]),
             GL_CULL_FACE_MODE => QueryValue::ints(&[r.cull_face.raw() as i64]),
             GL_FRONT_FACE => QueryValue::ints(&[r.front_face.raw() as i64]),
-            GL_POLYGON_MODE => {
-                QueryValue::ints(&[r.polygon_mode[0].raw() as i64, r.polygon_mode[1].raw() as i64])
-            }
+            GL_POLYGON_MODE => QueryValue::ints(&[
+                r.polygon_mode[0].raw() as i64,
+                r.polygon_mode[1].raw() as i64,
+            ]),
             GL_POLYGON_OFFSET_FACTOR => QueryValue::floats(&[r.offset_factor]),
             GL_POLYGON_OFFSET_UNITS => QueryValue::floats(&[r.offset_units]),
             _ => return None,

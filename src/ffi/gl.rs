@@ -1211,7 +1211,9 @@ pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
 /// Sets GL_SHININESS.
 #[unsafe(no_mangle)]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    with_current("glMateriali", |c| c.material_scalar(face, pname, param as f32))
+    with_current("glMateriali", |c| {
+        c.material_scalar(face, pname, param as f32)
+    })
 }
 
 /// Sets a material parameter from an array.

@@ -189,20 +189,27 @@ pub fn for_each_line(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(usi
     }
 }
 
-/// Calls `emit([a, b, c], provoking)` for each triangle of a polygon mode, in Mesa's order
-/// and vertex order. `provoking` is the vertex whose colour flat shading uses (GL 1.5
-/// table 2.7; the polygon's is its first vertex).
+/// Edge flags of a decomposed triangle [a, b, c]: bit 0 for a→b, bit 1 for b→c, bit 2
+/// for c→a. Only edges of the original polygon are set (polygon mode GL_LINE draws those).
+pub type EdgeFlags = u8;
+
+/// All three edges.
+pub const ALL_EDGES: EdgeFlags = 0b111;
+
+/// Calls `emit([a, b, c], provoking, edges)` for each triangle of a polygon mode, in
+/// Mesa's order and vertex order. `provoking` is the vertex whose colour flat shading uses
+/// (GL 1.5 table 2.7; the polygon's is its first vertex).
 pub fn for_each_triangle(
     mode: PrimitiveMode,
     count: usize,
     path: Path,
     flat: bool,
-    mut emit: impl FnMut([usize; 3], usize),
+    mut emit: impl FnMut([usize; 3], usize, EdgeFlags),
 ) {
     match mode {
         PrimitiveMode::Triangles => {
             for i in (0..count / 3).map(|k| 3 * k) {
-                emit([i, i + 1, i + 2], i + 2);
+                emit([i, i + 1, i + 2], i + 2, ALL_EDGES);
             }
         }
         PrimitiveMode::TriangleStrip => {
@@ -214,17 +221,21 @@ pub fn for_each_triangle(
                 } else {
                     [i + 1, i, i + 2]
                 };
-                emit(t, i + 2);
+                emit(t, i + 2, ALL_EDGES);
             }
         }
         PrimitiveMode::TriangleFan => {
             for i in 2..count {
-                emit([0, i - 1, i], i);
+                emit([0, i - 1, i], i, ALL_EDGES);
             }
         }
         PrimitiveMode::Polygon => {
             for i in 2..count {
-                emit([i - 1, i, 0], 0);
+                // (v[i-1], v[i], v0): v[i-1]→v[i] is always an outer edge; v[i]→v0 only
+                // for the last triangle, v0→v[i-1] only for the first.
+                let edges =
+                    0b001 | if i + 1 == count { 0b010 } else { 0 } | if i == 2 { 0b100 } else { 0 };
+                emit([i - 1, i, 0], 0, edges);
             }
         }
         PrimitiveMode::Quads => {
@@ -232,12 +243,12 @@ pub fn for_each_triangle(
                 let [v0, v1, v2, v3] = [q, q + 1, q + 2, q + 3];
                 if path == Path::Direct && !flat {
                     // lp_setup_vbuf.c splits smooth quads on the v0-v2 diagonal.
-                    emit([v0, v1, v2], v3);
-                    emit([v0, v2, v3], v3);
+                    emit([v0, v1, v2], v3, 0b011);
+                    emit([v0, v2, v3], v3, 0b110);
                 } else {
                     // Flat quads, and every quad on the draw pipeline, on v1-v3.
-                    emit([v0, v1, v3], v3);
-                    emit([v1, v2, v3], v3);
+                    emit([v0, v1, v3], v3, 0b101);
+                    emit([v1, v2, v3], v3, 0b011);
                 }
             }
         }
@@ -245,11 +256,11 @@ pub fn for_each_triangle(
             for q in (0..count.saturating_sub(2) / 2).map(|k| 2 * k) {
                 let [a, b, c, d] = [q, q + 1, q + 2, q + 3];
                 if path == Path::Direct {
-                    emit([a, b, d], d);
-                    emit([c, a, d], d);
+                    emit([a, b, d], d, 0b011);
+                    emit([c, a, d], d, 0b101);
                 } else {
-                    emit([c, a, d], d);
-                    emit([a, b, d], d);
+                    emit([c, a, d], d, 0b101);
+                    emit([a, b, d], d, 0b011);
                 }
             }
         }
@@ -266,7 +277,7 @@ mod tests {
 
     fn tris(mode: PrimitiveMode, n: usize, path: Path, flat: bool) -> Vec<([usize; 3], usize)> {
         let mut out = Vec::new();
-        for_each_triangle(mode, n, path, flat, |t, p| out.push((t, p)));
+        for_each_triangle(mode, n, path, flat, |t, p, _| out.push((t, p)));
         out
     }
 
@@ -322,6 +333,34 @@ mod tests {
                 ([4, 2, 5], 5)
             ]
         );
+    }
+
+    #[test]
+    fn edge_flags_mark_only_the_outline() {
+        let mut edges = Vec::new();
+        for_each_triangle(
+            PrimitiveMode::Polygon,
+            5,
+            Path::Pipeline,
+            false,
+            |t, _, e| edges.push((t, e)),
+        );
+        // A pentagon as a fan about v0: the outline is 0-1, 1-2, 2-3, 3-4, 4-0.
+        let mut outline = Vec::new();
+        for (t, e) in edges {
+            for k in 0..3 {
+                if e & (1 << k) != 0 {
+                    outline.push((t[k], t[(k + 1) % 3]));
+                }
+            }
+        }
+        outline.sort();
+        assert_eq!(outline, vec![(0, 1), (1, 2), (2, 3), (3, 4), (4, 0)]);
+        let mut quad = Vec::new();
+        for_each_triangle(PrimitiveMode::Quads, 4, Path::Pipeline, false, |t, _, e| {
+            quad.push((t, e))
+        });
+        assert_eq!(quad, vec![([0, 1, 3], 0b101), ([1, 2, 3], 0b011)]);
     }
 
     #[test]

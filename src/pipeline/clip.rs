@@ -9,7 +9,7 @@
 //! the primitive.
 
 use super::transform::ShadedVertex;
-use super::viewport::{ViewportTransform, WinVertex};
+use super::viewport::{MAX_ATTRS, ViewportTransform, WinVertex};
 
 /// The clip planes as (a, b, c, d): inside when a·x + b·y + c·z + d·w ≥ 0. Bit i of a
 /// vertex's clip mask refers to `PLANES[i]`.
@@ -29,6 +29,8 @@ const MAX_VERTICES: usize = 3 + 6 + 1;
 struct ClipPoint {
     clip: [f32; 4],
     win: WinVertex,
+    /// Whether the edge from this vertex to the next is an edge of the original polygon.
+    edge: bool,
 }
 
 /// The convex polygon left of a clipped triangle, in window coordinates.
@@ -36,12 +38,20 @@ struct ClipPoint {
 pub struct ClipPolygon {
     len: usize,
     vertices: [WinVertex; MAX_VERTICES],
+    edges: [bool; MAX_VERTICES],
 }
 
 impl ClipPolygon {
     /// The polygon's vertices, in the order the clipper produced them.
     pub fn vertices(&self) -> &[WinVertex] {
         &self.vertices[..self.len]
+    }
+
+    /// For each vertex, whether the edge to the next vertex is part of an edge of the
+    /// original triangle that was flagged (edges made along a clip plane never are, as in
+    /// Mesa, so polygon mode GL_LINE does not outline the frustum).
+    pub fn edges(&self) -> &[bool] {
+        &self.edges[..self.len]
     }
 }
 
@@ -61,29 +71,44 @@ fn lerp4(t: f32, out: &[f32; 4], inside: &[f32; 4]) -> [f32; 4] {
 }
 
 /// A new vertex at parameter `t` from `out` towards `inside`.
-fn interpolate(t: f32, out: &ClipPoint, inside: &ClipPoint, vt: &ViewportTransform) -> ClipPoint {
+fn interpolate(
+    t: f32,
+    out: &ClipPoint,
+    inside: &ClipPoint,
+    vt: &ViewportTransform,
+    attrs: usize,
+) -> ClipPoint {
     let clip = lerp4(t, &out.clip, &inside.clip);
-    let color = lerp4(t, &out.win.color, &inside.win.color);
+    let mut attr = [0.0; MAX_ATTRS];
+    for (k, a) in attr.iter_mut().enumerate().take(attrs) {
+        let (o, i) = (out.win.attr[k], inside.win.attr[k]);
+        *a = o + t * (i - o);
+    }
     ClipPoint {
         clip,
-        win: vt.to_window_clipped(&clip, color),
+        win: vt.to_window_clipped(&clip, attr),
+        edge: false,
     }
 }
 
-/// Clips a triangle against the planes named in `mask`. Returns false when nothing is
-/// left (or a distance was NaN or infinite); otherwise `out` holds a convex polygon.
+/// Clips a triangle against the planes named in `mask`, interpolating the first `attrs`
+/// attributes. Returns false when nothing is left (or a distance was NaN or infinite);
+/// otherwise `out` holds a convex polygon.
 pub fn clip_triangle(
     tri: [&ShadedVertex; 3],
     mask: u8,
     vt: &ViewportTransform,
+    attrs: usize,
+    edges: super::assembly::EdgeFlags,
     out: &mut ClipPolygon,
 ) -> bool {
     let mut a = [ClipPoint::default(); MAX_VERTICES + 1];
     let mut b = [ClipPoint::default(); MAX_VERTICES + 1];
-    for (slot, v) in a.iter_mut().zip(tri) {
+    for (i, (slot, v)) in a.iter_mut().zip(tri).enumerate() {
         *slot = ClipPoint {
             clip: v.clip,
             win: v.win,
+            edge: edges & (1 << i) != 0,
         };
     }
     let (mut input, mut output) = (&mut a, &mut b);
@@ -119,17 +144,20 @@ pub fn clip_triangle(
                 let denom = dp - dp_prev;
                 // Divide from the side of the vertex nearer the plane, as Mesa does, so
                 // that t stays in [0, 1/2] and the division is well conditioned.
-                let new = if dp < 0.0 {
+                let mut new = if dp < 0.0 {
                     if -dp < dp_prev {
-                        interpolate(dp / denom, &vert, &prev, vt)
+                        interpolate(dp / denom, &vert, &prev, vt, attrs)
                     } else {
-                        interpolate(-dp_prev / denom, &prev, &vert, vt)
+                        interpolate(-dp_prev / denom, &prev, &vert, vt, attrs)
                     }
                 } else if -dp_prev < dp {
-                    interpolate(-dp_prev / denom, &prev, &vert, vt)
+                    interpolate(-dp_prev / denom, &prev, &vert, vt, attrs)
                 } else {
-                    interpolate(dp / denom, &vert, &prev, vt)
+                    interpolate(dp / denom, &vert, &prev, vt, attrs)
                 };
+                // Leaving, the new vertex starts an edge along the plane (not drawn);
+                // entering, it starts the rest of the edge prev → vert.
+                new.edge = dp >= 0.0 && prev.edge;
                 output[count] = new;
                 count += 1;
             }
@@ -143,17 +171,20 @@ pub fn clip_triangle(
         return false;
     }
     out.len = n;
-    for (o, p) in out.vertices.iter_mut().zip(&input[..n]) {
-        *o = p.win;
+    for (i, p) in input[..n].iter().enumerate() {
+        out.vertices[i] = p.win;
+        out.edges[i] = p.edge;
     }
     true
 }
 
-/// Clips a line; returns its new end points, or None when nothing is left.
+/// Clips a line, interpolating the first `attrs` attributes; returns its new end points,
+/// or None when nothing is left.
 pub fn clip_line(
     v0: &ShadedVertex,
     v1: &ShadedVertex,
     vt: &ViewportTransform,
+    attrs: usize,
 ) -> Option<(WinVertex, WinVertex)> {
     let mask = v0.clip_mask | v1.clip_mask;
     let (mut t0, mut t1) = (0.0f32, 0.0f32);
@@ -179,18 +210,20 @@ pub fn clip_line(
     let p0 = ClipPoint {
         clip: v0.clip,
         win: v0.win,
+        edge: true,
     };
     let p1 = ClipPoint {
         clip: v1.clip,
         win: v1.win,
+        edge: true,
     };
     let w0 = if v0.clip_mask != 0 {
-        interpolate(t0, &p0, &p1, vt).win
+        interpolate(t0, &p0, &p1, vt, attrs).win
     } else {
         v0.win
     };
     let w1 = if v1.clip_mask != 0 {
-        interpolate(t1, &p1, &p0, vt).win
+        interpolate(t1, &p1, &p0, vt, attrs).win
     } else {
         v1.win
     };
@@ -217,7 +250,7 @@ mod tests {
         ShadedVertex {
             clip,
             clip_mask: clip_mask(&clip),
-            win: vt().to_window(&clip, [1.0, 0.0, 0.0, 1.0]),
+            win: vt().to_window(&clip, [1.0; MAX_ATTRS]),
         }
     }
 
@@ -231,7 +264,14 @@ mod tests {
         let mask = t[0].clip_mask | t[1].clip_mask | t[2].clip_mask;
         assert_eq!(mask, 1);
         let mut p = ClipPolygon::default();
-        assert!(clip_triangle([&t[0], &t[1], &t[2]], mask, &vt(), &mut p));
+        assert!(clip_triangle(
+            [&t[0], &t[1], &t[2]],
+            mask,
+            &vt(),
+            4,
+            0b111,
+            &mut p
+        ));
         let xs: Vec<f32> = p.vertices().iter().map(|v| v.x).collect();
         assert_eq!(p.vertices().len(), 4);
         // The right plane x = w maps to window x = 100.
@@ -247,7 +287,14 @@ mod tests {
             vertex([2.0, 0.5, 0.0, 1.0]),
         ];
         let mut p = ClipPolygon::default();
-        assert!(!clip_triangle([&t[0], &t[1], &t[2]], 1, &vt(), &mut p));
+        assert!(!clip_triangle(
+            [&t[0], &t[1], &t[2]],
+            1,
+            &vt(),
+            4,
+            0b111,
+            &mut p
+        ));
     }
 
     #[test]
@@ -258,14 +305,21 @@ mod tests {
             vertex([0.0, 0.5, 0.0, 1.0]),
         ];
         let mut p = ClipPolygon::default();
-        assert!(!clip_triangle([&t[0], &t[1], &t[2]], 1, &vt(), &mut p));
+        assert!(!clip_triangle(
+            [&t[0], &t[1], &t[2]],
+            1,
+            &vt(),
+            4,
+            0b111,
+            &mut p
+        ));
     }
 
     #[test]
     fn line_is_cut_at_both_ends() {
         let a = vertex([-2.0, 0.0, 0.0, 1.0]);
         let b = vertex([2.0, 0.0, 0.0, 1.0]);
-        let (wa, wb) = clip_line(&a, &b, &vt()).unwrap();
+        let (wa, wb) = clip_line(&a, &b, &vt(), 4).unwrap();
         assert_eq!((wa.x, wb.x), (0.0, 100.0));
     }
 
@@ -273,6 +327,6 @@ mod tests {
     fn line_outside_is_dropped() {
         let a = vertex([-2.0, 2.0, 0.0, 1.0]);
         let b = vertex([2.0, 4.0, 0.0, 1.0]);
-        assert!(clip_line(&a, &b, &vt()).is_none());
+        assert!(clip_line(&a, &b, &vt(), 4).is_none());
     }
 }

@@ -193,7 +193,12 @@ mod tests {
         //   + light 0: ambient 0 + 1 (n·L) * 0.8 (material diffuse) * 1 (light diffuse)
         // = 0.04 + 0.8 = 0.84, alpha = diffuse alpha 1.
         let s = state_with(&[(0, Light::new(0))]);
-        let c = light_vertex(&LightingSetup::new(&s), &Material::default(), DVec3::ZERO, DVec3::Z);
+        let c = light_vertex(
+            &LightingSetup::new(&s),
+            &Material::default(),
+            DVec3::ZERO,
+            DVec3::Z,
+        );
         assert!(close(c.primary, [0.84, 0.84, 0.84, 1.0]));
     }
 
@@ -201,7 +206,12 @@ mod tests {
     fn normal_at_90_degrees_leaves_the_ambient_0_04() {
         // n·L = 0: only 0.2 * 0.2 = 0.04 of scene ambient remains.
         let s = state_with(&[(0, Light::new(0))]);
-        let c = light_vertex(&LightingSetup::new(&s), &Material::default(), DVec3::ZERO, DVec3::X);
+        let c = light_vertex(
+            &LightingSetup::new(&s),
+            &Material::default(),
+            DVec3::ZERO,
+            DVec3::X,
+        );
         assert!(close(c.primary, [0.04, 0.04, 0.04, 1.0]));
     }
 
@@ -257,7 +267,12 @@ mod tests {
         };
         let mut s = state_with(&[(0, l)]);
         s.model.ambient = Vec4::ZERO;
-        let c = light_vertex(&LightingSetup::new(&s), &diffuse_only(), DVec3::ZERO, DVec3::Z);
+        let c = light_vertex(
+            &LightingSetup::new(&s),
+            &diffuse_only(),
+            DVec3::ZERO,
+            DVec3::Z,
+        );
         assert!(close(c.primary, [0.5, 0.5, 0.5, 1.0]));
     }
 

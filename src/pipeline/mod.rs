@@ -2,15 +2,17 @@
 //!
 //! Stages, in the order data flows (one module each):
 //! `assembly` (batches and primitive decomposition) → `transform` (object → clip space,
-//! vertex colour) → `clip` (homogeneous clipping) → `viewport` (divide, viewport, snapping
-//! conventions) → `raster` (triangles, lines, points) → `fragment` (depth test, colour write).
+//! per-vertex lighting by `lighting`) → `clip` (homogeneous clipping) → `viewport`
+//! (divide, viewport, snapping conventions) → facing, culling and polygon mode (here) →
+//! `raster` (triangles, lines, points) → `fragment` (depth test, colour write).
 //!
 //! The reference for every pixel the specification leaves open is Mesa 22.3.6 llvmpipe,
 //! so the pipeline follows its structure where that changes pixels: a draw whose vertices
 //! all pass the clip test goes straight to rasterization with llvmpipe's own primitive
-//! decomposition; a draw with any vertex outside the clip volume goes through the clipper
-//! with Mesa's draw-module decomposition, which splits quads on the other diagonal
-//! (see `assembly`). State is read once per batch into a `DrawState`.
+//! decomposition; a draw with any vertex outside the clip volume, or drawn with a polygon
+//! mode other than GL_FILL or with polygon offset, goes through the draw module's
+//! pipeline, which splits quads on the other diagonal (see `assembly`). State is read
+//! once per batch into a `DrawState`.
 
 pub mod assembly;
 pub mod clip;
@@ -20,16 +22,35 @@ pub mod raster;
 pub mod transform;
 pub mod viewport;
 
-use glam::Mat4;
+use glam::{DVec3, DVec4, Mat4, Vec4};
 
-use crate::enums::{PrimitiveMode, ShadeModel};
+use crate::enums::{FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::framebuffer::{Framebuffer, PixelRect};
 use crate::state::State;
+use crate::state::lighting::Material;
 
 pub use assembly::{Batch, BatchVertex, Draw};
 pub use fragment::FragmentState;
-pub use transform::ShadedVertex;
-pub use viewport::ViewportTransform;
+pub use transform::{ShadedVertex, VertexLighting, slots};
+pub use viewport::{MAX_ATTRS, ViewportTransform, WinVertex};
+
+use raster::triangle::{Faces, Shading};
+
+/// A fused multiply-add, a·b + c with one rounding, as llvmpipe's generated code uses it
+/// for the viewport transform and for evaluating attribute planes.
+#[inline]
+pub fn fma(a: f32, b: f32, c: f32) -> f32 {
+    a.mul_add(b, c)
+}
+
+/// Polygon offset (GL 1.5 §3.5.5) as it applies to one polygon mode.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolygonOffset {
+    /// GL_POLYGON_OFFSET_FACTOR.
+    pub factor: f32,
+    /// GL_POLYGON_OFFSET_UNITS times the depth buffer's resolution.
+    pub units: f32,
+}
 
 /// Everything the pipeline needs from the GL state, computed once per batch.
 #[derive(Clone, Debug)]
@@ -42,9 +63,27 @@ pub struct DrawState {
     pub fragment: FragmentState,
     /// GL_FLAT: every primitive takes its provoking vertex's colour.
     pub flat: bool,
-    /// GL_POINT_SIZE.
+    /// Per-vertex lighting, when GL_LIGHTING is enabled.
+    pub lighting: Option<VertexLighting>,
+    /// The materials current when the batch is drawn.
+    pub materials: [Material; 2],
+    /// GL_PHONG_WIN with lighting: the lighting equation per fragment.
+    pub phong: Option<()>,
+    /// Two-sided lighting: back faces take the back colours.
+    pub two_sided: bool,
+    /// GL_SEPARATE_SPECULAR_COLOR: a secondary colour is added after interpolation.
+    pub separate_specular: bool,
+    /// Facing and culling.
+    pub faces: Faces,
+    /// GL_POLYGON_MODE of front (0) and back (1) faces.
+    pub polygon_mode: [PolygonMode; 2],
+    /// Polygon offset for polygons drawn as points, lines and filled (None when off).
+    pub offset: [Option<PolygonOffset>; 3],
+    /// How many attribute slots vertices carry (what the clipper interpolates).
+    pub attrs: usize,
+    /// GL_POINT_SIZE, clamped to the supported range.
     pub point_size: f32,
-    /// GL_LINE_WIDTH.
+    /// GL_LINE_WIDTH, clamped to the supported range.
     pub line_width: f32,
 }
 
@@ -52,14 +91,75 @@ impl DrawState {
     /// Reads the state a batch is drawn with.
     pub fn new(state: &State, fb: &Framebuffer) -> DrawState {
         let t = &state.transform;
+        let r = &state.raster;
+        let l = &state.lighting;
+        let lighting = l.enabled.then(|| VertexLighting::new(l, t.modelview.top()));
+        let phong = (lighting.is_some() && r.shade_model == ShadeModel::Phong).then_some(());
+        let two_sided = lighting.is_some() && l.model.two_side;
+        let separate_specular = lighting.as_ref().is_some_and(|v| v.setup.separate_specular);
+        let attrs = if phong.is_some() {
+            slots::PHONG_COUNT
+        } else if separate_specular {
+            slots::BACK_SECONDARY + 4
+        } else if two_sided {
+            slots::BACK + 4
+        } else {
+            4
+        };
+        // The depth buffer's resolution: the smallest difference it can hold.
+        let resolution = if fb.depth_bits() > 0 {
+            1.0 / fb.depth_max() as f32
+        } else {
+            0.0
+        };
+        let offset = |on: bool| {
+            on.then_some(PolygonOffset {
+                factor: r.offset_factor,
+                units: r.offset_units * resolution,
+            })
+        };
+        let [range_min, range_max] = crate::get::WIDTH_RANGE;
         DrawState {
-            mvp: *t.projection.top() * *t.modelview.top(),
+            mvp: crate::matrix::mul(t.projection.top(), t.modelview.top()),
             viewport: ViewportTransform::new(&t.viewport, &t.depth_range, fb.height()),
             fragment: FragmentState::new(state, fb),
-            flat: state.raster.shade_model == ShadeModel::Flat,
-            point_size: state.raster.point_size,
-            line_width: state.raster.line_width,
+            flat: r.shade_model == ShadeModel::Flat,
+            lighting,
+            materials: l.materials,
+            phong,
+            two_sided,
+            separate_specular,
+            faces: Faces {
+                cull: r.cull_enabled.then_some(r.cull_face),
+                front_ccw: r.front_face == FrontFace::Ccw,
+            },
+            polygon_mode: r.polygon_mode,
+            offset: [
+                offset(r.offset_enabled[0]),
+                offset(r.offset_enabled[1]),
+                offset(r.offset_enabled[2]),
+            ],
+            attrs,
+            point_size: r.point_size.clamp(range_min, range_max),
+            line_width: r.line_width.clamp(range_min, range_max),
         }
+    }
+
+    /// Whether polygons must take Mesa's draw pipeline even without clipping.
+    fn needs_pipeline(&self) -> bool {
+        self.polygon_mode != [PolygonMode::Fill; 2] || self.offset.iter().any(Option::is_some)
+    }
+
+    /// The colour slots of one facing: (primary, secondary).
+    fn color_slots(&self, front: bool) -> (usize, Option<usize>) {
+        let back = !front && self.two_sided;
+        let primary = if back { slots::BACK } else { slots::FRONT };
+        let secondary = self.separate_specular.then_some(if back {
+            slots::BACK_SECONDARY
+        } else {
+            slots::FRONT_SECONDARY
+        });
+        (primary, secondary)
     }
 }
 
@@ -75,70 +175,220 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         return;
     }
     for draw in batch.draws() {
-        let vertices = &batch.vertices()[draw.start..draw.start + draw.count];
         scratch.shaded.clear();
-        transform::shade_vertices(ds, vertices, &mut scratch.shaded);
+        transform::shade_vertices(
+            ds,
+            batch,
+            draw.start..draw.start + draw.count,
+            &mut scratch.shaded,
+        );
         draw_shaded(ds, fb, draw.mode, &scratch.shaded);
     }
 }
 
+/// The per-fragment lighting of GL_PHONG_WIN for one facing: the interpolated normal is
+/// renormalized and the lighting equation evaluated at the interpolated eye position.
+fn phong_color(ds: &DrawState, front: bool, attr: &[f32; MAX_ATTRS]) -> [f32; 4] {
+    let Some(lit) = &ds.lighting else {
+        return [0.0; 4];
+    };
+    let v3 = |s: usize| DVec3::new(attr[s] as f64, attr[s + 1] as f64, attr[s + 2] as f64);
+    let mut n = v3(slots::NORMAL);
+    let len = n.length();
+    if len > 0.0 {
+        n /= len;
+    }
+    let eye = v3(slots::EYE);
+    let color = Vec4::from_slice(&attr[slots::COLOR..slots::COLOR + 4]);
+    let m = transform::vertex_materials(&ds.materials, lit.color_material, color);
+    let back = !front && ds.two_sided;
+    let (material, n) = if back { (&m[1], -n) } else { (&m[0], n) };
+    let c = lighting::light_vertex(&lit.setup, material, eye, n);
+    let sum = (c.primary.clamp(DVec4::ZERO, DVec4::ONE)
+        + c.secondary.clamp(DVec4::ZERO, DVec4::ONE))
+    .to_array();
+    sum.map(|v| v as f32)
+}
+
+/// The two shadings (front, back) of a primitive whose provoking vertex is `provoking`.
+fn with_shadings<R>(
+    ds: &DrawState,
+    provoking: &WinVertex,
+    f: impl FnOnce([&Shading; 2]) -> R,
+) -> R {
+    if ds.phong.is_some() {
+        let front = |a: &[f32; MAX_ATTRS]| phong_color(ds, true, a);
+        let back = |a: &[f32; MAX_ATTRS]| phong_color(ds, false, a);
+        let s = [
+            Shading::PerFragment(&front, slots::PHONG_COUNT),
+            Shading::PerFragment(&back, slots::PHONG_COUNT),
+        ];
+        return f([&s[0], &s[1]]);
+    }
+    let make = |front: bool| {
+        let (primary, secondary) = ds.color_slots(front);
+        if ds.flat {
+            Shading::Flat(raster::point::vertex_color(
+                provoking,
+                &Shading::Smooth { primary, secondary },
+            ))
+        } else {
+            Shading::Smooth { primary, secondary }
+        }
+    };
+    let s = [make(true), make(false)];
+    f([&s[0], &s[1]])
+}
+
 /// Decomposes one draw of shaded vertices and rasterizes its primitives.
 fn draw_shaded(ds: &DrawState, fb: &mut Framebuffer, mode: PrimitiveMode, v: &[ShadedVertex]) {
-    let any_clipped = v.iter().any(|s| s.clip_mask != 0);
     let mut target = fragment::Target::new(fb, &ds.fragment);
     match mode {
         PrimitiveMode::Points => {
             for s in v {
                 if s.clip_mask == 0 {
-                    raster::point::draw_point(&mut target, s, ds.point_size);
+                    with_shadings(ds, &s.win, |sh| {
+                        raster::point::draw_point(&mut target, &s.win, ds.point_size, sh[0], 0.0)
+                    });
                 }
             }
         }
         PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
             assembly::for_each_line(mode, v.len(), |a, b| {
-                let flat = ds.flat.then_some(v[b].win.color);
-                draw_line(ds, &mut target, &v[a], &v[b], flat);
+                with_shadings(ds, &v[b].win, |sh| {
+                    draw_line(ds, &mut target, &v[a], &v[b], sh[0])
+                });
             });
         }
         _ => {
             // Mesa's draw module takes the whole draw through its pipeline (and so its
-            // decomposition) as soon as one vertex needs clipping: draw_pt_fetch_shade_pipeline_llvm.c.
-            let path = if any_clipped {
+            // decomposition) as soon as one vertex needs clipping or a pipeline stage
+            // (polygon mode, offset) is active: draw_pt_fetch_shade_pipeline_llvm.c.
+            let path = if ds.needs_pipeline() || v.iter().any(|s| s.clip_mask != 0) {
                 assembly::Path::Pipeline
             } else {
                 assembly::Path::Direct
             };
-            assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking| {
-                let flat = ds.flat.then_some(v[provoking].win.color);
-                draw_triangle(ds, &mut target, [&v[tri[0]], &v[tri[1]], &v[tri[2]]], flat);
+            assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
+                let t = [&v[tri[0]], &v[tri[1]], &v[tri[2]]];
+                with_shadings(ds, &v[provoking].win, |sh| {
+                    draw_polygon(ds, &mut target, t, edges, sh)
+                });
             });
         }
     }
 }
 
-fn draw_triangle(
+/// Clips a triangle if needed, then draws the resulting convex polygon as a fan.
+fn draw_polygon(
     ds: &DrawState,
     target: &mut fragment::Target,
     tri: [&ShadedVertex; 3],
-    flat: Option<[f32; 4]>,
+    edges: assembly::EdgeFlags,
+    shading: [&Shading; 2],
 ) {
     let or = tri[0].clip_mask | tri[1].clip_mask | tri[2].clip_mask;
     if or == 0 {
-        raster::triangle::draw_triangle(target, [&tri[0].win, &tri[1].win, &tri[2].win], flat);
+        let w = [&tri[0].win, &tri[1].win, &tri[2].win];
+        draw_fan_triangle(ds, target, w, edges, shading);
         return;
     }
     if tri[0].clip_mask & tri[1].clip_mask & tri[2].clip_mask != 0 {
         return;
     }
     let mut polygon = clip::ClipPolygon::default();
-    if !clip::clip_triangle(tri, or, &ds.viewport, &mut polygon) {
+    if !clip::clip_triangle(tri, or, &ds.viewport, ds.attrs, edges, &mut polygon) {
         return;
     }
     // The clipper emits a fan whose last vertex is the polygon's first (Mesa emit_poly
     // with last-vertex provoking); flat colour comes from the original provoking vertex.
-    let p = polygon.vertices();
-    for i in 2..p.len() {
-        raster::triangle::draw_triangle(target, [&p[i - 1], &p[i], &p[0]], flat);
+    // Each fan triangle keeps the polygon edges it holds: p[i-1]→p[i] always, p[i]→p[0]
+    // for the last triangle, p[0]→p[i-1] (that is p[0]→p[1]) for the first.
+    let (p, e) = (polygon.vertices(), polygon.edges());
+    let n = p.len();
+    for i in 2..n {
+        let flags = e[i - 1] as u8
+            | if i == n - 1 { (e[i] as u8) << 1 } else { 0 }
+            | if i == 2 { (e[0] as u8) << 2 } else { 0 };
+        draw_fan_triangle(ds, target, [&p[i - 1], &p[i], &p[0]], flags, shading);
+    }
+}
+
+/// The facing of a triangle from its float window positions, as Mesa's draw pipeline
+/// decides it for polygon modes and offset (`draw_pipe_cull.c`): counter-clockwise in GL
+/// window coordinates is a negative determinant in storage (y-down) coordinates.
+fn float_ccw(v: [&WinVertex; 3]) -> bool {
+    let (ex, ey) = (v[0].x - v[2].x, v[0].y - v[2].y);
+    let (fx, fy) = (v[1].x - v[2].x, v[1].y - v[2].y);
+    ex * fy - ey * fx < 0.0
+}
+
+/// The polygon offset of a triangle (GL 1.5 §3.5.5): factor × the largest depth slope
+/// plus units × the depth resolution, computed from its window positions in float as
+/// Mesa's draw module does (`draw_pipe_offset.c`).
+fn depth_offset(offset: Option<PolygonOffset>, v: [&WinVertex; 3]) -> f32 {
+    let Some(o) = offset else { return 0.0 };
+    let (ex, ey, ez) = (v[0].x - v[2].x, v[0].y - v[2].y, v[0].z - v[2].z);
+    let (fx, fy, fz) = (v[1].x - v[2].x, v[1].y - v[2].y, v[1].z - v[2].z);
+    let det = ex * fy - ey * fx;
+    if det == 0.0 || !det.is_finite() {
+        return o.units;
+    }
+    let inv_det = 1.0 / det;
+    let a = ey * fz - ez * fy;
+    let b = ez * fx - ex * fz;
+    let dzdx = (a * inv_det).abs();
+    let dzdy = (b * inv_det).abs();
+    o.units + dzdx.max(dzdy) * o.factor
+}
+
+/// Draws one triangle after clipping: filled, or as its flagged edges or vertices.
+fn draw_fan_triangle(
+    ds: &DrawState,
+    target: &mut fragment::Target,
+    v: [&WinVertex; 3],
+    edges: assembly::EdgeFlags,
+    shading: [&Shading; 2],
+) {
+    if ds.polygon_mode == [PolygonMode::Fill; 2] {
+        let offset = depth_offset(ds.offset[2], v);
+        raster::triangle::draw_triangle(target, v, &ds.faces, shading, offset);
+        return;
+    }
+    let (front, visible) = ds.faces.classify(float_ccw(v));
+    if !visible {
+        return;
+    }
+    let side = if front { 0 } else { 1 };
+    let sh = shading[side];
+    match ds.polygon_mode[side] {
+        PolygonMode::Fill => {
+            let offset = depth_offset(ds.offset[2], v);
+            // Culling was decided above; the fill rasterizer must not undo the choice of
+            // face, so it gets this face's shading for both facings.
+            let faces = Faces {
+                cull: None,
+                ..ds.faces
+            };
+            raster::triangle::draw_triangle(target, v, &faces, [sh, sh], offset);
+        }
+        PolygonMode::Line => {
+            let offset = depth_offset(ds.offset[1], v);
+            for k in 0..3 {
+                if edges & (1 << k) != 0 {
+                    let (a, b) = (v[k], v[(k + 1) % 3]);
+                    raster::line::draw_line(target, a, b, ds.line_width, sh, offset);
+                }
+            }
+        }
+        PolygonMode::Point => {
+            let offset = depth_offset(ds.offset[0], v);
+            for k in 0..3 {
+                if edges & (1 << k) != 0 {
+                    raster::point::draw_point(target, v[k], ds.point_size, sh, offset);
+                }
+            }
+        }
     }
 }
 
@@ -147,17 +397,17 @@ fn draw_line(
     target: &mut fragment::Target,
     a: &ShadedVertex,
     b: &ShadedVertex,
-    flat: Option<[f32; 4]>,
+    shading: &Shading,
 ) {
     if a.clip_mask | b.clip_mask == 0 {
-        raster::line::draw_line(target, &a.win, &b.win, ds.line_width, flat);
+        raster::line::draw_line(target, &a.win, &b.win, ds.line_width, shading, 0.0);
         return;
     }
     if a.clip_mask & b.clip_mask != 0 {
         return;
     }
-    if let Some((wa, wb)) = clip::clip_line(a, b, &ds.viewport) {
-        raster::line::draw_line(target, &wa, &wb, ds.line_width, flat);
+    if let Some((wa, wb)) = clip::clip_line(a, b, &ds.viewport, ds.attrs) {
+        raster::line::draw_line(target, &wa, &wb, ds.line_width, shading, 0.0);
     }
 }
 

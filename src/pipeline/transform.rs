@@ -1,41 +1,65 @@
 //! Vertex processing: object space → clip space, the clip test, the perspective divide and
-//! viewport mapping, and the vertex colour.
+//! viewport mapping, and the vertex's attributes: its colour, lit or not, or, for
+//! per-pixel (Phong) shading, its eye-space normal and position.
 //!
-//! The arithmetic follows what Mesa's fixed-function vertex program compiles to on
-//! llvmpipe (`ffvertex_prog.c`, then `draw_llvm.c`): the position is a chain of fused
-//! multiply-adds over the columns of P×MV, and the window position is
-//! fma(x·(1/w), scale, translate). Vertex colours are clamped to [0, 1] here, before any
-//! interpolation, as Mesa clamps vertex colours in compatibility contexts.
+//! The position arithmetic follows what Mesa's fixed-function vertex program compiles to
+//! on llvmpipe (`ffvertex_prog.c`, then `draw_llvm.c`): a multiply of column 0 by x, then a
+//! multiply and a separate add for each further column (llvmpipe lowers fused
+//! multiply-adds in vertex programs), and the window position is fma(x·(1/w), scale,
+//! translate). Colours are clamped to [0, 1] here, before any interpolation, as Mesa
+//! clamps vertex colours in compatibility contexts.
 
-use glam::Vec4;
+use glam::{DMat3, DVec3, DVec4, Mat4, Vec4};
 
 use super::DrawState;
-use super::assembly::BatchVertex;
-use super::viewport::WinVertex;
+use super::assembly::{Batch, BatchVertex};
+use super::lighting::{LightingSetup, light_vertex};
+use super::viewport::{Attributes, MAX_ATTRS, WinVertex};
+use crate::state::lighting::{ColorMaterial, LightingState, Material};
+
+/// Where each attribute lives in `WinVertex::attr`.
+pub mod slots {
+    /// Front primary colour (RGBA); also the only colour when lighting is off.
+    pub const FRONT: usize = 0;
+    /// Back primary colour, with two-sided lighting.
+    pub const BACK: usize = 4;
+    /// Front secondary (specular) colour, with GL_SEPARATE_SPECULAR_COLOR.
+    pub const FRONT_SECONDARY: usize = 8;
+    /// Back secondary colour.
+    pub const BACK_SECONDARY: usize = 12;
+    /// Phong shading: the eye-space normal (3 values).
+    pub const NORMAL: usize = 0;
+    /// Phong shading: the eye-space position (3 values).
+    pub const EYE: usize = 3;
+    /// Phong shading: the vertex colour, for glColorMaterial (4 values).
+    pub const COLOR: usize = 6;
+    /// Phong shading: the number of slots used.
+    pub const PHONG_COUNT: usize = 10;
+}
 
 /// A vertex after vertex processing: clip coordinates, the clip test's outcome, and
-/// window coordinates with the colour.
+/// window coordinates with the attributes.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ShadedVertex {
     /// Clip-space position (x, y, z, w).
     pub clip: [f32; 4],
     /// One bit per clip plane the vertex is outside of (see `clip::PLANES`); 0 inside.
     pub clip_mask: u8,
-    /// Window position (valid when `clip_mask` is 0) and colour.
+    /// Window position (valid when `clip_mask` is 0) and attributes.
     pub win: WinVertex,
 }
 
-/// `m · v` as Mesa's vertex program computes it: column 0 times x, then fused
-/// multiply-adds of columns 1, 2 and 3.
+/// `m · v` as Mesa's vertex program computes it on llvmpipe: column 0 times x, then for
+/// each further column a multiply and a separate add.
 #[inline]
-pub fn transform_point(m: &glam::Mat4, v: Vec4) -> [f32; 4] {
+pub fn transform_point(m: &Mat4, v: Vec4) -> [f32; 4] {
     let c = [m.x_axis, m.y_axis, m.z_axis, m.w_axis];
     let mut out = [0.0f32; 4];
     for (i, o) in out.iter_mut().enumerate() {
         let mut r = c[0][i] * v.x;
-        r = c[1][i].mul_add(v.y, r);
-        r = c[2][i].mul_add(v.z, r);
-        r = c[3][i].mul_add(v.w, r);
+        r += c[1][i] * v.y;
+        r += c[2][i] * v.z;
+        r += c[3][i] * v.w;
         *o = r;
     }
     out
@@ -48,24 +72,179 @@ pub fn transform_point(m: &glam::Mat4, v: Vec4) -> [f32; 4] {
 pub fn clip_mask(c: &[f32; 4]) -> u8 {
     let [x, y, z, w] = *c;
     (x > w) as u8
-        | ((x < -w) as u8) << 1
+        | ((0.0 > x + w) as u8) << 1
         | ((y > w) as u8) << 2
-        | ((y < -w) as u8) << 3
-        | ((z < -w) as u8) << 4
+        | ((0.0 > y + w) as u8) << 3
+        | ((0.0 > z + w) as u8) << 4
         | ((z > w) as u8) << 5
 }
 
-/// Transforms `vertices` and appends the results to `out`.
-pub fn shade_vertices(ds: &DrawState, vertices: &[BatchVertex], out: &mut Vec<ShadedVertex>) {
+/// How vertices are lit in a batch.
+#[derive(Clone, Debug)]
+pub struct VertexLighting {
+    /// The lights and light model.
+    pub setup: LightingSetup,
+    /// The modelview matrix (eye position = MV · v).
+    pub modelview: Mat4,
+    /// The inverse transpose of the modelview's upper 3×3, for normals.
+    pub normal_matrix: DMat3,
+    /// GL_NORMALIZE.
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL's factor, when enabled (and GL_NORMALIZE is not).
+    pub rescale: Option<f64>,
+    /// glColorMaterial, when GL_COLOR_MATERIAL is enabled.
+    pub color_material: Option<ColorMaterial>,
+}
+
+impl VertexLighting {
+    /// The lighting of a batch drawn with `lighting` under `modelview`.
+    pub fn new(lighting: &LightingState, modelview: &Mat4) -> VertexLighting {
+        let upper = DMat3::from_mat4(modelview.as_dmat4());
+        let inverse = upper.inverse();
+        let inverse = if inverse.is_finite() {
+            inverse
+        } else {
+            DMat3::ZERO
+        };
+        // GL 1.5 §2.11.3: rescale by 1 / |third row of the inverse|... applied to the
+        // transformed normal, i.e. the length of the inverse's third column here.
+        let row = inverse.row(2);
+        let rescale = (lighting.rescale_normal && !lighting.normalize).then(|| {
+            let len = row.length();
+            if len > 0.0 { 1.0 / len } else { 1.0 }
+        });
+        VertexLighting {
+            setup: LightingSetup::new(lighting),
+            modelview: *modelview,
+            normal_matrix: inverse.transpose(),
+            normalize: lighting.normalize,
+            rescale,
+            color_material: lighting
+                .color_material_enabled
+                .then_some(lighting.color_material),
+        }
+    }
+
+    /// The eye-space normal of an object-space normal.
+    pub fn eye_normal(&self, n: glam::Vec3) -> DVec3 {
+        let n = self.normal_matrix * n.as_dvec3();
+        if self.normalize {
+            let len = n.length();
+            if len > 0.0 { n / len } else { n }
+        } else if let Some(f) = self.rescale {
+            n * f
+        } else {
+            n
+        }
+    }
+
+    /// The eye-space position of an object-space vertex.
+    pub fn eye_position(&self, p: Vec4) -> DVec3 {
+        let e = transform_point(&self.modelview, p);
+        DVec3::new(e[0] as f64, e[1] as f64, e[2] as f64)
+    }
+}
+
+/// The materials a vertex is lit with: the batch's current ones, with glColorMaterial's
+/// tracked parameters replaced by the vertex colour.
+pub fn vertex_materials(
+    materials: &[Material; 2],
+    color_material: Option<ColorMaterial>,
+    color: Vec4,
+) -> [Material; 2] {
+    let mut m = *materials;
+    if let Some(cm) = color_material {
+        for (side, mat) in m.iter_mut().enumerate() {
+            if cm.face.includes(side) {
+                mat.set_color(cm.mode, color);
+            }
+        }
+    }
+    m
+}
+
+fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
+    let c = v.clamp(DVec4::ZERO, DVec4::ONE);
+    for k in 0..4 {
+        // NaN (from an infinite attenuation, say) becomes 0 like any other bad colour.
+        attr[slot + k] = if c[k].is_nan() { 0.0 } else { c[k] as f32 };
+    }
+}
+
+/// Transforms and shades the vertices `range` of `batch`, appending the results to `out`.
+pub fn shade_vertices(
+    ds: &DrawState,
+    batch: &Batch,
+    range: std::ops::Range<usize>,
+    out: &mut Vec<ShadedVertex>,
+) {
+    let vertices: &[BatchVertex] = &batch.vertices()[range.clone()];
     out.reserve(vertices.len());
-    for v in vertices {
+    let Some(lit) = &ds.lighting else {
+        for v in vertices {
+            let clip = transform_point(&ds.mvp, v.position);
+            let mut attr = [0.0; MAX_ATTRS];
+            put(&mut attr, slots::FRONT, v.color.as_dvec4());
+            out.push(ShadedVertex {
+                clip,
+                clip_mask: clip_mask(&clip),
+                win: ds.viewport.to_window(&clip, attr),
+            });
+        }
+        return;
+    };
+    // Materials as they stood at this range's first vertex: the batch's starting ones
+    // with every change made before it applied.
+    let (start, changes) = batch.material_changes();
+    let mut materials = start.copied().unwrap_or(ds.materials);
+    let mut next_change = 0;
+    while next_change < changes.len() && changes[next_change].vertex <= range.start {
+        let c = &changes[next_change];
+        apply_change(&mut materials, c);
+        next_change += 1;
+    }
+    for (offset, v) in vertices.iter().enumerate() {
+        let index = range.start + offset;
+        while next_change < changes.len() && changes[next_change].vertex <= index {
+            apply_change(&mut materials, &changes[next_change]);
+            next_change += 1;
+        }
         let clip = transform_point(&ds.mvp, v.position);
-        let color = v.color.clamp(Vec4::ZERO, Vec4::ONE).to_array();
+        let eye = lit.eye_position(v.position);
+        let n = lit.eye_normal(v.normal);
+        let mut attr = [0.0; MAX_ATTRS];
+        if ds.phong.is_some() {
+            for k in 0..3 {
+                attr[slots::NORMAL + k] = n[k] as f32;
+                attr[slots::EYE + k] = eye[k] as f32;
+            }
+            for k in 0..4 {
+                attr[slots::COLOR + k] = v.color[k];
+            }
+        } else {
+            let m = vertex_materials(&materials, lit.color_material, v.color);
+            let front = light_vertex(&lit.setup, &m[0], eye, n);
+            put(&mut attr, slots::FRONT, front.primary);
+            put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
+            if lit.setup.two_side {
+                let back = light_vertex(&lit.setup, &m[1], eye, -n);
+                put(&mut attr, slots::BACK, back.primary);
+                put(&mut attr, slots::BACK_SECONDARY, back.secondary);
+            }
+        }
         out.push(ShadedVertex {
             clip,
             clip_mask: clip_mask(&clip),
-            win: ds.viewport.to_window(&clip, color),
+            win: ds.viewport.to_window(&clip, attr),
         });
+    }
+}
+
+fn apply_change(materials: &mut [Material; 2], c: &super::assembly::MaterialChange) {
+    for (side, m) in materials.iter_mut().enumerate() {
+        if c.face.includes(side) {
+            m.set_color(c.param, c.value);
+        }
     }
 }
 
@@ -90,10 +269,34 @@ mod tests {
 
     #[test]
     fn transform_point_applies_columns() {
-        let m = glam::Mat4::from_translation(glam::Vec3::new(1.0, 2.0, 3.0));
+        let m = Mat4::from_translation(glam::Vec3::new(1.0, 2.0, 3.0));
         assert_eq!(
             transform_point(&m, Vec4::new(1.0, 1.0, 1.0, 1.0)),
             [2.0, 3.0, 4.0, 1.0]
         );
+    }
+
+    #[test]
+    fn normals_follow_the_inverse_transpose() {
+        // A scale of 2 in x: a normal (1, 1, 0) becomes (1/2, 1, 0) before normalizing.
+        let mut l = LightingState::default();
+        let mv = Mat4::from_scale(glam::Vec3::new(2.0, 1.0, 1.0));
+        let vl = VertexLighting::new(&l, &mv);
+        let n = vl.eye_normal(glam::Vec3::new(1.0, 1.0, 0.0));
+        assert!((n - DVec3::new(0.5, 1.0, 0.0)).length() < 1e-12);
+        l.normalize = true;
+        let vl = VertexLighting::new(&l, &mv);
+        assert!((vl.eye_normal(glam::Vec3::Z).length() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rescale_normal_undoes_a_uniform_scale() {
+        let l = LightingState {
+            rescale_normal: true,
+            ..LightingState::default()
+        };
+        let vl = VertexLighting::new(&l, &Mat4::from_scale(glam::Vec3::splat(2.0)));
+        let n = vl.eye_normal(glam::Vec3::Z);
+        assert!((n - DVec3::Z).length() < 1e-12);
     }
 }

@@ -20,9 +20,16 @@ pub struct WinVertex {
     pub z: f32,
     /// 1 / w_clip, for perspective-correct interpolation.
     pub inv_w: f32,
-    /// RGBA colour, clamped to [0, 1].
-    pub color: [f32; 4],
+    /// The vertex's attributes (colours, or normal and position for Phong shading), laid
+    /// out as `super::slots` says.
+    pub attr: Attributes,
 }
+
+/// The number of attribute slots a vertex carries.
+pub const MAX_ATTRS: usize = 16;
+
+/// A vertex's attributes.
+pub type Attributes = [f32; MAX_ATTRS];
 
 impl WinVertex {
     /// Whether the position can be rasterized (no NaN or infinity).
@@ -60,28 +67,28 @@ impl ViewportTransform {
     /// Window coordinates of an unclipped vertex: the divide as a multiply by 1/w, then a
     /// fused multiply-add, as llvmpipe's generated vertex code does (`draw_llvm.c`).
     #[inline]
-    pub fn to_window(&self, clip: &[f32; 4], color: [f32; 4]) -> WinVertex {
+    pub fn to_window(&self, clip: &[f32; 4], attr: Attributes) -> WinVertex {
         let oow = 1.0 / clip[3];
         WinVertex {
-            x: (clip[0] * oow).mul_add(self.scale[0], self.translate[0]),
-            y: (clip[1] * oow).mul_add(self.scale[1], self.translate[1]),
-            z: (clip[2] * oow).mul_add(self.scale[2], self.translate[2]),
+            x: super::fma(clip[0] * oow, self.scale[0], self.translate[0]),
+            y: super::fma(clip[1] * oow, self.scale[1], self.translate[1]),
+            z: super::fma(clip[2] * oow, self.scale[2], self.translate[2]),
             inv_w: oow,
-            color,
+            attr,
         }
     }
 
     /// Window coordinates of a vertex made by the clipper: Mesa's clip stage computes these
     /// in C, with a separate multiply and add (`draw_pipe_clip.c`).
     #[inline]
-    pub fn to_window_clipped(&self, clip: &[f32; 4], color: [f32; 4]) -> WinVertex {
+    pub fn to_window_clipped(&self, clip: &[f32; 4], attr: Attributes) -> WinVertex {
         let oow = 1.0 / clip[3];
         WinVertex {
             x: clip[0] * oow * self.scale[0] + self.translate[0],
             y: clip[1] * oow * self.scale[1] + self.translate[1],
             z: clip[2] * oow * self.scale[2] + self.translate[2],
             inv_w: oow,
-            color,
+            attr,
         }
     }
 }
@@ -99,10 +106,10 @@ mod tests {
             height: 32,
         };
         let t = ViewportTransform::new(&vp, &DepthRange::default(), 32);
-        let lower_left = t.to_window(&[-1.0, -1.0, -1.0, 1.0], [0.0; 4]);
+        let lower_left = t.to_window(&[-1.0, -1.0, -1.0, 1.0], [0.0; MAX_ATTRS]);
         // GL's lower-left corner is storage row 32 (the bottom edge), depth 0.
         assert_eq!((lower_left.x, lower_left.y, lower_left.z), (0.0, 32.0, 0.0));
-        let upper_right = t.to_window(&[1.0, 1.0, 1.0, 1.0], [0.0; 4]);
+        let upper_right = t.to_window(&[1.0, 1.0, 1.0, 1.0], [0.0; MAX_ATTRS]);
         assert_eq!(
             (upper_right.x, upper_right.y, upper_right.z),
             (64.0, 0.0, 1.0)
@@ -125,7 +132,7 @@ mod tests {
             },
             100,
         );
-        let c = t.to_window(&[0.0, 0.0, 0.0, 1.0], [0.0; 4]);
+        let c = t.to_window(&[0.0, 0.0, 0.0, 1.0], [0.0; MAX_ATTRS]);
         // Centre of the viewport: x = 20, GL y = 10, storage y = 100 - 10 = 90, z = 0.5.
         assert_eq!((c.x, c.y, c.z), (20.0, 90.0, 0.5));
     }

@@ -283,7 +283,10 @@ pub fn light_param_count(pname: GLenum) -> usize {
     match pname {
         GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_POSITION => 4,
         GL_SPOT_DIRECTION => 3,
-        GL_SPOT_EXPONENT | GL_SPOT_CUTOFF | GL_CONSTANT_ATTENUATION | GL_LINEAR_ATTENUATION
+        GL_SPOT_EXPONENT
+        | GL_SPOT_CUTOFF
+        | GL_CONSTANT_ATTENUATION
+        | GL_LINEAR_ATTENUATION
         | GL_QUADRATIC_ATTENUATION => 1,
         _ => 0,
     }
@@ -352,11 +355,23 @@ mod tests {
 
     #[test]
     fn out_of_range_scalars_are_invalid_values() {
-        assert_eq!(check_light_scalar(GL_SPOT_CUTOFF, 91.0), Err(GlError::InvalidValue));
+        assert_eq!(
+            check_light_scalar(GL_SPOT_CUTOFF, 91.0),
+            Err(GlError::InvalidValue)
+        );
         assert_eq!(check_light_scalar(GL_SPOT_CUTOFF, 180.0), Ok(()));
-        assert_eq!(check_light_scalar(GL_SPOT_EXPONENT, 129.0), Err(GlError::InvalidValue));
-        assert_eq!(check_light_scalar(GL_LINEAR_ATTENUATION, -0.1), Err(GlError::InvalidValue));
-        assert_eq!(check_light_scalar(GL_SPOT_CUTOFF, f32::NAN), Err(GlError::InvalidValue));
+        assert_eq!(
+            check_light_scalar(GL_SPOT_EXPONENT, 129.0),
+            Err(GlError::InvalidValue)
+        );
+        assert_eq!(
+            check_light_scalar(GL_LINEAR_ATTENUATION, -0.1),
+            Err(GlError::InvalidValue)
+        );
+        assert_eq!(
+            check_light_scalar(GL_SPOT_CUTOFF, f32::NAN),
+            Err(GlError::InvalidValue)
+        );
         assert_eq!(light_index(GL_LIGHT0 + 8), Err(GlError::InvalidEnum));
     }
 }

@@ -9,7 +9,9 @@ pub mod transform;
 
 use glam::{Vec3, Vec4};
 
-use crate::enums::{Capability, CullFaceMode, DepthFunc, FrontFace, HintMode, PolygonMode, ShadeModel};
+use crate::enums::{
+    Capability, CullFaceMode, DepthFunc, FrontFace, HintMode, PolygonMode, ShadeModel,
+};
 
 pub use lighting::LightingState;
 pub use transform::{DepthRange, MatrixStack, TransformState, Viewport};

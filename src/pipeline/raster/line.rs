@@ -11,8 +11,9 @@
 //! - Line snapping rounds ties away from zero, unlike triangles.
 //! - Attributes vary along the major axis only, perspective-correct for colours.
 
+use super::triangle::Shading;
 use super::{Edge, MAX_COORD, for_each_span, pixel_bounds};
-use crate::pipeline::fragment::{Target, unorm8, unorm8x4};
+use crate::pipeline::fragment::{Target, unorm8};
 use crate::pipeline::viewport::WinVertex;
 
 /// Rounds to the nearest integer, ties away from zero, in float (Mesa's `util_iround`).
@@ -164,13 +165,15 @@ fn parallelogram(a: &WinVertex, b: &WinVertex, width: f32) -> Option<([i64; 4], 
     Some((xs, ys))
 }
 
-/// Rasterizes the line from `a` to `b`. `flat` is the colour under GL_FLAT.
+/// Rasterizes the line from `a` to `b`, `width` pixels wide, coloured by `shading`
+/// (flat or smooth; lines are always front-facing).
 pub fn draw_line(
     target: &mut Target,
     a: &WinVertex,
     b: &WinVertex,
     width: f32,
-    flat: Option<[f32; 4]>,
+    shading: &Shading,
+    depth_offset: f32,
 ) {
     let ok = |v: &WinVertex| v.is_finite() && v.x.abs() < MAX_COORD && v.y.abs() < MAX_COORD;
     if !ok(a) || !ok(b) || !width.is_finite() {
@@ -193,23 +196,38 @@ pub fn draw_line(
         (c - start) / len
     };
     let lerp = |t: f64, p: f32, q: f32| p as f64 + t * (q as f64 - p as f64);
-    let flat_color = flat.map(unorm8x4);
+    let (za, zb) = (a.z + depth_offset, b.z + depth_offset);
+    let channel = |t: f64, q: f64, slot: usize| {
+        let ca = a.attr[slot] * a.inv_w;
+        let cb = b.attr[slot] * b.inv_w;
+        lerp(t, ca, cb) / q
+    };
     for_each_span(&edges, bounds, |py, x0, x1| {
         for px in x0..=x1 {
             let t = param(px, py);
             let i = target.index(px as i32, py as i32);
-            if !target.depth_test(i, lerp(t, a.z, b.z) as f32) {
+            if !target.depth_test(i, lerp(t, za, zb) as f32) {
                 continue;
             }
-            let c = match flat_color {
-                Some(c) => c,
-                None => {
+            let c = match *shading {
+                Shading::Flat(c) => c,
+                Shading::Smooth { primary, secondary } => {
                     let q = lerp(t, a.inv_w, b.inv_w);
                     std::array::from_fn(|k| {
-                        let ca = a.color[k] * a.inv_w;
-                        let cb = b.color[k] * b.inv_w;
-                        unorm8((lerp(t, ca, cb) / q) as f32)
+                        let mut c = channel(t, q, primary + k);
+                        if let Some(s) = secondary {
+                            c += channel(t, q, s + k);
+                        }
+                        unorm8(c as f32)
                     })
+                }
+                Shading::PerFragment(shade, count) => {
+                    let q = lerp(t, a.inv_w, b.inv_w);
+                    let mut attr = [0.0f32; crate::pipeline::viewport::MAX_ATTRS];
+                    for (slot, v) in attr.iter_mut().enumerate().take(count) {
+                        *v = channel(t, q, slot) as f32;
+                    }
+                    shade(&attr).map(unorm8)
                 }
             };
             target.write_color(i, c);

@@ -9,8 +9,9 @@
 
 use super::MAX_COORD;
 use super::line::round_away;
-use crate::pipeline::fragment::{Target, unorm8x4};
-use crate::pipeline::transform::ShadedVertex;
+use super::triangle::Shading;
+use crate::pipeline::fragment::{Target, unorm8};
+use crate::pipeline::viewport::WinVertex;
 
 /// The point's width in whole pixels for a GL_POINT_SIZE of `size`.
 pub fn point_width(size: f32) -> i64 {
@@ -18,9 +19,27 @@ pub fn point_width(size: f32) -> i64 {
     (fixed >> 8).max(1)
 }
 
-/// Rasterizes one point.
-pub fn draw_point(target: &mut Target, v: &ShadedVertex, size: f32) {
-    let w = &v.win;
+/// The colour of a point, or of any fragment of a primitive with one vertex, from its
+/// shading.
+pub fn vertex_color(w: &WinVertex, shading: &Shading) -> [u8; 4] {
+    match *shading {
+        Shading::Flat(c) => c,
+        Shading::Smooth { primary, secondary } => std::array::from_fn(|k| {
+            let s = secondary.map_or(0.0, |s| w.attr[s + k]);
+            unorm8(w.attr[primary + k] + s)
+        }),
+        Shading::PerFragment(shade, _) => shade(&w.attr).map(unorm8),
+    }
+}
+
+/// Rasterizes one point of `size` pixels at `w`.
+pub fn draw_point(
+    target: &mut Target,
+    w: &WinVertex,
+    size: f32,
+    shading: &Shading,
+    depth_offset: f32,
+) {
     if !w.is_finite() || w.x.abs() >= MAX_COORD || w.y.abs() >= MAX_COORD {
         return;
     }
@@ -35,7 +54,8 @@ pub fn draw_point(target: &mut Target, v: &ShadedVertex, size: f32) {
         (((xs + 128) >> 8) - width / 2, ((ys + 128) >> 8) - width / 2)
     };
     let clip = target.clip_rect();
-    let c = unorm8x4(w.color);
+    let c = vertex_color(w, shading);
+    let z = w.z + depth_offset;
     // GL rows y0..y0+width, limited to the storage rows of the clip rectangle.
     let first = y0.max(fb_height - clip.y1 as i64);
     let last = (y0 + width).min(fb_height - clip.y0 as i64);
@@ -43,7 +63,7 @@ pub fn draw_point(target: &mut Target, v: &ShadedVertex, size: f32) {
         let row = fb_height - 1 - gy;
         for px in x0.max(clip.x0 as i64)..(x0 + width).min(clip.x1 as i64) {
             let i = target.index(px as i32, row as i32);
-            if target.depth_test(i, w.z) {
+            if target.depth_test(i, z) {
                 target.write_color(i, c);
             }
         }

@@ -1,16 +1,23 @@
-//! Triangles: llvmpipe's fixed-point coverage, and attributes evaluated at pixel centres.
+//! Triangles: llvmpipe's fixed-point coverage, its float attribute setup, and per-pixel
+//! evaluation in its float arithmetic.
 //!
-//! Snapping is X = round_half_even((x − 0.5)·256) in float, as llvmpipe's SSE setup does
+//! Coverage: X = round_half_even((x − 0.5)·256) in float, as llvmpipe's SSE setup snaps
 //! (`calc_fixed_position`); triangles of zero fixed-point area are dropped even when they
-//! would not be culled. Colours are interpolated perspective-correctly (llvmpipe turns GL
-//! colour interpolation into perspective interpolation), in double precision from the
-//! unsnapped window positions: Mesa's own float evaluation differs from the exact value
-//! only within about 1e-5 of a rounding boundary (mesa-behavior.md §6). Depth is linear in
-//! window space.
+//! would not be culled; a negative area swaps v0 and v1 (last-vertex provoking).
+//!
+//! Attributes (verified bit for bit against Mesa 22.3.6 on millions of pixels): each is a
+//! plane a(px, py) = A0 + dadx·px + dady·py set up in float from the unsnapped positions in
+//! the swapped order, with 1/area a true division and no fused operations
+//! (`lp_state_setup.c`); per pixel, at integer storage coordinates, the plane is evaluated
+//! as fma(dady, py, fma(dadx, px, A0)) (`lp_bld_interp.c`). Colours are perspective
+//! correct: the planes hold c/w, and the colour is (c/w)·(1/(1/w)), with the reciprocal a
+//! true division. Depth is a plane of window z, evaluated the same way.
 
-use super::{Edge, MAX_COORD, Plane, for_each_span, pixel_bounds};
-use crate::pipeline::fragment::{Target, unorm8, unorm8x4};
-use crate::pipeline::viewport::WinVertex;
+use super::{Edge, MAX_COORD, for_each_span, pixel_bounds};
+use crate::enums::CullFaceMode;
+use crate::pipeline::fma;
+use crate::pipeline::fragment::{Target, unorm8};
+use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
 
 /// Snaps a window coordinate to 24.8 fixed point with the pixel centre at 0.
 #[inline]
@@ -25,25 +32,117 @@ pub fn fixed_area(x: &[i64; 3], y: &[i64; 3]) -> i64 {
     (x[0] - x[1]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[0] - y[1])
 }
 
-/// The plane through three values at three window positions.
-fn plane(pos: &[(f64, f64); 3], det: f64, a: [f64; 3]) -> Plane {
-    let (x0, y0) = pos[0];
-    let (x1, y1) = pos[1];
-    let (x2, y2) = pos[2];
-    let (da1, da2) = (a[1] - a[0], a[2] - a[0]);
-    let dx = (da1 * (y2 - y0) - da2 * (y1 - y0)) / det;
-    let dy = (da2 * (x1 - x0) - da1 * (x2 - x0)) / det;
-    // Pixel centres are at (px + 0.5, py + 0.5).
-    Plane {
-        base: a[0] + dx * (0.5 - x0) + dy * (0.5 - y0),
-        dx,
-        dy,
+/// An attribute plane in float: value A0 + dadx·px + dady·py at pixel (px, py).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FloatPlane {
+    /// The value at pixel (0, 0)'s centre.
+    pub a0: f32,
+    /// Change per pixel in x.
+    pub dadx: f32,
+    /// Change per pixel in y.
+    pub dady: f32,
+}
+
+impl FloatPlane {
+    /// The value at pixel (px, py), as llvmpipe's fragment code evaluates it.
+    #[inline]
+    pub fn at(&self, px: f32, py: f32) -> f32 {
+        fma(self.dady, py, fma(self.dadx, px, self.a0))
     }
 }
 
-/// Rasterizes one triangle. `flat` is the colour of the whole triangle under GL_FLAT;
-/// otherwise the vertex colours are interpolated.
-pub fn draw_triangle(target: &mut Target, v: [&WinVertex; 3], flat: Option<[f32; 4]>) {
+/// The per-triangle constants of the attribute setup.
+#[derive(Clone, Copy, Debug)]
+pub struct PlaneSetup {
+    x0c: f32,
+    y0c: f32,
+    dx01o: f32,
+    dy01o: f32,
+    dx20o: f32,
+    dy20o: f32,
+}
+
+impl PlaneSetup {
+    /// The setup of a triangle whose (already reordered) window positions are `v`.
+    pub fn new(v: [&WinVertex; 3]) -> PlaneSetup {
+        let dx01 = v[0].x - v[1].x;
+        let dy01 = v[0].y - v[1].y;
+        let dx20 = v[2].x - v[0].x;
+        let dy20 = v[2].y - v[0].y;
+        let e = dx01 * dy20;
+        let f = dy01 * dx20;
+        let ooa = 1.0 / (e - f);
+        PlaneSetup {
+            x0c: v[0].x - 0.5,
+            y0c: v[0].y - 0.5,
+            dx01o: dx01 * ooa,
+            dy01o: dy01 * ooa,
+            dx20o: dx20 * ooa,
+            dy20o: dy20 * ooa,
+        }
+    }
+
+    /// The plane through the values `a` at the three vertices.
+    #[inline]
+    pub fn plane(&self, a: [f32; 3]) -> FloatPlane {
+        let da01 = a[0] - a[1];
+        let da20 = a[2] - a[0];
+        let dadx = da01 * self.dy20o - da20 * self.dy01o;
+        let dady = da20 * self.dx01o - da01 * self.dx20o;
+        let a0 = a[0] - (dadx * self.x0c + dady * self.y0c);
+        FloatPlane { a0, dadx, dady }
+    }
+}
+
+/// How a triangle's fragments get their colour, for one facing.
+pub enum Shading<'a> {
+    /// One colour for every fragment (flat shading).
+    Flat([u8; 4]),
+    /// The colour in attribute slots `primary..primary + 4`, plus the secondary colour in
+    /// `secondary..secondary + 4` if given, interpolated perspective-correctly.
+    Smooth {
+        /// The first slot of the primary colour.
+        primary: usize,
+        /// The first slot of the secondary colour.
+        secondary: Option<usize>,
+    },
+    /// The colour computed per fragment from the interpolated attributes.
+    PerFragment(&'a dyn Fn(&[f32; MAX_ATTRS]) -> [f32; 4], usize),
+}
+
+/// What decides a triangle's facing and its fate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Faces {
+    /// GL_CULL_FACE's mode, when culling is enabled.
+    pub cull: Option<CullFaceMode>,
+    /// GL_FRONT_FACE is GL_CCW.
+    pub front_ccw: bool,
+}
+
+impl Faces {
+    /// Whether a triangle with counter-clockwise (GL window coordinates) winding `ccw` is
+    /// front-facing, and whether it survives culling.
+    pub fn classify(&self, ccw: bool) -> (bool, bool) {
+        let front = ccw == self.front_ccw;
+        let culled = match self.cull {
+            None => false,
+            Some(CullFaceMode::Front) => front,
+            Some(CullFaceMode::Back) => !front,
+            Some(CullFaceMode::FrontAndBack) => true,
+        };
+        (front, !culled)
+    }
+}
+
+/// Rasterizes one triangle. `shading[0]` shades it when front-facing, `shading[1]` when
+/// back-facing; `depth_offset` is added to every vertex's window z (polygon offset).
+pub fn draw_triangle(
+    target: &mut Target,
+    v: [&WinVertex; 3],
+    faces: &Faces,
+    shading: [&Shading; 2],
+    depth_offset: f32,
+) {
     if !v
         .iter()
         .all(|w| w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
@@ -56,10 +155,17 @@ pub fn draw_triangle(target: &mut Target, v: [&WinVertex; 3], flat: Option<[f32;
     if area == 0 {
         return;
     }
+    let (front, visible) = faces.classify(area > 0);
+    if !visible {
+        return;
+    }
+    let mut v = v;
     if area < 0 {
-        // One orientation for the edge functions; attributes keep the original order.
+        // One orientation for the edge functions and, as in llvmpipe, for the attribute
+        // setup too.
         x.swap(0, 1);
         y.swap(0, 1);
+        v.swap(0, 1);
     }
     let edges = [
         Edge::new(x[0], y[0], x[1], y[1]),
@@ -69,54 +175,68 @@ pub fn draw_triangle(target: &mut Target, v: [&WinVertex; 3], flat: Option<[f32;
     let Some(bounds) = pixel_bounds(&x, &y, &target.clip_rect()) else {
         return;
     };
-
-    let pos = [0, 1, 2].map(|i| (v[i].x as f64, v[i].y as f64));
-    let det = (pos[1].0 - pos[0].0) * (pos[2].1 - pos[0].1)
-        - (pos[2].0 - pos[0].0) * (pos[1].1 - pos[0].1);
-    let degenerate = det == 0.0 || !det.is_finite();
-    let make = |a: [f64; 3]| {
-        if degenerate {
-            Plane::constant(a[2])
-        } else {
-            plane(&pos, det, a)
-        }
-    };
-    let z = make([v[0].z as f64, v[1].z as f64, v[2].z as f64]);
-
-    match flat {
-        Some(color) => {
-            let c = unorm8x4(color);
+    let setup = PlaneSetup::new(v);
+    let z = setup.plane([0, 1, 2].map(|i| v[i].z + depth_offset));
+    let shading = shading[if front { 0 } else { 1 }];
+    let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+    match *shading {
+        Shading::Flat(c) => {
             for_each_span(&edges, bounds, |py, x0, x1| {
-                let mut zv = z.at(x0, py);
+                let fy = py as f32;
                 for px in x0..=x1 {
                     let i = target.index(px as i32, py as i32);
-                    if target.depth_test(i, zv as f32) {
+                    if target.depth_test(i, z.at(px as f32, fy)) {
                         target.write_color(i, c);
                     }
-                    zv += z.dx;
                 }
             });
         }
-        None => {
-            let w = [v[0].inv_w as f64, v[1].inv_w as f64, v[2].inv_w as f64];
-            let q = make(w);
-            let channel = |k: usize| make([0, 1, 2].map(|i| v[i].color[k] as f64 * w[i]));
-            let planes = [channel(0), channel(1), channel(2), channel(3)];
+        Shading::Smooth { primary, secondary } => {
+            let q = setup.plane(w);
+            let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
+            let prim: [FloatPlane; 4] = std::array::from_fn(|k| channel(primary + k));
+            let sec: Option<[FloatPlane; 4]> =
+                secondary.map(|s| std::array::from_fn(|k| channel(s + k)));
             for_each_span(&edges, bounds, |py, x0, x1| {
-                let mut zv = z.at(x0, py);
-                let mut qv = q.at(x0, py);
-                let mut cv = planes.map(|p| p.at(x0, py));
+                let fy = py as f32;
                 for px in x0..=x1 {
+                    let fx = px as f32;
                     let i = target.index(px as i32, py as i32);
-                    if target.depth_test(i, zv as f32) {
-                        let c = cv.map(|a| unorm8((a / qv) as f32));
-                        target.write_color(i, c);
+                    if !target.depth_test(i, z.at(fx, fy)) {
+                        continue;
                     }
-                    zv += z.dx;
-                    qv += q.dx;
-                    for (c, p) in cv.iter_mut().zip(&planes) {
-                        *c += p.dx;
+                    let oow = 1.0 / q.at(fx, fy);
+                    let c: [u8; 4] = std::array::from_fn(|k| {
+                        let mut c = prim[k].at(fx, fy) * oow;
+                        if let Some(sec) = &sec {
+                            c += sec[k].at(fx, fy) * oow;
+                        }
+                        unorm8(c)
+                    });
+                    target.write_color(i, c);
+                }
+            });
+        }
+        Shading::PerFragment(shade, count) => {
+            let q = setup.plane(w);
+            let planes: Vec<FloatPlane> = (0..count.min(MAX_ATTRS))
+                .map(|slot| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i])))
+                .collect();
+            let mut attr = [0.0f32; MAX_ATTRS];
+            for_each_span(&edges, bounds, |py, x0, x1| {
+                let fy = py as f32;
+                for px in x0..=x1 {
+                    let fx = px as f32;
+                    let i = target.index(px as i32, py as i32);
+                    if !target.depth_test(i, z.at(fx, fy)) {
+                        continue;
                     }
+                    let oow = 1.0 / q.at(fx, fy);
+                    for (a, p) in attr.iter_mut().zip(&planes) {
+                        *a = p.at(fx, fy) * oow;
+                    }
+                    let c = shade(&attr);
+                    target.write_color(i, [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]);
                 }
             });
         }
@@ -128,6 +248,12 @@ mod tests {
     use super::*;
     use crate::framebuffer::Framebuffer;
     use crate::pipeline::fragment::FragmentState;
+
+    const FACES: Faces = Faces {
+        cull: None,
+        front_ccw: true,
+    };
+    const WHITE: Shading<'static> = Shading::Flat([255; 4]);
 
     fn fragment_state(fb: &Framebuffer) -> FragmentState {
         FragmentState {
@@ -145,12 +271,18 @@ mod tests {
             y,
             z: 0.5,
             inv_w: 1.0,
-            color: [1.0, 1.0, 1.0, 1.0],
+            attr: [1.0; MAX_ATTRS],
         }
     }
 
     fn coverage(fb: &Framebuffer) -> Vec<u8> {
         fb.color().iter().map(|p| p[0] / 255).collect()
+    }
+
+    fn draw(fb: &mut Framebuffer, v: [&WinVertex; 3], faces: &Faces, shading: &Shading) {
+        let st = fragment_state(fb);
+        let mut t = Target::new(fb, &st);
+        draw_triangle(&mut t, v, faces, [shading, shading], 0.0);
     }
 
     #[test]
@@ -159,16 +291,14 @@ mod tests {
         // storage rows (y down) the GL-bottom edge is the one at y = 10.5, so storage rows
         // 3..=10 are covered (GL rows 2..=9 of a 13-row window would be the same pixels).
         let mut fb = Framebuffer::new(16, 16, 0).unwrap();
-        let st = fragment_state(&fb);
-        let mut t = Target::new(&mut fb, &st);
         let (a, b, c, d) = (
             vertex(2.5, 2.5),
             vertex(10.5, 2.5),
             vertex(10.5, 10.5),
             vertex(2.5, 10.5),
         );
-        draw_triangle(&mut t, [&a, &b, &c], Some([1.0; 4]));
-        draw_triangle(&mut t, [&a, &c, &d], Some([1.0; 4]));
+        draw(&mut fb, [&a, &b, &c], &FACES, &WHITE);
+        draw(&mut fb, [&a, &c, &d], &FACES, &WHITE);
         let cov = coverage(&fb);
         for y in 0..16 {
             for x in 0..16 {
@@ -189,9 +319,12 @@ mod tests {
         let mut counts = vec![0u8; 256];
         for tri in [[0, 1, 2], [0, 2, 3]] {
             let mut fb = Framebuffer::new(16, 16, 0).unwrap();
-            let st = fragment_state(&fb);
-            let mut t = Target::new(&mut fb, &st);
-            draw_triangle(&mut t, [&p[tri[0]], &p[tri[1]], &p[tri[2]]], Some([1.0; 4]));
+            draw(
+                &mut fb,
+                [&p[tri[0]], &p[tri[1]], &p[tri[2]]],
+                &FACES,
+                &WHITE,
+            );
             for (c, px) in counts.iter_mut().zip(coverage(&fb)) {
                 *c += px;
             }
@@ -203,25 +336,44 @@ mod tests {
     #[test]
     fn zero_area_after_snapping_draws_nothing() {
         let mut fb = Framebuffer::new(8, 8, 0).unwrap();
-        let st = fragment_state(&fb);
-        let mut t = Target::new(&mut fb, &st);
         let (a, b, c) = (vertex(1.0, 1.0), vertex(6.0, 6.0), vertex(3.5, 3.5001));
-        draw_triangle(&mut t, [&a, &b, &c], Some([1.0; 4]));
+        draw(&mut fb, [&a, &b, &c], &FACES, &WHITE);
         assert!(coverage(&fb).iter().all(|&c| c == 0));
     }
 
     #[test]
-    fn smooth_colour_at_a_centre_is_the_exact_barycentric_value() {
+    fn culling_removes_the_named_faces() {
+        // In storage coordinates (y down) this triangle is counter-clockwise in GL terms
+        // when it turns clockwise on screen: (1,1) → (1,7) → (7,1).
+        let (a, b, c) = (vertex(1.0, 1.0), vertex(1.0, 7.0), vertex(7.0, 1.0));
+        for (cull, front_ccw, drawn) in [
+            (None, true, true),
+            (Some(CullFaceMode::Back), true, true),
+            (Some(CullFaceMode::Front), true, false),
+            (Some(CullFaceMode::Front), false, true),
+            (Some(CullFaceMode::FrontAndBack), true, false),
+        ] {
+            let mut fb = Framebuffer::new(8, 8, 0).unwrap();
+            draw(&mut fb, [&a, &b, &c], &Faces { cull, front_ccw }, &WHITE);
+            let any = coverage(&fb).iter().any(|&p| p == 1);
+            assert_eq!(any, drawn, "cull {cull:?} front_ccw {front_ccw}");
+        }
+    }
+
+    #[test]
+    fn smooth_colour_at_a_centre_is_the_barycentric_value() {
         let mut fb = Framebuffer::new(4, 4, 0).unwrap();
-        let st = fragment_state(&fb);
-        let mut t = Target::new(&mut fb, &st);
         let mut a = vertex(0.0, 0.0);
         let mut b = vertex(4.0, 0.0);
         let mut c = vertex(0.0, 4.0);
-        a.color = [0.0, 0.0, 0.0, 1.0];
-        b.color = [1.0, 0.0, 0.0, 1.0];
-        c.color = [0.0, 1.0, 0.0, 1.0];
-        draw_triangle(&mut t, [&a, &b, &c], None);
+        a.attr[..4].copy_from_slice(&[0.0, 0.0, 0.0, 1.0]);
+        b.attr[..4].copy_from_slice(&[1.0, 0.0, 0.0, 1.0]);
+        c.attr[..4].copy_from_slice(&[0.0, 1.0, 0.0, 1.0]);
+        let smooth = Shading::Smooth {
+            primary: 0,
+            secondary: None,
+        };
+        draw(&mut fb, [&a, &b, &c], &FACES, &smooth);
         // Pixel (1, 0) has its centre at (1.5, 0.5): red 1.5/4, green 0.5/4.
         let px = fb.color()[1];
         assert_eq!(px[0], unorm8(1.5 / 4.0));
