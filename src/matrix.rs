@@ -48,9 +48,11 @@ pub fn scale(m: &Mat4, x: f32, y: f32, z: f32) -> Mat4 {
 /// axis shorter than 1e-4 leaves the matrix unchanged (both as Mesa does). Returns None
 /// when there is no rotation to apply.
 pub fn rotation(angle: f32, x: f32, y: f32, z: f32) -> Option<Mat4> {
-    let radians = angle as f64 * std::f64::consts::PI / 180.0;
-    let s = radians.sin() as f32;
-    let c = radians.cos() as f32;
+    // Mesa takes sinf/cosf of the angle in radians computed in double and rounded to
+    // float (`m_matrix.c`); so do we, so that cos 60° is 0.49999997 here too.
+    let radians = (angle as f64 * std::f64::consts::PI / 180.0) as f32;
+    let s = radians.sin();
+    let c = radians.cos();
     let mut m = Mat4::IDENTITY.to_cols_array();
     // m[col * 4 + row]
     let at = |row: usize, col: usize| col * 4 + row;

@@ -11,14 +11,35 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The directory holding liblitgl.so for this build (target/<profile>).
+/// The directory holding liblitgl.so for this build (target/<profile>), after making
+/// sure the library there is current: `cargo test` builds the crate as an rlib for the
+/// tests but does not refresh the cdylib that the C programs link against, so the first
+/// call runs `cargo build --lib` for the same profile.
 pub fn lib_dir() -> PathBuf {
-    let exe = std::env::current_exe().expect("test executable path");
-    // target/<profile>/deps/<test>-<hash>
-    exe.parent()
-        .and_then(Path::parent)
-        .expect("target profile dir")
-        .to_path_buf()
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let exe = std::env::current_exe().expect("test executable path");
+            // target/<profile>/deps/<test>-<hash>
+            let dir = exe
+                .parent()
+                .and_then(Path::parent)
+                .expect("target profile dir");
+            let mut cmd = Command::new(env!("CARGO"));
+            cmd.args(["build", "--lib", "--quiet"]).current_dir(root());
+            if dir.file_name().is_some_and(|n| n == "release") {
+                cmd.arg("--release");
+            }
+            let status = cmd.status().expect("run cargo build");
+            assert!(status.success(), "cargo build --lib failed");
+            assert!(
+                dir.join("liblitgl.so").exists(),
+                "no liblitgl.so in {}",
+                dir.display()
+            );
+            dir.to_path_buf()
+        })
+        .clone()
 }
 
 /// A scratch directory under target/ for this test binary's outputs.
