@@ -48,7 +48,8 @@ pub fn fma(a: f32, b: f32, c: f32) -> f32 {
 pub struct PolygonOffset {
     /// GL_POLYGON_OFFSET_FACTOR.
     pub factor: f32,
-    /// GL_POLYGON_OFFSET_UNITS times the depth buffer's resolution.
+    /// GL_POLYGON_OFFSET_UNITS times twice the depth buffer's resolution, as gallium
+    /// scales it (`offset_units * mrd * 2`).
     pub units: f32,
 }
 
@@ -106,16 +107,18 @@ impl DrawState {
         } else {
             4
         };
-        // The depth buffer's resolution: the smallest difference it can hold.
+        // The depth buffer's resolution, 1 / (2^bits - 1) (24 bits without a depth
+        // buffer, as gallium assumes).
+        let resolution = 1.0 / fb.depth_max().max(1) as f64;
         let resolution = if fb.depth_bits() > 0 {
-            1.0 / fb.depth_max() as f32
+            resolution
         } else {
-            0.0
+            1.0 / 16777215.0
         };
         let offset = |on: bool| {
             on.then_some(PolygonOffset {
                 factor: r.offset_factor,
-                units: r.offset_units * resolution,
+                units: (r.offset_units as f64 * resolution * 2.0) as f32,
             })
         };
         let [range_min, range_max] = crate::get::WIDTH_RANGE;
@@ -145,9 +148,11 @@ impl DrawState {
         }
     }
 
-    /// Whether polygons must take Mesa's draw pipeline even without clipping.
+    /// Whether polygons must take Mesa's draw pipeline even without clipping: llvmpipe
+    /// leaves unfilled polygons to the draw module (`lp_state_rasterizer.c`), but does
+    /// polygon offset of filled ones itself.
     fn needs_pipeline(&self) -> bool {
-        self.polygon_mode != [PolygonMode::Fill; 2] || self.offset.iter().any(Option::is_some)
+        self.polygon_mode != [PolygonMode::Fill; 2]
     }
 
     /// The colour slots of one facing: (primary, secondary).
@@ -323,9 +328,9 @@ fn float_ccw(v: [&WinVertex; 3]) -> bool {
     ex * fy - ey * fx < 0.0
 }
 
-/// The polygon offset of a triangle (GL 1.5 §3.5.5): factor × the largest depth slope
-/// plus units × the depth resolution, computed from its window positions in float as
-/// Mesa's draw module does (`draw_pipe_offset.c`).
+/// The polygon offset of a triangle of an unfilled polygon (GL 1.5 §3.5.5): factor × the
+/// largest depth slope plus units, computed from its window positions in float as Mesa's
+/// draw module does (`draw_pipe_offset.c`), which then adds it to each vertex's z.
 fn depth_offset(offset: Option<PolygonOffset>, v: [&WinVertex; 3]) -> f32 {
     let Some(o) = offset else { return 0.0 };
     let (ex, ey, ez) = (v[0].x - v[2].x, v[0].y - v[2].y, v[0].z - v[2].z);
@@ -351,41 +356,51 @@ fn draw_fan_triangle(
     shading: [&Shading; 2],
 ) {
     if ds.polygon_mode == [PolygonMode::Fill; 2] {
-        let offset = depth_offset(ds.offset[2], v);
+        let offset = ds.offset[2].as_ref();
         raster::triangle::draw_triangle(target, v, &ds.faces, shading, offset);
         return;
     }
+    // The draw module's stages, in its order: cull, then offset, then unfilled.
     let (front, visible) = ds.faces.classify(float_ccw(v));
     if !visible {
         return;
     }
     let side = if front { 0 } else { 1 };
     let sh = shading[side];
-    match ds.polygon_mode[side] {
+    let mode = ds.polygon_mode[side];
+    let offset_index = match mode {
+        PolygonMode::Point => 0,
+        PolygonMode::Line => 1,
+        PolygonMode::Fill => 2,
+    };
+    let zoffset = depth_offset(ds.offset[offset_index], v);
+    let moved = v.map(|w| WinVertex {
+        z: (w.z + zoffset).clamp(0.0, 1.0),
+        ..*w
+    });
+    let v = [&moved[0], &moved[1], &moved[2]];
+    match mode {
         PolygonMode::Fill => {
-            let offset = depth_offset(ds.offset[2], v);
             // Culling was decided above; the fill rasterizer must not undo the choice of
             // face, so it gets this face's shading for both facings.
             let faces = Faces {
                 cull: None,
                 ..ds.faces
             };
-            raster::triangle::draw_triangle(target, v, &faces, [sh, sh], offset);
+            raster::triangle::draw_triangle(target, v, &faces, [sh, sh], None);
         }
         PolygonMode::Line => {
-            let offset = depth_offset(ds.offset[1], v);
             for k in 0..3 {
                 if edges & (1 << k) != 0 {
                     let (a, b) = (v[k], v[(k + 1) % 3]);
-                    raster::line::draw_line(target, a, b, ds.line_width, sh, offset);
+                    raster::line::draw_line(target, a, b, ds.line_width, sh, 0.0);
                 }
             }
         }
         PolygonMode::Point => {
-            let offset = depth_offset(ds.offset[0], v);
             for k in 0..3 {
                 if edges & (1 << k) != 0 {
-                    raster::point::draw_point(target, v[k], ds.point_size, sh, offset);
+                    raster::point::draw_point(target, v[k], ds.point_size, sh, 0.0);
                 }
             }
         }

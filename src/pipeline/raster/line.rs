@@ -167,14 +167,7 @@ fn parallelogram(a: &WinVertex, b: &WinVertex, width: f32) -> Option<([i64; 4], 
 
 /// Rasterizes the line from `a` to `b`, `width` pixels wide, coloured by `shading`
 /// (flat or smooth; lines are always front-facing).
-pub fn draw_line(
-    target: &mut Target,
-    a: &WinVertex,
-    b: &WinVertex,
-    width: f32,
-    shading: &Shading,
-    depth_offset: f32,
-) {
+pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, shading: &Shading) {
     let ok = |v: &WinVertex| v.is_finite() && v.x.abs() < MAX_COORD && v.y.abs() < MAX_COORD;
     if !ok(a) || !ok(b) || !width.is_finite() {
         return;
@@ -196,7 +189,7 @@ pub fn draw_line(
         (c - start) / len
     };
     let lerp = |t: f64, p: f32, q: f32| p as f64 + t * (q as f64 - p as f64);
-    let (za, zb) = (a.z + depth_offset, b.z + depth_offset);
+    let (za, zb) = (a.z, b.z);
     let channel = |t: f64, q: f64, slot: usize| {
         let ca = a.attr[slot] * a.inv_w;
         let cb = b.attr[slot] * b.inv_w;

@@ -15,9 +15,9 @@
 
 use super::{Edge, MAX_COORD, for_each_span, pixel_bounds};
 use crate::enums::CullFaceMode;
-use crate::pipeline::fma;
 use crate::pipeline::fragment::{Target, unorm8};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
+use crate::pipeline::{PolygonOffset, fma};
 
 /// Snaps a window coordinate to 24.8 fixed point with the pixel centre at 0.
 #[inline]
@@ -48,6 +48,19 @@ impl FloatPlane {
     #[inline]
     pub fn at(&self, px: f32, py: f32) -> f32 {
         fma(self.dady, py, fma(self.dadx, px, self.a0))
+    }
+}
+
+/// The window z of a triangle's fragments: its plane plus the polygon offset.
+struct DepthPlane {
+    plane: FloatPlane,
+    offset: f32,
+}
+
+impl DepthPlane {
+    #[inline]
+    fn at(&self, px: f32, py: f32) -> f32 {
+        self.plane.at(px, py) + self.offset
     }
 }
 
@@ -134,14 +147,28 @@ impl Faces {
     }
 }
 
+/// llvmpipe's polygon offset of a filled triangle (`lp_do_offset_tri`), from the
+/// reordered vertices: factor × the larger depth slope plus units, added to each
+/// fragment's interpolated z.
+fn fill_offset(v: [&WinVertex; 3], o: &PolygonOffset) -> f32 {
+    let (dx01, dy01, dz01) = (v[0].x - v[1].x, v[0].y - v[1].y, v[0].z - v[1].z);
+    let (dx20, dy20, dz20) = (v[2].x - v[0].x, v[2].y - v[0].y, v[2].z - v[0].z);
+    let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+    let dzdx = ((dz20 * dy01 - dy20 * dz01) * ooa).abs();
+    let dzdy = ((dx20 * dz01 - dz20 * dx01) * ooa).abs();
+    // An unordered comparison: NaN picks dzdx.
+    let max = if !(dzdx <= dzdy) { dzdx } else { dzdy };
+    o.units + max * o.factor
+}
+
 /// Rasterizes one triangle. `shading[0]` shades it when front-facing, `shading[1]` when
-/// back-facing; `depth_offset` is added to every vertex's window z (polygon offset).
+/// back-facing; `offset` is GL_POLYGON_OFFSET_FILL's offset when enabled.
 pub fn draw_triangle(
     target: &mut Target,
     v: [&WinVertex; 3],
     faces: &Faces,
     shading: [&Shading; 2],
-    depth_offset: f32,
+    offset: Option<&PolygonOffset>,
 ) {
     if !v
         .iter()
@@ -176,7 +203,12 @@ pub fn draw_triangle(
         return;
     };
     let setup = PlaneSetup::new(v);
-    let z = setup.plane([0, 1, 2].map(|i| v[i].z + depth_offset));
+    let z_plane = setup.plane([v[0].z, v[1].z, v[2].z]);
+    let zoffset = offset.map_or(0.0, |o| fill_offset(v, o));
+    let z = DepthPlane {
+        plane: z_plane,
+        offset: zoffset,
+    };
     let shading = shading[if front { 0 } else { 1 }];
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     match *shading {
@@ -282,7 +314,7 @@ mod tests {
     fn draw(fb: &mut Framebuffer, v: [&WinVertex; 3], faces: &Faces, shading: &Shading) {
         let st = fragment_state(fb);
         let mut t = Target::new(fb, &st);
-        draw_triangle(&mut t, v, faces, [shading, shading], 0.0);
+        draw_triangle(&mut t, v, faces, [shading, shading], None);
     }
 
     #[test]
