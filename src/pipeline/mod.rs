@@ -253,7 +253,7 @@ fn draw_shaded(ds: &DrawState, fb: &mut Framebuffer, mode: PrimitiveMode, v: &[S
             for s in v {
                 if s.clip_mask == 0 {
                     with_shadings(ds, &s.win, |sh| {
-                        raster::point::draw_point(&mut target, &s.win, ds.point_size, sh[0], 0.0)
+                        raster::point::draw_point(&mut target, &s.win, ds.point_size, sh[0])
                     });
                 }
             }
@@ -393,14 +393,14 @@ fn draw_fan_triangle(
             for k in 0..3 {
                 if edges & (1 << k) != 0 {
                     let (a, b) = (v[k], v[(k + 1) % 3]);
-                    raster::line::draw_line(target, a, b, ds.line_width, sh, 0.0);
+                    raster::line::draw_line(target, a, b, ds.line_width, sh);
                 }
             }
         }
         PolygonMode::Point => {
             for k in 0..3 {
                 if edges & (1 << k) != 0 {
-                    raster::point::draw_point(target, v[k], ds.point_size, sh, 0.0);
+                    raster::point::draw_point(target, v[k], ds.point_size, sh);
                 }
             }
         }
@@ -415,14 +415,14 @@ fn draw_line(
     shading: &Shading,
 ) {
     if a.clip_mask | b.clip_mask == 0 {
-        raster::line::draw_line(target, &a.win, &b.win, ds.line_width, shading, 0.0);
+        raster::line::draw_line(target, &a.win, &b.win, ds.line_width, shading);
         return;
     }
     if a.clip_mask & b.clip_mask != 0 {
         return;
     }
     if let Some((wa, wb)) = clip::clip_line(a, b, &ds.viewport, ds.attrs) {
-        raster::line::draw_line(target, &wa, &wb, ds.line_width, shading, 0.0);
+        raster::line::draw_line(target, &wa, &wb, ds.line_width, shading);
     }
 }
 

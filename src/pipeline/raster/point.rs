@@ -33,13 +33,7 @@ pub fn vertex_color(w: &WinVertex, shading: &Shading) -> [u8; 4] {
 }
 
 /// Rasterizes one point of `size` pixels at `w`.
-pub fn draw_point(
-    target: &mut Target,
-    w: &WinVertex,
-    size: f32,
-    shading: &Shading,
-    depth_offset: f32,
-) {
+pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shading) {
     if !w.is_finite() || w.x.abs() >= MAX_COORD || w.y.abs() >= MAX_COORD {
         return;
     }
@@ -55,7 +49,7 @@ pub fn draw_point(
     };
     let clip = target.clip_rect();
     let c = vertex_color(w, shading);
-    let z = w.z + depth_offset;
+    let z = w.z;
     // GL rows y0..y0+width, limited to the storage rows of the clip rectangle.
     let first = y0.max(fb_height - clip.y1 as i64);
     let last = (y0 + width).min(fb_height - clip.y0 as i64);
