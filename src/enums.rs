@@ -200,6 +200,8 @@ gl_enum! {
         PolygonSmooth = GL_POLYGON_SMOOTH_HINT,
         /// GL_FOG_HINT
         Fog = GL_FOG_HINT,
+        /// GL_PHONG_HINT_WIN (GL_WIN_phong_shading)
+        Phong = GL_PHONG_HINT_WIN,
     }
 }
 

@@ -94,6 +94,7 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
         GL_LINE_SMOOTH_HINT => enum_(s.hints.line_smooth.raw()),
         GL_POLYGON_SMOOTH_HINT => enum_(s.hints.polygon_smooth.raw()),
         GL_FOG_HINT => enum_(s.hints.fog.raw()),
+        GL_PHONG_HINT_WIN => enum_(s.hints.phong.raw()),
         GL_MAX_ELEMENTS_VERTICES | GL_MAX_ELEMENTS_INDICES => ints(&[3000]),
         _ => {
             let _ = fb;

@@ -95,8 +95,8 @@ pub mod strings {
     /// features litgl covers without gaps that matter here; the text names the rest.
     pub const VERSION: &str =
         "1.1 litgl 0.1.0 (OpenGL 1.5 fixed-function subset: no textures, selection or feedback)";
-    /// GL_EXTENSIONS.
-    pub const EXTENSIONS: &str = "";
+    /// GL_EXTENSIONS: per-pixel lighting with glShadeModel(GL_PHONG_WIN).
+    pub const EXTENSIONS: &str = "GL_WIN_phong_shading";
 }
 
 impl Context {
@@ -610,6 +610,7 @@ impl Context {
                 HintTarget::LineSmooth => &mut h.line_smooth,
                 HintTarget::PolygonSmooth => &mut h.polygon_smooth,
                 HintTarget::Fog => &mut h.fog,
+                HintTarget::Phong => &mut h.phong,
             } = mode;
             Ok(())
         })();

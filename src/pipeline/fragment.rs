@@ -52,10 +52,19 @@ pub fn unorm8x4(c: [f32; 4]) -> [u8; 4] {
     [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
 }
 
-/// A window z as a depth value of a buffer whose largest value is `max`.
+/// A window z as a depth value of a buffer whose largest value is `max`, clamped to
+/// [0, 1] first (NaN becomes 0). 24 bits: z·(2^24 − 1) rounded to nearest-even in float;
+/// 16 bits: llvmpipe's conversion, z·(1 − 2^-16) + 128 in float, whose low 16 mantissa
+/// bits are the value (round-to-nearest-even of z·65535.99...).
 #[inline]
 pub fn quantize_depth(z: f32, max: f32) -> u32 {
-    (z.clamp(0.0, 1.0) * max).round_ties_even() as u32
+    let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
+    if max == 65535.0 {
+        let t = z * (1.0 - 1.0 / 65536.0) + 128.0;
+        t.to_bits() & 0xffff
+    } else {
+        (z * max).round_ties_even() as u32
+    }
 }
 
 /// Where fragments go: the framebuffer's planes and the operations applied on the way.

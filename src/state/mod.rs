@@ -149,6 +149,8 @@ pub struct HintState {
     pub polygon_smooth: HintMode,
     /// GL_FOG_HINT. Default: GL_DONT_CARE.
     pub fog: HintMode,
+    /// GL_PHONG_HINT_WIN. Default: GL_DONT_CARE.
+    pub phong: HintMode,
 }
 
 impl Default for HintState {
@@ -159,6 +161,7 @@ impl Default for HintState {
             line_smooth: HintMode::DontCare,
             polygon_smooth: HintMode::DontCare,
             fog: HintMode::DontCare,
+            phong: HintMode::DontCare,
         }
     }
 }

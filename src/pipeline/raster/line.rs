@@ -9,12 +9,14 @@
 //!   the line leaves the diamond through its far side; the last pixel only when the line
 //!   reaches beyond it. The "is it needed" test is 22.3.6's sign test (newer Mesa differs).
 //! - Line snapping rounds ties away from zero, unlike triangles.
-//! - Attributes vary along the major axis only, perspective-correct for colours.
+//! - Attributes vary along the major axis only, perspective-correct for colours, with
+//!   llvmpipe's float setup and the same per-pixel evaluation as triangles (verified bit
+//!   for bit against Mesa on millions of pixels).
 
-use super::triangle::Shading;
+use super::triangle::{FloatPlane, Shading};
 use super::{Edge, MAX_COORD, for_each_span, pixel_bounds};
 use crate::pipeline::fragment::{Target, unorm8};
-use crate::pipeline::viewport::WinVertex;
+use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
 
 /// Rounds to the nearest integer, ties away from zero, in float (Mesa's `util_iround`).
 #[inline]
@@ -165,6 +167,51 @@ fn parallelogram(a: &WinVertex, b: &WinVertex, width: f32) -> Option<([i64; 4], 
     Some((xs, ys))
 }
 
+/// The attribute planes of a line (`lp_setup_line.c`, 22.3.6): built from the first
+/// vertex as submitted (the end-point swap of the edge setup does not apply), with the
+/// gradient along the major axis only, in this float order.
+struct LineSetup {
+    gx: f32,
+    gy: f32,
+    ooa: f32,
+    x1c: f32,
+    y1c: f32,
+}
+
+impl LineSetup {
+    fn new(a: &WinVertex, b: &WinVertex) -> LineSetup {
+        let dx = a.x - b.x;
+        let dy = a.y - b.y;
+        let ooa = 1.0 / (dx * dx + dy * dy);
+        let (gx, gy) = if dx.abs() >= dy.abs() {
+            let m = dy / dx;
+            (dx * (1.0 + m * m), 0.0)
+        } else {
+            let m = dx / dy;
+            (0.0, dy * (1.0 + m * m))
+        };
+        LineSetup {
+            gx,
+            gy,
+            ooa,
+            x1c: a.x - 0.5,
+            y1c: a.y - 0.5,
+        }
+    }
+
+    /// The plane of values `a1` at the first vertex and `a2` at the second.
+    fn plane(&self, a1: f32, a2: f32) -> FloatPlane {
+        let da = a1 - a2;
+        let dadx = (da * self.gx) * self.ooa;
+        let dady = (da * self.gy) * self.ooa;
+        FloatPlane {
+            a0: a1 - (dadx * self.x1c + dady * self.y1c),
+            dadx,
+            dady,
+        }
+    }
+}
+
 /// Rasterizes the line from `a` to `b`, `width` pixels wide, coloured by `shading`
 /// (flat or smooth; lines are always front-facing).
 pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, shading: &Shading) {
@@ -180,45 +227,46 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
     let Some(bounds) = pixel_bounds(&xs, &ys, &target.clip_rect()) else {
         return;
     };
-    // Attributes are a function of the major-axis coordinate of the pixel centre only.
-    let x_major = (a.x - b.x).abs() >= (a.y - b.y).abs();
-    let (start, end) = if x_major { (a.x, b.x) } else { (a.y, b.y) };
-    let (start, len) = (start as f64, (end - start) as f64);
-    let param = |px: i64, py: i64| {
-        let c = if x_major { px } else { py } as f64 + 0.5;
-        (c - start) / len
+    let setup = LineSetup::new(a, b);
+    let z = setup.plane(a.z, b.z);
+    let q = setup.plane(a.inv_w, b.inv_w);
+    let channel = |slot: usize| setup.plane(a.attr[slot] * a.inv_w, b.attr[slot] * b.inv_w);
+    let planes: Vec<FloatPlane> = match *shading {
+        Shading::Flat(_) => Vec::new(),
+        Shading::Smooth { primary, secondary } => {
+            let mut v: Vec<FloatPlane> = (0..4).map(|k| channel(primary + k)).collect();
+            if let Some(s) = secondary {
+                v.extend((0..4).map(|k| channel(s + k)));
+            }
+            v
+        }
+        Shading::PerFragment(_, count) => (0..count.min(MAX_ATTRS)).map(channel).collect(),
     };
-    let lerp = |t: f64, p: f32, q: f32| p as f64 + t * (q as f64 - p as f64);
-    let (za, zb) = (a.z, b.z);
-    let channel = |t: f64, q: f64, slot: usize| {
-        let ca = a.attr[slot] * a.inv_w;
-        let cb = b.attr[slot] * b.inv_w;
-        lerp(t, ca, cb) / q
-    };
+    let mut attr = [0.0f32; MAX_ATTRS];
     for_each_span(&edges, bounds, |py, x0, x1| {
+        let fy = py as f32;
         for px in x0..=x1 {
-            let t = param(px, py);
+            let fx = px as f32;
             let i = target.index(px as i32, py as i32);
-            if !target.depth_test(i, lerp(t, za, zb) as f32) {
+            if !target.depth_test(i, z.at(fx, fy) + 0.0) {
                 continue;
             }
             let c = match *shading {
                 Shading::Flat(c) => c,
-                Shading::Smooth { primary, secondary } => {
-                    let q = lerp(t, a.inv_w, b.inv_w);
+                Shading::Smooth { secondary, .. } => {
+                    let oow = 1.0 / q.at(fx, fy);
                     std::array::from_fn(|k| {
-                        let mut c = channel(t, q, primary + k);
-                        if let Some(s) = secondary {
-                            c += channel(t, q, s + k);
+                        let mut c = planes[k].at(fx, fy) * oow;
+                        if secondary.is_some() {
+                            c += planes[4 + k].at(fx, fy) * oow;
                         }
-                        unorm8(c as f32)
+                        unorm8(c)
                     })
                 }
-                Shading::PerFragment(shade, count) => {
-                    let q = lerp(t, a.inv_w, b.inv_w);
-                    let mut attr = [0.0f32; crate::pipeline::viewport::MAX_ATTRS];
-                    for (slot, v) in attr.iter_mut().enumerate().take(count) {
-                        *v = channel(t, q, slot) as f32;
+                Shading::PerFragment(shade, _) => {
+                    let oow = 1.0 / q.at(fx, fy);
+                    for (v, p) in attr.iter_mut().zip(&planes) {
+                        *v = p.at(fx, fy) * oow;
                     }
                     shade(&attr).map(unorm8)
                 }

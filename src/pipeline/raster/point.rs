@@ -1,11 +1,12 @@
 //! Points: GL's non-sprite ("legacy") square points as llvmpipe draws them
 //! (`lp_setup_point.c`), checked against Mesa in 810 cases (mesa-behavior.md §5.3).
 //!
-//! In GL window coordinates, with the position snapped to 1/256 pixel (ties away from
-//! zero): a point of odd width w is the w×w square centred on the pixel that holds it; of
-//! even width, the square centred on the pixel corner nearest to it. The width is the
-//! size rounded half down, at least 1. Points whose centre was outside the clip volume
-//! never get here.
+//! With the position snapped to 1/256 pixel (ties away from zero): a point of odd width w
+//! is the w×w square centred on the pixel that holds it; of even width, the square
+//! centred on the pixel corner nearest to it. The width is the size rounded half down, at
+//! least 1. The rule is applied in storage (y-down) coordinates, which decides ties as
+//! llvmpipe does (mesa-behavior.md §5.3 states it in GL coordinates, which is one row off
+//! at a y tie). Points whose centre was outside the clip volume never get here.
 
 use super::MAX_COORD;
 use super::line::round_away;
@@ -19,8 +20,28 @@ pub fn point_width(size: f32) -> i64 {
     (fixed >> 8).max(1)
 }
 
-/// The colour of a point, or of any fragment of a primitive with one vertex, from its
-/// shading.
+/// The colour of a point from its shading: a smooth colour makes a round trip through
+/// 1/w, as llvmpipe's perspective interpolation of a point's constant plane does
+/// ((c·q)·(1/q)); a flat one is the colour itself.
+pub fn point_color(w: &WinVertex, shading: &Shading) -> [u8; 4] {
+    match *shading {
+        Shading::Smooth { primary, secondary } => {
+            let q = w.inv_w;
+            let oow = 1.0 / q;
+            std::array::from_fn(|k| {
+                let mut c = (w.attr[primary + k] * q) * oow;
+                if let Some(s) = secondary {
+                    c += (w.attr[s + k] * q) * oow;
+                }
+                unorm8(c)
+            })
+        }
+        _ => vertex_color(w, shading),
+    }
+}
+
+/// The colour of a flat-shaded primitive from its provoking vertex: the colour itself,
+/// converted directly (primary plus secondary when there is one).
 pub fn vertex_color(w: &WinVertex, shading: &Shading) -> [u8; 4] {
     match *shading {
         Shading::Flat(c) => c,
@@ -38,26 +59,24 @@ pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shadi
         return;
     }
     let width = point_width(size);
-    let fb_height = target.height() as i64;
-    // Back to GL window coordinates (y up) for the placement rule.
+    // Snapped with ties away from zero in storage coordinates; the row is taken one
+    // fixed-point step up, which puts ties on the row llvmpipe picks.
     let xs = round_away(w.x * 256.0);
-    let ys = round_away((fb_height as f32 - w.y) * 256.0);
-    let (x0, y0) = if width & 1 == 1 {
-        ((xs >> 8) - (width - 1) / 2, (ys >> 8) - (width - 1) / 2)
-    } else {
-        (((xs + 128) >> 8) - width / 2, ((ys + 128) >> 8) - width / 2)
+    let ys = round_away(w.y * 256.0) - 1;
+    let first = |s: i64| {
+        if width & 1 == 1 {
+            (s >> 8) - (width - 1) / 2
+        } else {
+            ((s + 128) >> 8) - width / 2
+        }
     };
+    let (x0, y0) = (first(xs), first(ys));
     let clip = target.clip_rect();
-    let c = vertex_color(w, shading);
-    let z = w.z;
-    // GL rows y0..y0+width, limited to the storage rows of the clip rectangle.
-    let first = y0.max(fb_height - clip.y1 as i64);
-    let last = (y0 + width).min(fb_height - clip.y0 as i64);
-    for gy in first..last {
-        let row = fb_height - 1 - gy;
+    let c = point_color(w, shading);
+    for py in y0.max(clip.y0 as i64)..(y0 + width).min(clip.y1 as i64) {
         for px in x0.max(clip.x0 as i64)..(x0 + width).min(clip.x1 as i64) {
-            let i = target.index(px as i32, row as i32);
-            if target.depth_test(i, z) {
+            let i = target.index(px as i32, py as i32);
+            if target.depth_test(i, w.z) {
                 target.write_color(i, c);
             }
         }
