@@ -69,6 +69,8 @@ fn setup(ctx: &mut Context, l: &RefLight, local_viewer: bool, shade: u32) {
     ctx.matrix_mode(GL_MODELVIEW);
     ctx.set_enabled(GL_LIGHTING, true);
     ctx.set_enabled(GL_LIGHT0, true);
+    // The vertex normals below are not unit length.
+    ctx.set_enabled(GL_NORMALIZE, true);
     let p = l.position.map(|v| v as f32);
     ctx.light(GL_LIGHT0, GL_POSITION, &p);
     ctx.light(GL_LIGHT0, GL_SPOT_DIRECTION, &l.spot_dir.map(|v| v as f32));
@@ -133,7 +135,8 @@ fn compare_with_reference(
             let mut n = DVec3::ZERO;
             let mut e = DVec3::ZERO;
             for i in 0..3 {
-                n += DVec3::from_array(NORMALS[i].map(|v| v as f64)) * b[i];
+                // GL_NORMALIZE makes each vertex normal unit length before interpolation.
+                n += DVec3::from_array(NORMALS[i].map(|v| v as f64)).normalize() * b[i];
                 e += DVec3::from_array(VERTS[i].map(|v| v as f64)) * b[i];
             }
             let n = n.normalize() * if flip { -1.0 } else { 1.0 };
