@@ -398,9 +398,9 @@ fn draw_fan_triangle(
             }
         }
         PolygonMode::Point => {
-            for k in 0..3 {
+            for (k, w) in v.iter().enumerate() {
                 if edges & (1 << k) != 0 {
-                    raster::point::draw_point(target, v[k], ds.point_size, sh);
+                    raster::point::draw_point(target, w, ds.point_size, sh);
                 }
             }
         }

@@ -157,7 +157,11 @@ fn fill_offset(v: [&WinVertex; 3], o: &PolygonOffset) -> f32 {
     let dzdx = ((dz20 * dy01 - dy20 * dz01) * ooa).abs();
     let dzdy = ((dx20 * dz01 - dz20 * dx01) * ooa).abs();
     // An unordered comparison: NaN picks dzdx.
-    let max = if !(dzdx <= dzdy) { dzdx } else { dzdy };
+    let max = if dzdx > dzdy || dzdx.is_nan() || dzdy.is_nan() {
+        dzdx
+    } else {
+        dzdy
+    };
     o.units + max * o.factor
 }
 
@@ -387,7 +391,7 @@ mod tests {
         ] {
             let mut fb = Framebuffer::new(8, 8, 0).unwrap();
             draw(&mut fb, [&a, &b, &c], &Faces { cull, front_ccw }, &WHITE);
-            let any = coverage(&fb).iter().any(|&p| p == 1);
+            let any = coverage(&fb).contains(&1);
             assert_eq!(any, drawn, "cull {cull:?} front_ccw {front_ccw}");
         }
     }
