@@ -9,6 +9,8 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 const GL_PREAMBLE: &str = "\
+/* Defined by litgl's gl.h only: programs can tell litgl's extensions are there. */
+#define LITGL_GL_H 1
 #define GL_VERSION_1_1 1
 #ifndef GLAPI
 #define GLAPI extern

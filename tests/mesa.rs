@@ -1,6 +1,9 @@
-//! The comparison against Mesa: every C scene in tests/scenes/ is built against litgl and
-//! its image compared pixel by pixel with Mesa 22.3.6 llvmpipe's, committed as
-//! tests/mesa/<scene>.png (see tests/mesa/README.md for how they were made).
+//! The comparison against Mesa: every C scene in tests/scenes/ and every example in
+//! c_examples/ is built against litgl and its image compared pixel by pixel with Mesa
+//! 22.3.6 llvmpipe's, committed as tests/mesa/<scene>.png and
+//! tests/mesa/example_<name>.png (see tests/mesa/README.md for how they were made). The
+//! examples' litgl images are also kept in docs/gallery/ for the README, and checked to
+//! be current.
 //!
 //! Where Mesa's libOSMesa is installed, each scene is also built against Mesa and run, and
 //! the test fails when a committed reference is stale (LITGL_UPDATE_MESA=1 rewrites them);
@@ -65,9 +68,17 @@ fn known_differences() -> BTreeMap<String, (Tolerance, String)> {
     out
 }
 
-fn scenes() -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("tests/scenes"))
-        .expect("tests/scenes")
+/// A C program compared with Mesa: its source and the name of its reference image.
+struct Scene {
+    src: PathBuf,
+    name: String,
+    /// An example of c_examples/, whose litgl image also goes into the gallery.
+    example: bool,
+}
+
+fn c_files(dir: &str) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join(dir))
+        .unwrap_or_else(|e| panic!("{dir}: {e}"))
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x == "c"))
         .collect();
@@ -75,13 +86,31 @@ fn scenes() -> Vec<PathBuf> {
     v
 }
 
-/// Builds and runs `src` with `build`, returning its image.
-fn render(src: &Path, build: Build, out: &Path) -> Image {
-    let name = src.file_stem().unwrap().to_string_lossy().to_string();
+fn scenes() -> Vec<Scene> {
+    let stem = |p: &Path| p.file_stem().unwrap().to_string_lossy().to_string();
+    let mut v: Vec<Scene> = c_files("tests/scenes")
+        .into_iter()
+        .map(|src| Scene {
+            name: stem(&src),
+            src,
+            example: false,
+        })
+        .collect();
+    v.extend(c_files("c_examples").into_iter().map(|src| Scene {
+        name: format!("example_{}", stem(&src)),
+        src,
+        example: true,
+    }));
+    v
+}
+
+/// Builds and runs `scene` with `build`, returning its image.
+fn render(scene: &Scene, build: Build, out: &Path) -> Image {
     let tag = format!("{build:?}").to_lowercase();
-    let exe = out.join(format!("{name}.{tag}"));
-    let pam = out.join(format!("{name}.{tag}.pam"));
-    compile_c(src, &exe, build, &[root().join("tests/scenes")]);
+    let exe = out.join(format!("{}.{tag}", scene.name));
+    let pam = out.join(format!("{}.{tag}.pam", scene.name));
+    let include = scene.src.parent().expect("source directory").to_path_buf();
+    compile_c(&scene.src, &exe, build, &[include]);
     run(&exe, &[&pam]);
     read_pam(&pam)
 }
@@ -92,8 +121,12 @@ struct Outcome {
     failure: Option<String>,
 }
 
-fn check_scene(src: &Path, known: &BTreeMap<String, (Tolerance, String)>, osmesa: bool) -> Outcome {
-    let name = src.file_stem().unwrap().to_string_lossy().to_string();
+fn check_scene(
+    scene: &Scene,
+    known: &BTreeMap<String, (Tolerance, String)>,
+    osmesa: bool,
+) -> Outcome {
+    let name = scene.name.clone();
     let out = out_dir("mesa");
     let reference_path = root().join("tests/mesa").join(format!("{name}.png"));
     let update = std::env::var("LITGL_UPDATE_MESA").is_ok_and(|v| v == "1");
@@ -101,7 +134,7 @@ fn check_scene(src: &Path, known: &BTreeMap<String, (Tolerance, String)>, osmesa
 
     let mut reference = read_png(&reference_path);
     if osmesa {
-        let fresh = render(src, Build::Mesa, &out);
+        let fresh = render(scene, Build::Mesa, &out);
         if update {
             write_png(&reference_path, &fresh);
             reference = Some(fresh);
@@ -120,11 +153,24 @@ fn check_scene(src: &Path, known: &BTreeMap<String, (Tolerance, String)>, osmesa
         };
     };
 
-    let ours = render(src, Build::Litgl, &out);
+    let ours = render(scene, Build::Litgl, &out);
     if osmesa {
-        let abi = render(src, Build::MesaHeadersLitgl, &out);
+        let abi = render(scene, Build::MesaHeadersLitgl, &out);
         if abi != ours {
             failures.push("built with Mesa's headers, litgl draws a different image".into());
+        }
+    }
+    if scene.example {
+        let stem = scene.src.file_stem().unwrap().to_string_lossy().to_string();
+        let gallery = root().join("docs/gallery").join(format!("{stem}.png"));
+        if update {
+            std::fs::create_dir_all(gallery.parent().unwrap()).expect("docs/gallery");
+            write_png(&gallery, &ours);
+        } else if read_png(&gallery).as_ref() != Some(&ours) {
+            failures.push(format!(
+                "gallery image {} is missing or stale: re-run with LITGL_UPDATE_MESA=1",
+                gallery.display()
+            ));
         }
     }
     let diff = compare(&ours, &reference);
@@ -188,9 +234,7 @@ fn every_scene_matches_mesa() {
     assert!(!scenes.is_empty(), "no scenes found");
     for name in known.keys() {
         assert!(
-            scenes
-                .iter()
-                .any(|s| s.file_stem().is_some_and(|f| f == name.as_str())),
+            scenes.iter().any(|s| &s.name == name),
             "known_differences.txt names {name}, which is not a scene"
         );
     }

@@ -4,6 +4,8 @@
 #ifndef __gl_h_
 #define __gl_h_
 
+/* Defined by litgl's gl.h only: programs can tell litgl's extensions are there. */
+#define LITGL_GL_H 1
 #define GL_VERSION_1_1 1
 #ifndef GLAPI
 #define GLAPI extern

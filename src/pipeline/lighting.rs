@@ -20,10 +20,10 @@ use crate::state::lighting::{ColorControl, LightingState, Material};
 pub struct EyeLight {
     /// Eye-space position; w = 0 for a directional light.
     pub position: DVec4,
-    /// Unit spot direction.
-    pub spot_direction: DVec3,
-    /// cos(GL_SPOT_CUTOFF), or None for cutoff 180 (no spot).
-    pub cos_cutoff: Option<f64>,
+    /// Unit spot direction, normalized in float as Mesa does.
+    pub spot_direction: glam::Vec3,
+    /// cos(GL_SPOT_CUTOFF) in float, at least 0, or None for cutoff 180 (no spot).
+    pub cos_cutoff: Option<f32>,
     /// GL_SPOT_EXPONENT.
     pub spot_exponent: f64,
     /// Constant, linear and quadratic attenuation.
@@ -65,9 +65,13 @@ impl LightingSetup {
             .filter(|(_, on)| *on)
             .map(|(l, _)| EyeLight {
                 position: d4(l.position),
-                spot_direction: l.spot_direction.as_dvec3().normalize_or_zero(),
-                cos_cutoff: (l.spot_cutoff != 180.0)
-                    .then(|| (l.spot_cutoff as f64).to_radians().cos()),
+                spot_direction: normalize_f32(l.spot_direction),
+                // Mesa: cosf of the angle in radians rounded to float, clamped at 0
+                // (`light.c`).
+                cos_cutoff: (l.spot_cutoff != 180.0).then(|| {
+                    let radians = (l.spot_cutoff as f64 * std::f64::consts::PI / 180.0) as f32;
+                    radians.cos().max(0.0)
+                }),
                 spot_exponent: l.spot_exponent as f64,
                 attenuation: [
                     l.constant_attenuation as f64,
@@ -98,6 +102,12 @@ pub struct LitColor {
     pub secondary: DVec4,
 }
 
+/// Normalizes `v` in float, multiplying by 1/|v| (Mesa's NORMALIZE_3FV).
+fn normalize_f32(v: glam::Vec3) -> glam::Vec3 {
+    let len = v.dot(v).sqrt();
+    if len > 0.0 { v * (1.0 / len) } else { v }
+}
+
 /// Normalizes `v`, leaving a zero vector as it is.
 fn unit(v: DVec3) -> DVec3 {
     let len = v.length();
@@ -124,9 +134,15 @@ pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -
         let spot = match l.cos_cutoff {
             None => 1.0,
             Some(cos_cutoff) => {
-                let cos_angle = -vp.dot(l.spot_direction);
-                if cos_angle >= cos_cutoff {
-                    cos_angle.powf(l.spot_exponent)
+                // Inside the cone when −VP·d exceeds cos(cutoff), strictly, compared in
+                // float as Mesa's vertex program does (SLT); the factor itself is
+                // evaluated in double.
+                let vp32 = normalize_f32(vp.as_vec3());
+                let cos32 = -vp32.dot(l.spot_direction);
+                if cos32 > cos_cutoff {
+                    (-vp.dot(l.spot_direction.as_dvec3()))
+                        .abs()
+                        .powf(l.spot_exponent)
                 } else {
                     0.0
                 }
