@@ -38,9 +38,37 @@ use raster::triangle::{Faces, Shading};
 
 /// A fused multiply-add, a·b + c with one rounding, as llvmpipe's generated code uses it
 /// for the viewport transform and for evaluating attribute planes.
+///
+/// `f32::mul_add` is a library call on CPUs built for without FMA, far too slow per
+/// pixel, so this computes it in double precision instead: a·b is exact in f64, and the
+/// one rounding of the f64 sum can only make the final rounding to f32 wrong when the sum
+/// lands exactly half-way between two floats; then the sum's rounding error (TwoSum)
+/// tells which way the exact value lies. The result equals the true fused operation for
+/// every normal f32 result, on every machine.
 #[inline]
 pub fn fma(a: f32, b: f32, c: f32) -> f32 {
-    a.mul_add(b, c)
+    let p = a as f64 * b as f64;
+    let c = c as f64;
+    let s = p + c;
+    let r = s as f32;
+    // Half-way between two floats: the low 29 of the 52 mantissa bits are 1000...0.
+    if s.to_bits() & 0x1fff_ffff != 0x1000_0000 {
+        return r;
+    }
+    let bb = s - p;
+    let err = (p - (s - bb)) + (c - bb);
+    if err == 0.0 || !r.is_finite() {
+        return r;
+    }
+    // The exact value lies beyond s in the direction of err: take the neighbour of
+    // larger magnitude if err points away from zero, else the smaller one.
+    let want_larger = (err > 0.0) == (s > 0.0);
+    let is_larger = (r as f64).abs() > s.abs();
+    match (want_larger, is_larger) {
+        (true, false) => f32::from_bits(r.to_bits() + 1),
+        (false, true) => f32::from_bits(r.to_bits() - 1),
+        _ => r,
+    }
 }
 
 /// Polygon offset (GL 1.5 §3.5.5) as it applies to one polygon mode.
@@ -445,4 +473,58 @@ pub fn clip_rect(state: &State, fb: &Framebuffer) -> PixelRect {
         y1: fb.height() - gy0,
     }
     .intersect(&bounds)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fma;
+
+    #[test]
+    fn fma_equals_the_fused_operation() {
+        let mut state = 0x1234_5678_9abc_def0u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut checked = 0;
+        for i in 0..2_000_000 {
+            let r = next();
+            // Values of the kinds the pipeline uses: plane slopes and offsets, pixel
+            // coordinates, and random bit patterns of moderate exponent.
+            let a =
+                f32::from_bits(((r as u32) & 0x807f_ffff) | (((r >> 32) as u32 % 40 + 107) << 23));
+            let b = if i % 2 == 0 {
+                (r >> 40) as u16 as f32
+            } else {
+                f32::from_bits(
+                    ((r >> 16) as u32 & 0x807f_ffff) | (((r >> 50) as u32 % 40 + 107) << 23),
+                )
+            };
+            let c =
+                f32::from_bits((next() as u32 & 0x807f_ffff) | ((next() as u32 % 40 + 107) << 23));
+            assert_eq!(
+                fma(a, b, c).to_bits(),
+                a.mul_add(b, c).to_bits(),
+                "{a:e} {b:e} {c:e}"
+            );
+            checked += 1;
+        }
+        // Ties of the f64 sum, where a plain double evaluation rounds twice: 1.5 × b is
+        // exactly 1 + 2^-22 + 2^-24, half-way between two floats, and c = ±2^-60 is lost
+        // in the f64 sum but decides the correct result.
+        let b = 5592407.0 * 2f32.powi(-23);
+        let up = 1.0 + 3.0 * 2f32.powi(-23);
+        let down = 1.0 + 2f32.powi(-22);
+        assert_eq!(fma(1.5, b, 2f32.powi(-60)), up);
+        assert_eq!(fma(1.5, b, -(2f32.powi(-60))), down);
+        assert_eq!(1.5f32.mul_add(b, 2f32.powi(-60)), up);
+        assert_eq!(
+            (1.5 * b as f64 + 2f64.powi(-60)) as f32,
+            down,
+            "the naive form fails here"
+        );
+        assert!(checked > 0);
+    }
 }
