@@ -67,29 +67,63 @@ pub fn quantize_depth(z: f32, max: f32) -> u32 {
     }
 }
 
-/// Where fragments go: the framebuffer's planes and the operations applied on the way.
+/// One row of a target's pixels.
+type RowSlices<'a> = (&'a mut [[u8; 4]], &'a mut [u32]);
+
+/// Where fragments go: rows of the framebuffer's planes, and the operations applied on
+/// the way. A target may own only some rows (each drawing thread owns bands of rows);
+/// primitives are clipped to the rows it owns.
 pub struct Target<'a> {
-    color: &'a mut [[u8; 4]],
-    depth: &'a mut [u32],
-    width: usize,
+    rows: Vec<Option<RowSlices<'a>>>,
     height: i32,
     /// The fragment operations.
     pub state: FragmentState,
 }
 
-impl<'a> Target<'a> {
-    /// A target writing into `fb` with `state`.
-    pub fn new(fb: &'a mut Framebuffer, state: &FragmentState) -> Target<'a> {
-        let width = fb.width() as usize;
-        let height = fb.height();
-        let (color, depth) = fb.planes_mut();
-        Target {
-            color,
-            depth,
-            width,
+/// The rows of height `band` that thread `index` of `count` owns: bands are dealt out
+/// in turn, so that any part of the framebuffer is spread over all threads.
+pub fn owns_row(row: usize, band: usize, index: usize, count: usize) -> bool {
+    (row / band) % count == index
+}
+
+/// Splits `fb` into `count` targets that own interleaved bands of `band` rows.
+pub fn split_targets<'a>(
+    fb: &'a mut Framebuffer,
+    state: &FragmentState,
+    count: usize,
+    band: usize,
+) -> Vec<Target<'a>> {
+    let width = fb.width() as usize;
+    let height = fb.height();
+    let (color, depth) = fb.planes_mut();
+    let mut targets: Vec<Target<'a>> = (0..count)
+        .map(|_| Target {
+            rows: Vec::with_capacity(height as usize),
             height,
             state: *state,
+        })
+        .collect();
+    if width == 0 {
+        return targets;
+    }
+    let mut depth_rows = depth.chunks_mut(width);
+    for (row, color_row) in color.chunks_mut(width).enumerate() {
+        let depth_row: &mut [u32] = depth_rows.next().unwrap_or_default();
+        let owner = (row / band) % count;
+        let mut slices = Some((color_row, depth_row));
+        for (t, target) in targets.iter_mut().enumerate() {
+            target
+                .rows
+                .push(if t == owner { slices.take() } else { None });
         }
+    }
+    targets
+}
+
+impl<'a> Target<'a> {
+    /// A target writing every row of `fb` with `state`.
+    pub fn new(fb: &'a mut Framebuffer, state: &FragmentState) -> Target<'a> {
+        split_targets(fb, state, 1, 1).pop().expect("one target")
     }
 
     /// The framebuffer's height in pixels.
@@ -104,42 +138,102 @@ impl<'a> Target<'a> {
         self.state.clip_rect
     }
 
-    /// The storage index of pixel (x, y); the caller keeps (x, y) inside `clip_rect`.
+    /// Row `y` for writing fragments, if this target owns it.
     #[inline]
-    pub fn index(&self, x: i32, y: i32) -> usize {
-        y as usize * self.width + x as usize
+    pub fn row(&mut self, y: i64) -> Option<RowMut<'_>> {
+        let state = &self.state;
+        let (color, depth) = self.rows.get_mut(y as usize)?.as_mut()?;
+        Some(RowMut {
+            color,
+            depth,
+            state,
+        })
     }
+}
 
-    /// The depth test at `index` for window depth `z`: returns whether the fragment
+/// One row of a target, borrowed for writing fragments into.
+pub struct RowMut<'r> {
+    color: &'r mut [[u8; 4]],
+    depth: &'r mut [u32],
+    state: &'r FragmentState,
+}
+
+impl RowMut<'_> {
+    /// The depth test at column `x` for window depth `z`: returns whether the fragment
     /// survives, and writes its depth when it does and the mask allows.
     #[inline]
-    pub fn depth_test(&mut self, index: usize, z: f32) -> bool {
+    pub fn depth_test(&mut self, x: usize, z: f32) -> bool {
         let Some(func) = self.state.depth_func else {
             return true;
         };
         let q = quantize_depth(z, self.state.depth_max);
-        if !func.passes(q, self.depth[index]) {
+        if !func.passes(q, self.depth[x]) {
             return false;
         }
         if self.state.depth_write {
-            self.depth[index] = q;
+            self.depth[x] = q;
         }
         true
     }
 
-    /// Writes a fragment's colour at `index`, honouring the colour mask.
+    /// Writes a fragment's colour at column `x`, honouring the colour mask.
     #[inline]
-    pub fn write_color(&mut self, index: usize, c: [u8; 4]) {
+    pub fn write_color(&mut self, x: usize, c: [u8; 4]) {
         let m = self.state.color_mask;
         if m == [true; 4] {
-            self.color[index] = c;
+            self.color[x] = c;
         } else {
-            let px = &mut self.color[index];
+            let px = &mut self.color[x];
             for i in 0..4 {
                 if m[i] {
                     px[i] = c[i];
                 }
             }
+        }
+    }
+
+    /// Columns `x0..=x1` of one depth and one colour: the common case of flat or
+    /// constant-colour polygons at constant depth, in a loop the compiler can vectorize.
+    pub fn fill_constant(&mut self, x0: usize, x1: usize, z: f32, c: [u8; 4]) {
+        if self.state.color_mask != [true; 4] {
+            for x in x0..=x1 {
+                if self.depth_test(x, z) {
+                    self.write_color(x, c);
+                }
+            }
+            return;
+        }
+        let color = &mut self.color[x0..=x1];
+        let Some(func) = self.state.depth_func else {
+            color.fill(c);
+            return;
+        };
+        let q = quantize_depth(z, self.state.depth_max);
+        let depth = &mut self.depth[x0..=x1];
+        let write = self.state.depth_write;
+        // One loop per comparison, so that each compiles to straight-line vector code.
+        macro_rules! run {
+            ($pass:expr) => {{
+                let pass = $pass;
+                for (d, px) in depth.iter_mut().zip(color.iter_mut()) {
+                    if pass(q, *d) {
+                        if write {
+                            *d = q;
+                        }
+                        *px = c;
+                    }
+                }
+            }};
+        }
+        match func {
+            DepthFunc::Never => {}
+            DepthFunc::Less => run!(|a: u32, b: u32| a < b),
+            DepthFunc::Equal => run!(|a: u32, b: u32| a == b),
+            DepthFunc::Lequal => run!(|a: u32, b: u32| a <= b),
+            DepthFunc::Greater => run!(|a: u32, b: u32| a > b),
+            DepthFunc::Notequal => run!(|a: u32, b: u32| a != b),
+            DepthFunc::Gequal => run!(|a: u32, b: u32| a >= b),
+            DepthFunc::Always => run!(|_: u32, _: u32| true),
         }
     }
 }

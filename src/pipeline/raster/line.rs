@@ -244,11 +244,13 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
     };
     let mut attr = [0.0f32; MAX_ATTRS];
     for_each_span(&edges, bounds, |py, x0, x1| {
+        let Some(mut row) = target.row(py) else {
+            return;
+        };
         let fy = py as f32;
         for px in x0..=x1 {
             let fx = px as f32;
-            let i = target.index(px as i32, py as i32);
-            if !target.depth_test(i, z.at(fx, fy) + 0.0) {
+            if !row.depth_test(px as usize, z.at(fx, fy) + 0.0) {
                 continue;
             }
             let c = match *shading {
@@ -271,7 +273,7 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
                     shade(&attr).map(unorm8)
                 }
             };
-            target.write_color(i, c);
+            row.write_color(px as usize, c);
         }
     });
 }

@@ -74,10 +74,12 @@ pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shadi
     let clip = target.clip_rect();
     let c = point_color(w, shading);
     for py in y0.max(clip.y0 as i64)..(y0 + width).min(clip.y1 as i64) {
+        let Some(mut row) = target.row(py) else {
+            continue;
+        };
         for px in x0.max(clip.x0 as i64)..(x0 + width).min(clip.x1 as i64) {
-            let i = target.index(px as i32, py as i32);
-            if target.depth_test(i, w.z) {
-                target.write_color(i, c);
+            if row.depth_test(px as usize, w.z) {
+                row.write_color(px as usize, c);
             }
         }
     }

@@ -44,6 +44,12 @@ pub struct FloatPlane {
 }
 
 impl FloatPlane {
+    /// Whether the plane has the same value everywhere.
+    #[inline]
+    pub fn is_constant(&self) -> bool {
+        self.dadx == 0.0 && self.dady == 0.0
+    }
+
     /// The value at pixel (px, py), as llvmpipe's fragment code evaluates it.
     #[inline]
     pub fn at(&self, px: f32, py: f32) -> f32 {
@@ -215,43 +221,47 @@ pub fn draw_triangle(
     };
     let shading = shading[if front { 0 } else { 1 }];
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
-    match *shading {
-        Shading::Flat(c) => {
-            for_each_span(&edges, bounds, |py, x0, x1| {
-                let fy = py as f32;
-                for px in x0..=x1 {
-                    let i = target.index(px as i32, py as i32);
-                    if target.depth_test(i, z.at(px as f32, fy)) {
-                        target.write_color(i, c);
-                    }
-                }
-            });
-        }
+    // A plane with zero slopes evaluates to its a0 exactly at every pixel
+    // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
+    let z_const = z.plane.is_constant().then(|| z.at(0.0, 0.0));
+    let flat_color = match *shading {
+        Shading::Flat(c) => Some(c),
         Shading::Smooth { primary, secondary } => {
             let q = setup.plane(w);
             let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
             let prim: [FloatPlane; 4] = std::array::from_fn(|k| channel(primary + k));
             let sec: Option<[FloatPlane; 4]> =
                 secondary.map(|s| std::array::from_fn(|k| channel(s + k)));
-            for_each_span(&edges, bounds, |py, x0, x1| {
-                let fy = py as f32;
-                for px in x0..=x1 {
-                    let fx = px as f32;
-                    let i = target.index(px as i32, py as i32);
-                    if !target.depth_test(i, z.at(fx, fy)) {
-                        continue;
+            let constant = q.is_constant()
+                && prim.iter().all(FloatPlane::is_constant)
+                && sec.iter().flatten().all(FloatPlane::is_constant);
+            let color_at = |fx: f32, fy: f32| -> [u8; 4] {
+                let oow = 1.0 / q.at(fx, fy);
+                std::array::from_fn(|k| {
+                    let mut c = prim[k].at(fx, fy) * oow;
+                    if let Some(sec) = &sec {
+                        c += sec[k].at(fx, fy) * oow;
                     }
-                    let oow = 1.0 / q.at(fx, fy);
-                    let c: [u8; 4] = std::array::from_fn(|k| {
-                        let mut c = prim[k].at(fx, fy) * oow;
-                        if let Some(sec) = &sec {
-                            c += sec[k].at(fx, fy) * oow;
+                    unorm8(c)
+                })
+            };
+            if constant {
+                Some(color_at(0.0, 0.0))
+            } else {
+                for_each_span(&edges, bounds, |py, x0, x1| {
+                    let Some(mut row) = target.row(py) else {
+                        return;
+                    };
+                    let fy = py as f32;
+                    for px in x0..=x1 {
+                        let fx = px as f32;
+                        if row.depth_test(px as usize, z.at(fx, fy)) {
+                            row.write_color(px as usize, color_at(fx, fy));
                         }
-                        unorm8(c)
-                    });
-                    target.write_color(i, c);
-                }
-            });
+                    }
+                });
+                None
+            }
         }
         Shading::PerFragment(shade, count) => {
             let q = setup.plane(w);
@@ -260,22 +270,42 @@ pub fn draw_triangle(
                 .collect();
             let mut attr = [0.0f32; MAX_ATTRS];
             for_each_span(&edges, bounds, |py, x0, x1| {
+                let Some(mut row) = target.row(py) else {
+                    return;
+                };
                 let fy = py as f32;
                 for px in x0..=x1 {
                     let fx = px as f32;
-                    let i = target.index(px as i32, py as i32);
-                    if !target.depth_test(i, z.at(fx, fy)) {
+                    if !row.depth_test(px as usize, z.at(fx, fy)) {
                         continue;
                     }
                     let oow = 1.0 / q.at(fx, fy);
                     for (a, p) in attr.iter_mut().zip(&planes) {
                         *a = p.at(fx, fy) * oow;
                     }
-                    let c = shade(&attr);
-                    target.write_color(i, [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]);
+                    row.write_color(px as usize, shade(&attr).map(unorm8));
                 }
             });
+            None
         }
+    };
+    if let Some(c) = flat_color {
+        for_each_span(&edges, bounds, |py, x0, x1| {
+            let Some(mut row) = target.row(py) else {
+                return;
+            };
+            match z_const {
+                Some(zc) => row.fill_constant(x0 as usize, x1 as usize, zc, c),
+                None => {
+                    let fy = py as f32;
+                    for px in x0..=x1 {
+                        if row.depth_test(px as usize, z.at(px as f32, fy)) {
+                            row.write_color(px as usize, c);
+                        }
+                    }
+                }
+            }
+        });
     }
 }
 
