@@ -11,6 +11,9 @@
 //! same image as litgl's headers (ABI compatibility). With LITGL_REQUIRE_OSMESA=1 (CI) a
 //! missing OSMesa is a failure, never a skip.
 //!
+//! Every litgl image is also drawn again with LITGL_THREADS=1 and must be identical to the
+//! one drawn with the default thread count.
+//!
 //! Tolerance (the core issue's target): a scene passes when at most 0.1% of its pixels
 //! differ and none by more than 1 in any channel. One level of difference is the
 //! rounding of a value that lands within about 1e-5 of a half-way point, where Mesa's
@@ -115,6 +118,14 @@ fn render(scene: &Scene, build: Build, out: &Path) -> Image {
     read_pam(&pam)
 }
 
+/// Runs the litgl build of `scene` (made by `render`) again on one thread.
+fn rerun_single_threaded(scene: &Scene, out: &Path) -> Image {
+    let exe = out.join(format!("{}.litgl", scene.name));
+    let pam = out.join(format!("{}.litgl1.pam", scene.name));
+    run_env(&exe, &[&pam], &[("LITGL_THREADS", "1")]);
+    read_pam(&pam)
+}
+
 struct Outcome {
     name: String,
     line: String,
@@ -154,6 +165,9 @@ fn check_scene(
     };
 
     let ours = render(scene, Build::Litgl, &out);
+    if rerun_single_threaded(scene, &out) != ours {
+        failures.push("one thread draws a different image than the default thread count".into());
+    }
     if osmesa {
         let abi = render(scene, Build::MesaHeadersLitgl, &out);
         if abi != ours {

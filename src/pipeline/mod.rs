@@ -202,21 +202,88 @@ pub struct Scratch {
     shaded: Vec<ShadedVertex>,
 }
 
+/// How many threads draw: LITGL_THREADS if set (at least 1), else the machine's cores.
+pub fn thread_count() -> usize {
+    static COUNT: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *COUNT.get_or_init(|| {
+        std::env::var("LITGL_THREADS")
+            .ok()
+            .and_then(|v| v.parse::<usize>().ok())
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .clamp(1, 64)
+    })
+}
+
+/// Rows per band when threads share the framebuffer.
+const BAND_ROWS: usize = 16;
+/// Batches with fewer vertices are shaded on one thread.
+const PARALLEL_VERTICES: usize = 2048;
+/// Batches whose primitives cover fewer pixels than this (by their bounding box) are
+/// rasterized on one thread: starting a thread costs more than it saves.
+const PARALLEL_PIXELS: f32 = 65536.0;
+
 /// Draws every draw of `batch` into `fb`.
+///
+/// Vertices are shaded once (in parallel chunks for large batches); then each thread
+/// rasterizes every primitive of the batch, in order, into the bands of rows it owns
+/// (`fragment::split_targets`). Each pixel is written by one thread only and in
+/// primitive order, so the image is the same for any number of threads.
 pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: &mut Scratch) {
     if ds.fragment.clip_rect.is_empty() {
         return;
     }
-    for draw in batch.draws() {
-        scratch.shaded.clear();
-        transform::shade_vertices(
-            ds,
-            batch,
-            draw.start..draw.start + draw.count,
-            &mut scratch.shaded,
-        );
-        draw_shaded(ds, fb, draw.mode, &scratch.shaded);
+    let threads = thread_count();
+    let total = batch.vertices().len();
+    scratch.shaded.clear();
+    scratch.shaded.resize(total, ShadedVertex::default());
+    if threads > 1 && total >= PARALLEL_VERTICES {
+        let chunk = total.div_ceil(threads);
+        std::thread::scope(|s| {
+            for (i, part) in scratch.shaded.chunks_mut(chunk).enumerate() {
+                s.spawn(move || transform::shade_vertices(ds, batch, i * chunk, part));
+            }
+        });
+    } else {
+        transform::shade_vertices(ds, batch, 0, &mut scratch.shaded);
     }
+    let shaded = &scratch.shaded;
+    let draw_all = |target: &mut fragment::Target| {
+        for draw in batch.draws() {
+            let v = &shaded[draw.start..draw.start + draw.count];
+            draw_shaded(ds, target, draw.mode, v);
+        }
+    };
+    if threads > 1 && covered_area(shaded) >= PARALLEL_PIXELS {
+        let mut targets = fragment::split_targets(fb, &ds.fragment, threads, BAND_ROWS);
+        std::thread::scope(|s| {
+            let mut rest = targets.iter_mut();
+            let first = rest.next();
+            for t in rest {
+                s.spawn(move || draw_all(t));
+            }
+            if let Some(t) = first {
+                draw_all(t);
+            }
+        });
+    } else {
+        draw_all(&mut fragment::Target::new(fb, &ds.fragment));
+    }
+}
+
+/// The area of the bounding box of the vertices inside the clip volume, a cheap bound
+/// on the work of rasterizing them (vertices outside count as covering the window).
+fn covered_area(v: &[ShadedVertex]) -> f32 {
+    let (mut x0, mut y0, mut x1, mut y1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
+    for s in v {
+        if s.clip_mask != 0 {
+            return f32::MAX;
+        }
+        x0 = x0.min(s.win.x);
+        x1 = x1.max(s.win.x);
+        y0 = y0.min(s.win.y);
+        y1 = y1.max(s.win.y);
+    }
+    if x1 < x0 { 0.0 } else { (x1 - x0) * (y1 - y0) }
 }
 
 /// The per-fragment lighting of GL_PHONG_WIN for one facing: the interpolated normal is
@@ -274,14 +341,18 @@ fn with_shadings<R>(
 }
 
 /// Decomposes one draw of shaded vertices and rasterizes its primitives.
-fn draw_shaded(ds: &DrawState, fb: &mut Framebuffer, mode: PrimitiveMode, v: &[ShadedVertex]) {
-    let mut target = fragment::Target::new(fb, &ds.fragment);
+fn draw_shaded(
+    ds: &DrawState,
+    target: &mut fragment::Target,
+    mode: PrimitiveMode,
+    v: &[ShadedVertex],
+) {
     match mode {
         PrimitiveMode::Points => {
             for s in v {
                 if s.clip_mask == 0 {
                     with_shadings(ds, &s.win, |sh| {
-                        raster::point::draw_point(&mut target, &s.win, ds.point_size, sh[0])
+                        raster::point::draw_point(target, &s.win, ds.point_size, sh[0])
                     });
                 }
             }
@@ -289,7 +360,7 @@ fn draw_shaded(ds: &DrawState, fb: &mut Framebuffer, mode: PrimitiveMode, v: &[S
         PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
             assembly::for_each_line(mode, v.len(), |a, b| {
                 with_shadings(ds, &v[b].win, |sh| {
-                    draw_line(ds, &mut target, &v[a], &v[b], sh[0])
+                    draw_line(ds, target, &v[a], &v[b], sh[0])
                 });
             });
         }
@@ -305,7 +376,7 @@ fn draw_shaded(ds: &DrawState, fb: &mut Framebuffer, mode: PrimitiveMode, v: &[S
             assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
                 let t = [&v[tri[0]], &v[tri[1]], &v[tri[2]]];
                 with_shadings(ds, &v[provoking].win, |sh| {
-                    draw_polygon(ds, &mut target, t, edges, sh)
+                    draw_polygon(ds, target, t, edges, sh)
                 });
             });
         }

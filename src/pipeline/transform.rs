@@ -171,25 +171,38 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
     }
 }
 
-/// Transforms and shades the vertices `range` of `batch`, appending the results to `out`.
-pub fn shade_vertices(
-    ds: &DrawState,
-    batch: &Batch,
-    range: std::ops::Range<usize>,
-    out: &mut Vec<ShadedVertex>,
-) {
+/// The shaded vertex of an unlit vertex at clip position `clip` with `color`. Vertices
+/// outside the clip volume get no window position: only the clipper's new vertices,
+/// computed from clip coordinates, are ever rasterized in their place.
+#[inline]
+fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes) -> ShadedVertex {
+    let clip_mask = clip_mask(&clip);
+    let win = if clip_mask == 0 {
+        ds.viewport.to_window(&clip, attr)
+    } else {
+        WinVertex {
+            attr,
+            ..WinVertex::default()
+        }
+    };
+    ShadedVertex {
+        clip,
+        clip_mask,
+        win,
+    }
+}
+
+/// Transforms and shades the vertices of `batch` from index `start` on into `out`, one
+/// for each slot of `out`.
+pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [ShadedVertex]) {
+    let range = start..start + out.len();
     let vertices: &[BatchVertex] = &batch.vertices()[range.clone()];
-    out.reserve(vertices.len());
     let Some(lit) = &ds.lighting else {
-        for v in vertices {
+        for (v, o) in vertices.iter().zip(out.iter_mut()) {
             let clip = transform_point(&ds.mvp, v.position);
             let mut attr = [0.0; MAX_ATTRS];
             put(&mut attr, slots::FRONT, v.color.as_dvec4());
-            out.push(ShadedVertex {
-                clip,
-                clip_mask: clip_mask(&clip),
-                win: ds.viewport.to_window(&clip, attr),
-            });
+            *o = finish(ds, clip, attr);
         }
         return;
     };
@@ -203,7 +216,7 @@ pub fn shade_vertices(
         apply_change(&mut materials, c);
         next_change += 1;
     }
-    for (offset, v) in vertices.iter().enumerate() {
+    for (offset, (v, o)) in vertices.iter().zip(out.iter_mut()).enumerate() {
         let index = range.start + offset;
         while next_change < changes.len() && changes[next_change].vertex <= index {
             apply_change(&mut materials, &changes[next_change]);
@@ -232,11 +245,7 @@ pub fn shade_vertices(
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
             }
         }
-        out.push(ShadedVertex {
-            clip,
-            clip_mask: clip_mask(&clip),
-            win: ds.viewport.to_window(&clip, attr),
-        });
+        *o = finish(ds, clip, attr);
     }
 }
 

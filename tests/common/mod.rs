@@ -118,7 +118,17 @@ pub fn compile_c(src: &Path, exe: &Path, build: Build, include_dirs: &[PathBuf])
 
 /// Runs `exe` with `args`, asserting exit status 0; returns stderr.
 pub fn run(exe: &Path, args: &[&Path]) -> String {
-    let out = Command::new(exe).args(args).output().expect("run program");
+    run_env(exe, args, &[])
+}
+
+/// Runs `exe` with `args` and extra environment variables, asserting exit status 0;
+/// returns stderr.
+pub fn run_env(exe: &Path, args: &[&Path], env: &[(&str, &str)]) -> String {
+    let out = Command::new(exe)
+        .args(args)
+        .envs(env.iter().copied())
+        .output()
+        .expect("run program");
     let stderr = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(
         out.status.success(),
