@@ -234,19 +234,23 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     }
     let threads = thread_count();
     let total = batch.vertices().len();
-    scratch.shaded.clear();
-    scratch.shaded.resize(total, ShadedVertex::default());
+    // Every slot up to `total` is overwritten by shading, so the buffer is only grown,
+    // never cleared.
+    if scratch.shaded.len() < total {
+        scratch.shaded.resize(total, ShadedVertex::default());
+    }
+    let shaded = &mut scratch.shaded[..total];
     if threads > 1 && total >= PARALLEL_VERTICES {
         let chunk = total.div_ceil(threads);
         std::thread::scope(|s| {
-            for (i, part) in scratch.shaded.chunks_mut(chunk).enumerate() {
+            for (i, part) in shaded.chunks_mut(chunk).enumerate() {
                 s.spawn(move || transform::shade_vertices(ds, batch, i * chunk, part));
             }
         });
     } else {
-        transform::shade_vertices(ds, batch, 0, &mut scratch.shaded);
+        transform::shade_vertices(ds, batch, 0, shaded);
     }
-    let shaded = &scratch.shaded;
+    let shaded = &*shaded;
     let draw_all = |target: &mut fragment::Target| {
         for draw in batch.draws() {
             let v = &shaded[draw.start..draw.start + draw.count];
@@ -274,14 +278,20 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
 /// on the work of rasterizing them (vertices outside count as covering the window).
 fn covered_area(v: &[ShadedVertex]) -> f32 {
     let (mut x0, mut y0, mut x1, mut y1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
-    for s in v {
-        if s.clip_mask != 0 {
-            return f32::MAX;
+    for chunk in v.chunks(256) {
+        for s in chunk {
+            if s.clip_mask != 0 {
+                return f32::MAX;
+            }
+            x0 = x0.min(s.win.x);
+            x1 = x1.max(s.win.x);
+            y0 = y0.min(s.win.y);
+            y1 = y1.max(s.win.y);
         }
-        x0 = x0.min(s.win.x);
-        x1 = x1.max(s.win.x);
-        y0 = y0.min(s.win.y);
-        y1 = y1.max(s.win.y);
+        // Enough is known once the bound passes the threshold.
+        if (x1 - x0) * (y1 - y0) >= PARALLEL_PIXELS {
+            return PARALLEL_PIXELS;
+        }
     }
     if x1 < x0 { 0.0 } else { (x1 - x0) * (y1 - y0) }
 }

@@ -216,11 +216,22 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
         apply_change(&mut materials, c);
         next_change += 1;
     }
+    // Lit vertices that repeat (GL_TRIANGLES meshes send each vertex several times) are
+    // shaded once: shading is a pure function of the vertex and the materials, so a
+    // small cache keyed by the vertex's exact bits changes no result. It is dropped at
+    // every material change.
+    let mut cache = VertexCache::new();
     for (offset, (v, o)) in vertices.iter().zip(out.iter_mut()).enumerate() {
         let index = range.start + offset;
         while next_change < changes.len() && changes[next_change].vertex <= index {
             apply_change(&mut materials, &changes[next_change]);
             next_change += 1;
+            cache.clear();
+        }
+        let key = VertexCache::key(v);
+        if let Some(hit) = cache.get(&key) {
+            *o = *hit;
+            continue;
         }
         let clip = transform_point(&ds.mvp, v.position);
         let eye = lit.eye_position(v.position);
@@ -246,6 +257,55 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
             }
         }
         *o = finish(ds, clip, attr);
+        cache.put(key, o);
+    }
+}
+
+/// A direct-mapped cache of shaded vertices, keyed by the bits of a vertex's position,
+/// normal and colour.
+struct VertexCache {
+    entries: Vec<Option<([u32; 11], ShadedVertex)>>,
+}
+
+impl VertexCache {
+    const SIZE: usize = 1024;
+
+    fn new() -> VertexCache {
+        VertexCache {
+            entries: vec![None; Self::SIZE],
+        }
+    }
+
+    fn key(v: &BatchVertex) -> [u32; 11] {
+        let p = v.position.to_array().map(f32::to_bits);
+        let n = v.normal.to_array().map(f32::to_bits);
+        let c = v.color.to_array().map(f32::to_bits);
+        [
+            p[0], p[1], p[2], p[3], n[0], n[1], n[2], c[0], c[1], c[2], c[3],
+        ]
+    }
+
+    fn slot(key: &[u32; 11]) -> usize {
+        let mut h: u32 = 0x811c_9dc5;
+        for &k in key {
+            h = (h ^ k).wrapping_mul(0x0100_0193);
+        }
+        (h ^ (h >> 15)) as usize % Self::SIZE
+    }
+
+    fn get(&self, key: &[u32; 11]) -> Option<&ShadedVertex> {
+        match &self.entries[Self::slot(key)] {
+            Some((k, v)) if k.iter().zip(key).all(|(a, b)| a == b) => Some(v),
+            _ => None,
+        }
+    }
+
+    fn put(&mut self, key: [u32; 11], v: &ShadedVertex) {
+        self.entries[Self::slot(&key)] = Some((key, *v));
+    }
+
+    fn clear(&mut self) {
+        self.entries.iter_mut().for_each(|e| *e = None);
     }
 }
 
