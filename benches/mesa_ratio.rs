@@ -1,0 +1,142 @@
+//! The performance benchmark: bench/bench.c built against litgl and against Mesa's
+//! libOSMesa, run in turn (litgl, Mesa, litgl, Mesa, ...) on the same machine, with the
+//! ratio Mesa/litgl per scene and its spread over the rounds. Each scene's last image is
+//! also compared between the two, so a fast wrong image cannot win.
+//!
+//! Run with `cargo bench --bench mesa_ratio` (LITGL_BENCH_ROUNDS sets the number of
+//! rounds, default 5). Mesa is run twice per round: with llvmpipe's default thread
+//! count and with LP_NUM_THREADS=2.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const SCENES: [&str; 9] = [
+    "sphere_tris_1",
+    "sphere_strip_1",
+    "sphere_tris_8",
+    "sphere_strip_8",
+    "fill_front_to_back",
+    "fill_back_to_front",
+    "lecture",
+    "api_offscreen",
+    "api_degenerate",
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn build(exe: &Path, litgl: bool) -> bool {
+    let mut cmd = Command::new("gcc");
+    cmd.args(["-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L"]);
+    if litgl {
+        let lib = root().join("target/release");
+        cmd.arg("-I").arg(root().join("include"));
+        cmd.arg(root().join("bench/bench.c")).arg("-o").arg(exe);
+        cmd.arg("-L").arg(&lib).arg("-llitgl");
+        cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
+    } else {
+        cmd.arg(root().join("bench/bench.c")).arg("-o").arg(exe).arg("-lOSMesa");
+    }
+    cmd.arg("-lm");
+    cmd.status().map(|s| s.success()).unwrap_or(false)
+}
+
+/// Runs one scene; returns its time (ms per frame, or ns per call).
+fn run(exe: &Path, scene: &str, image: &Path, env: &[(&str, &str)]) -> f64 {
+    let out = Command::new(exe)
+        .arg(scene)
+        .arg(image)
+        .envs(env.iter().copied())
+        .output()
+        .expect("run benchmark");
+    let text = String::from_utf8_lossy(&out.stdout);
+    text.split_whitespace()
+        .nth(1)
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(f64::NAN)
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v[v.len() / 2]
+}
+
+fn pam_pixels(path: &Path) -> Vec<u8> {
+    let data = std::fs::read(path).unwrap_or_default();
+    let end = data.windows(7).position(|w| w == b"ENDHDR\n").map_or(0, |p| p + 7);
+    data[end..].to_vec()
+}
+
+fn main() {
+    // `cargo bench` builds the crate but not necessarily the cdylib the C program
+    // links against.
+    let ok = Command::new(env!("CARGO"))
+        .args(["build", "--release", "--lib", "--quiet"])
+        .current_dir(root())
+        .status()
+        .is_ok_and(|s| s.success());
+    assert!(ok, "cargo build --release --lib failed");
+    let dir = root().join("target/bench");
+    std::fs::create_dir_all(&dir).expect("target/bench");
+    let (litgl, mesa) = (dir.join("bench_litgl"), dir.join("bench_mesa"));
+    assert!(build(&litgl, true), "building bench.c against litgl failed");
+    let have_mesa = build(&mesa, false);
+    let rounds: usize = std::env::var("LITGL_BENCH_ROUNDS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(5)
+        .max(1);
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|c| {
+            c.lines()
+                .find(|l| l.starts_with("model name"))
+                .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+        })
+        .unwrap_or_default();
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!("machine: {cpu}, {cores} cores; {rounds} interleaved rounds per scene");
+    println!("times: ms per frame (api_*: ns per call); ratio = Mesa / litgl, median [min..max]");
+    println!(
+        "{:20} {:>9} {:>9} {:>20} {:>9} {:>20} {:>8}",
+        "scene", "litgl", "mesa", "ratio", "mesa lp2", "ratio lp2", "pixels"
+    );
+    for scene in SCENES {
+        let (mut l, mut m, mut m2) = (Vec::new(), Vec::new(), Vec::new());
+        let (li, mi) = (dir.join(format!("{scene}.litgl.pam")), dir.join(format!("{scene}.mesa.pam")));
+        for _ in 0..rounds {
+            l.push(run(&litgl, scene, &li, &[]));
+            if have_mesa {
+                m.push(run(&mesa, scene, &mi, &[]));
+                m2.push(run(&mesa, scene, &mi, &[("LP_NUM_THREADS", "2")]));
+            }
+        }
+        let ratios = |m: &[f64]| {
+            let mut r: Vec<f64> = m.iter().zip(&l).map(|(a, b)| a / b).collect();
+            if r.is_empty() {
+                return "-".to_string();
+            }
+            let (lo, hi) = r.iter().fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+            format!("{:.2} [{:.2}..{:.2}]", median(&mut r), lo, hi)
+        };
+        let differing = if have_mesa {
+            let (a, b) = (pam_pixels(&li), pam_pixels(&mi));
+            let n = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
+            format!("{n}")
+        } else {
+            "-".into()
+        };
+        let med = |v: &mut Vec<f64>| if v.is_empty() { f64::NAN } else { median(v) };
+        println!(
+            "{:20} {:9.3} {:9.3} {:>20} {:9.3} {:>20} {:>8}",
+            scene,
+            med(&mut l.clone()),
+            med(&mut m.clone()),
+            ratios(&m),
+            med(&mut m2.clone()),
+            ratios(&m2),
+            differing
+        );
+    }
+}
