@@ -22,6 +22,7 @@ pub mod context;
 pub mod enums;
 pub mod error;
 pub mod framebuffer;
+pub mod geometry;
 pub mod get;
 pub mod matrix;
 pub mod pipeline;
