@@ -99,6 +99,9 @@ impl GeometrySink for Recorder {
 impl Recorder {
     /// The number of vertices recorded.
     pub fn vertex_count(&self) -> usize {
-        self.calls.iter().filter(|c| matches!(c, Call::Vertex(_))).count()
+        self.calls
+            .iter()
+            .filter(|c| matches!(c, Call::Vertex(_)))
+            .count()
     }
 }

@@ -431,10 +431,10 @@ fn draw_polygon(
 /// The facing of a triangle from its float window positions, as Mesa's draw pipeline
 /// decides it for polygon modes and offset (`draw_pipe_cull.c`): counter-clockwise in GL
 /// window coordinates is a negative determinant in storage (y-down) coordinates.
-fn float_ccw(v: [&WinVertex; 3]) -> bool {
+fn float_det(v: [&WinVertex; 3]) -> f32 {
     let (ex, ey) = (v[0].x - v[2].x, v[0].y - v[2].y);
     let (fx, fy) = (v[1].x - v[2].x, v[1].y - v[2].y);
-    ex * fy - ey * fx < 0.0
+    ex * fy - ey * fx
 }
 
 /// The polygon offset of a triangle of an unfilled polygon (GL 1.5 §3.5.5): factor × the
@@ -470,13 +470,19 @@ fn draw_fan_triangle(
         return;
     }
     // The draw module's stages, in its order: cull, then offset, then unfilled.
-    let (front, visible) = ds.faces.classify(float_ccw(v));
+    let det = float_det(v);
+    let (front, visible) = ds.faces.classify(det < 0.0);
     if !visible {
         return;
     }
     let side = if front { 0 } else { 1 };
-    let sh = shading[side];
     let mode = ds.polygon_mode[side];
+    // The two-sided colour is chosen by the draw module's twoside stage, which takes a
+    // zero determinant as front-facing while culling and the polygon mode take it as
+    // back-facing (`draw_pipe_twoside.c`, `draw_pipe_cull.c`): a degenerate triangle is
+    // drawn in the back face's mode with the front colours.
+    let back_colors = if ds.faces.front_ccw { det > 0.0 } else { det < 0.0 };
+    let sh = shading[if back_colors { 1 } else { 0 }];
     let offset_index = match mode {
         PolygonMode::Point => 0,
         PolygonMode::Line => 1,
@@ -499,7 +505,9 @@ fn draw_fan_triangle(
             raster::triangle::draw_triangle(target, v, &faces, [sh, sh], None);
         }
         PolygonMode::Line => {
-            for k in 0..3 {
+            // Mesa's unfilled stage draws the edges in the order v2→v0, v0→v1, v1→v2
+            // (`draw_pipe_unfilled.c`); where they overlap, the last one drawn wins.
+            for k in [2, 0, 1] {
                 if edges & (1 << k) != 0 {
                     let (a, b) = (v[k], v[(k + 1) % 3]);
                     raster::line::draw_line(target, a, b, ds.line_width, sh);

@@ -91,7 +91,7 @@ int main(int argc, char **argv)
     quad(4.8f, 3.2f);
     glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
     glDisable(GL_LIGHTING);
-    glColor4f(0.9f, 0.8f, 0.2f, 0.72f);
+    glColor4f(0.92f, 0.8f, 0.2f, 0.72f);
     quad(5.2f, 6.8f);
     return scene_end(argc, argv);
 }

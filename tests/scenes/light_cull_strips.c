@@ -24,7 +24,7 @@ static void shape(int kind, GLfloat x, GLfloat y, GLfloat sx)
             vx = (GLfloat)(i / 2) * 6.0f + (GLfloat)(i & 1);
             vy = (i & 1) ? 0.0f : 10.0f + (GLfloat)(i / 2);
         }
-        glColor3f(i % 3 == 0 ? 1.0f : 0.2f, i % 3 == 1 ? 1.0f : 0.2f, i % 3 == 2 ? 1.0f : 0.3f);
+        glColor3f(i % 3 == 0 ? 1.0f : 0.2f, i % 3 == 1 ? 1.0f : 0.2f, i % 3 == 2 ? 1.0f : 0.35f);
         glVertex2f(x + sx * vx, y + vy);
     }
     glEnd();

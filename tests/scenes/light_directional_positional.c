@@ -1,10 +1,10 @@
 /* Directional against positional lights: three 48x48 panels, each a sphere
- * in front of a 20x20-quad back plane, with diffuse and specular (shininess
- * 20 on the sphere, 8 on the plane). The light is (0.6, 0.6, 1.2, w) with w = 0 (directional: the plane
- * is evenly lit), then the point (0.6, 0.6, 1.2) given as w = 1 and as
- * (1.2, 1.2, 2.4, 2), a homogeneous position that must light the scene
- * exactly like the w = 1 panel (the plane shows a falloff and a highlight
- * near the light). */
+ * in front of a 20x20-quad back plane, with diffuse and specular
+ * (shininess 20 on the sphere, 8 on the plane). The light is
+ * (0.6, 0.6, 1.2, w) with w = 0 (directional: the plane is evenly lit),
+ * then the point (0.6, 0.6, 1.2) given as w = 1 and as (1.2, 1.2, 2.4, 2),
+ * a homogeneous position that must light the scene exactly like the w = 1
+ * panel (the plane shows a falloff and a highlight near the light). */
 #include "scene.h"
 #include <math.h>
 

@@ -1,12 +1,11 @@
-/* All eight lights at once (GL_MAX_LIGHTS = 8), each with its own colour:
- * six positional lights (quadratic attenuation 0.5) on a circle around a
- * sphere that stands in front of
- * a 32x24-quad back plane, one directional light from below (whose
- * position is given with glLightiv) and one spotlight (cutoff and exponent
- * given with glLighti) aimed at the plane's upper right. Every light has a
- * diffuse and a specular colour (sphere shininess 40), so the sphere shows
- * eight coloured highlights and the plane a coloured pattern; sums clamp
- * per channel. The model ambient is 0. */
+/* All eight lights at once (GL_MAX_LIGHTS = 8), each with its own colour,
+ * on a sphere in front of a 32x24-quad back plane: six positional lights
+ * (quadratic attenuation 0.5) on a circle around the sphere, one
+ * directional light from below (its position given with glLightiv) and one
+ * spotlight (cutoff and exponent given with glLighti) aimed at the plane's
+ * upper right. Every light has a diffuse and a specular colour (sphere
+ * shininess 40), so the sphere shows coloured highlights and the plane a
+ * coloured pattern; sums clamp per channel. The model ambient is 0. */
 #include "scene.h"
 #include <math.h>
 

@@ -1,10 +1,11 @@
 /* GL_LIGHT_MODEL_LOCAL_VIEWER off (left, set with glLightModelf 0) and on
  * (right, glLightModeli GL_TRUE) under the same perspective view: a sphere
- * on a 32x32-quad floor, one directional light with a strong specular part.
- * With an infinite viewer the half vector is the same everywhere, so the
- * floor's highlight is a broad even band; with a local viewer it uses the
- * direction to the eye at each vertex and the highlights move and tighten.
- * Floor shininess 30, sphere 60; depth test on. */
+ * on a 32x32-quad floor, one directional light from behind with a strong
+ * specular part and a diffuse-only fill light from the front. With an
+ * infinite viewer the half vector is the same everywhere, so the floor's
+ * highlight is broad and even; with a local viewer it uses the direction
+ * to the eye at each vertex and the highlights move and tighten. Floor
+ * shininess 30, sphere 60; depth test on. */
 #include "scene.h"
 #include <math.h>
 

@@ -1,14 +1,15 @@
 /* Spotlight cutoff and exponent pairs, one 40x40 panel each on a 20x20-quad
  * plane with the light 0.6 above it. Top row, left to right: cutoff 180
  * with a tilted spot direction and exponent 20 set (both must be ignored:
- * a plain point light); cutoff 0 aimed straight down at a grid vertex (only
- * Mesa's test is strict, -L.s > cos(cutoff), so not even that vertex is
- * lit); cutoff 90, exponent 0, aimed along +x parallel to the plane, the
- * light right above the grid column x = 0: the half plane ahead is lit with
- * a hard edge, and the column itself, at exactly 90 degrees, stays unlit
- * (strict test again; Mesa also clamps cos(90) to 0). Bottom row: cutoff 90, exponent 3, aimed (0, 1, -1);
- * cutoff 20, exponent 0, a hard-edged ellipse; cutoff 60, exponent 40, a
- * narrow soft spot well inside its cutoff. */
+ * a plain point light); cutoff 0 aimed straight down at a grid vertex
+ * (Mesa's test is strict, -L.s > cos(cutoff), so not even the vertex right
+ * under the light is lit: only ambient remains); cutoff 90, exponent 0,
+ * aimed along +x parallel to the plane with the light right above the grid
+ * column x = 0: the half plane ahead is lit with a hard edge, and that
+ * column, at exactly 90 degrees, stays unlit (strict test again; Mesa also
+ * clamps cos(90) to 0). Bottom row: cutoff 90, exponent 3, aimed
+ * (0, 1, -1); cutoff 20, exponent 0, a hard-edged ellipse; cutoff 60,
+ * exponent 40, a narrow soft spot well inside its cutoff. */
 #include "scene.h"
 
 static void plane(int n)

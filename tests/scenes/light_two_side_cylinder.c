@@ -1,10 +1,11 @@
 /* GL_LIGHT_MODEL_TWO_SIDE on an open cylinder (48 sides, no caps, outward
  * normals, counter-clockwise seen from outside), tilted so the inside of
- * the far wall shows through the top opening. Left: two-sided lighting on,
- * so the inside (back faces) uses the GL_BACK material (blue, with its own
- * specular and shininess) and the reversed normal, and is lit. Right:
- * two-sided lighting off, so the inside uses the front material with the
- * outward normal, facing away from the light. Depth test on, no culling. */
+ * the far wall shows through the open end nearest the viewer. Left:
+ * two-sided lighting on, so the inside (back faces) uses the GL_BACK
+ * material (blue, with its own specular and shininess) and the reversed
+ * normal, and is lit. Right: two-sided lighting off, so the inside uses the
+ * front material with the outward normal, which faces away from the light.
+ * Depth test on, no culling. */
 #include "scene.h"
 #include <math.h>
 
