@@ -29,6 +29,38 @@ typedef void GLvoid;
 
 const OSMESA_PREAMBLE: &str = "#include <GL/gl.h>\n";
 
+const GLUT_PREAMBLE: &str = "\
+#include <GL/gl.h>
+#include <GL/glu.h>
+#define FREEGLUT_STATIC 1
+/* Font handles, as freeglut defines them where fonts are not exported symbols. */
+#define GLUT_STROKE_ROMAN ((void *)0x0000)
+#define GLUT_STROKE_MONO_ROMAN ((void *)0x0001)
+#define GLUT_BITMAP_9_BY_15 ((void *)0x0002)
+#define GLUT_BITMAP_8_BY_13 ((void *)0x0003)
+#define GLUT_BITMAP_TIMES_ROMAN_10 ((void *)0x0004)
+#define GLUT_BITMAP_TIMES_ROMAN_24 ((void *)0x0005)
+#define GLUT_BITMAP_HELVETICA_10 ((void *)0x0006)
+#define GLUT_BITMAP_HELVETICA_12 ((void *)0x0007)
+#define GLUT_BITMAP_HELVETICA_18 ((void *)0x0008)
+";
+
+/// Headers that only include others, for the names programs include.
+const WRAPPERS: &[(&str, &str)] = &[
+    (
+        "glut.h",
+        "/* litgl: GLUT, headless (see GL/freeglut_std.h). */\n#ifndef __GLUT_H__\n#define __GLUT_H__\n#include <GL/freeglut_std.h>\n#endif\n",
+    ),
+    (
+        "freeglut.h",
+        "/* litgl: the freeglut API (see GL/freeglut_std.h). */\n#ifndef __FREEGLUT_H__\n#define __FREEGLUT_H__\n#include <GL/freeglut_std.h>\n#include <GL/freeglut_ext.h>\n#endif\n",
+    ),
+    (
+        "freeglut_ext.h",
+        "/* litgl: freeglut's extensions are declared with the rest in GL/freeglut_std.h. */\n#ifndef __FREEGLUT_EXT_H__\n#define __FREEGLUT_EXT_H__\n#include <GL/freeglut_std.h>\n#endif\n",
+    ),
+];
+
 struct Header {
     name: &'static str,
     guard: &'static str,
@@ -44,6 +76,13 @@ const HEADERS: &[Header] = &[
         sources: &["src/types.rs", "src/consts.rs", "src/ffi/gl.rs"],
         preamble: GL_PREAMBLE,
         doc: "litgl: OpenGL 1.x types, enums and entry points.",
+    },
+    Header {
+        name: "freeglut_std.h",
+        guard: "__FREEGLUT_STD_H__",
+        sources: &["src/glut/consts.rs", "src/ffi/glut.rs"],
+        preamble: GLUT_PREAMBLE,
+        doc: "litgl: GLUT (the freeglut API), headless: windows are off-screen, frames are PNG files.",
     },
     Header {
         name: "osmesa.h",
@@ -91,7 +130,7 @@ fn generate(h: &Header, out: &Path) -> String {
 /// Lists every `#[unsafe(no_mangle)]` function of the ffi modules.
 fn procs_table(out: &Path) {
     let mut entries = String::new();
-    for module in ["gl", "osmesa"] {
+    for module in ["gl", "glut", "osmesa"] {
         let src = fs::read_to_string(format!("src/ffi/{module}.rs")).expect("read ffi source");
         let mut exported = false;
         for line in src.lines() {
@@ -131,12 +170,20 @@ fn main() {
     println!("cargo:rerun-if-env-changed=CI");
     procs_table(&out);
     let write_include = std::env::var_os("CI").is_none();
-    for h in HEADERS {
-        let text = generate(h, &gen_dir);
-        let committed = Path::new("include/GL").join(h.name);
+    for (name, text) in WRAPPERS {
+        fs::write(gen_dir.join(name), text).expect("write wrapper header");
+    }
+    let wrappers = WRAPPERS.iter().map(|(n, t)| (n.to_string(), t.to_string()));
+    let generated: Vec<(String, String)> = HEADERS
+        .iter()
+        .map(|h| (h.name.to_string(), generate(h, &gen_dir)))
+        .chain(wrappers)
+        .collect();
+    for (name, text) in &generated {
+        let committed = Path::new("include/GL").join(name);
         if write_include && fs::read_to_string(&committed).ok().as_deref() != Some(text.as_str()) {
             fs::create_dir_all("include/GL").expect("create include/GL");
-            fs::write(&committed, &text).expect("write include header");
+            fs::write(&committed, text).expect("write include header");
         }
     }
     // The soname lets programs linked with -llitgl find the library by name at run time.

@@ -36,7 +36,10 @@ fn build(exe: &Path, litgl: bool) -> bool {
         cmd.arg("-L").arg(&lib).arg("-llitgl");
         cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
     } else {
-        cmd.arg(root().join("bench/bench.c")).arg("-o").arg(exe).arg("-lOSMesa");
+        cmd.arg(root().join("bench/bench.c"))
+            .arg("-o")
+            .arg(exe)
+            .arg("-lOSMesa");
     }
     cmd.arg("-lm");
     cmd.status().map(|s| s.success()).unwrap_or(false)
@@ -64,7 +67,10 @@ fn median(v: &mut [f64]) -> f64 {
 
 fn pam_pixels(path: &Path) -> Vec<u8> {
     let data = std::fs::read(path).unwrap_or_default();
-    let end = data.windows(7).position(|w| w == b"ENDHDR\n").map_or(0, |p| p + 7);
+    let end = data
+        .windows(7)
+        .position(|w| w == b"ENDHDR\n")
+        .map_or(0, |p| p + 7);
     data[end..].to_vec()
 }
 
@@ -104,7 +110,10 @@ fn main() {
     );
     for scene in SCENES {
         let (mut l, mut m, mut m2) = (Vec::new(), Vec::new(), Vec::new());
-        let (li, mi) = (dir.join(format!("{scene}.litgl.pam")), dir.join(format!("{scene}.mesa.pam")));
+        let (li, mi) = (
+            dir.join(format!("{scene}.litgl.pam")),
+            dir.join(format!("{scene}.mesa.pam")),
+        );
         for _ in 0..rounds {
             l.push(run(&litgl, scene, &li, &[]));
             if have_mesa {
@@ -117,7 +126,9 @@ fn main() {
             if r.is_empty() {
                 return "-".to_string();
             }
-            let (lo, hi) = r.iter().fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+            let (lo, hi) = r
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
             format!("{:.2} [{:.2}..{:.2}]", median(&mut r), lo, hi)
         };
         let differing = if have_mesa {

@@ -11,7 +11,9 @@ use std::ffi::CStr;
 use std::os::raw::{c_char, c_int, c_uchar, c_uint, c_void};
 use std::sync::Mutex;
 
-use super::osmesa::{OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent};
+use super::osmesa::{
+    OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent,
+};
 use super::with_current;
 use crate::consts::{GL_RGBA, GL_UNSIGNED_BYTE};
 use crate::glut::consts::*;
@@ -155,7 +157,9 @@ fn complete_frame(repeat: bool) {
     });
     let _ = repeat;
     let written = with_current("glutSwapBuffers", |c| {
-        c.write_png(std::path::Path::new(&path)).err().or(Some(String::new()))
+        c.write_png(std::path::Path::new(&path))
+            .err()
+            .or(Some(String::new()))
     });
     match written {
         Some(e) if e.is_empty() => {}
@@ -195,7 +199,10 @@ pub unsafe extern "C" fn glutInit(pargc: *mut c_int, argv: *mut *mut c_char) {
                 unsafe { CStr::from_ptr(p) }.to_str().unwrap_or("")
             };
             let takes_value = matches!(arg, "-display" | "-geometry");
-            let flag = matches!(arg, "-iconic" | "-direct" | "-indirect" | "-gldebug" | "-sync");
+            let flag = matches!(
+                arg,
+                "-iconic" | "-direct" | "-indirect" | "-gldebug" | "-sync"
+            );
             if i > 0 && (takes_value || flag) {
                 if arg == "-geometry" && i + 1 < argc {
                     // SAFETY: as above.
@@ -242,7 +249,9 @@ pub unsafe extern "C" fn glutInitDisplayString(string: *const c_char) {
         return;
     }
     // SAFETY: the caller passes a NUL-terminated string.
-    let text = unsafe { CStr::from_ptr(string) }.to_string_lossy().to_lowercase();
+    let text = unsafe { CStr::from_ptr(string) }
+        .to_string_lossy()
+        .to_lowercase();
     let mut mode = 0u32;
     for word in text.split_whitespace() {
         let name = word.split(['=', '<', '>', '~']).next().unwrap_or("");
@@ -285,12 +294,18 @@ pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
         String::new()
     } else {
         // SAFETY: the caller passes a NUL-terminated string.
-        unsafe { CStr::from_ptr(title) }.to_string_lossy().to_string()
+        unsafe { CStr::from_ptr(title) }
+            .to_string_lossy()
+            .to_string()
     };
     with_state("glutCreateWindow", |s| {
         let mode = s.glut.init_display_mode;
         let depth = if mode & GLUT_DEPTH as u32 != 0 { 24 } else { 0 };
-        let stencil = if mode & GLUT_STENCIL as u32 != 0 { 8 } else { 0 };
+        let stencil = if mode & GLUT_STENCIL as u32 != 0 {
+            8
+        } else {
+            0
+        };
         let accum = if mode & GLUT_ACCUM as u32 != 0 { 16 } else { 0 };
         let ctx = OSMesaCreateContextExt(GL_RGBA, depth, stencil, accum, std::ptr::null_mut());
         if ctx.is_null() {
@@ -313,10 +328,10 @@ pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
 pub extern "C" fn glutDestroyWindow(window: c_int) {
     with_state("glutDestroyWindow", |s| {
         let id = window.max(0) as usize;
-        if let Some(slot) = s.windows.get_mut(id.wrapping_sub(1)) {
-            if let Some(w) = slot.take() {
-                OSMesaDestroyContext(w.ctx as OSMesaContext);
-            }
+        if let Some(slot) = s.windows.get_mut(id.wrapping_sub(1))
+            && let Some(w) = slot.take()
+        {
+            OSMesaDestroyContext(w.ctx as OSMesaContext);
         }
         if let Some(slot) = s.glut.windows.get_mut(id.wrapping_sub(1)) {
             *slot = None;
@@ -346,7 +361,9 @@ pub unsafe extern "C" fn glutSetWindowTitle(title: *const c_char) {
         return;
     }
     // SAFETY: the caller passes a NUL-terminated string.
-    let t = unsafe { CStr::from_ptr(title) }.to_string_lossy().to_string();
+    let t = unsafe { CStr::from_ptr(title) }
+        .to_string_lossy()
+        .to_string();
     with_state("glutSetWindowTitle", |s| {
         if let Some(w) = s.glut.current_window() {
             w.title = t;
@@ -526,7 +543,11 @@ pub extern "C" fn glutTimerFunc(msecs: c_uint, callback: GlutIntFunc, value: c_i
         if callback.is_none() {
             return;
         }
-        let index = s.timers.iter().position(|t| t.0.is_none()).unwrap_or(s.timers.len());
+        let index = s
+            .timers
+            .iter()
+            .position(|t| t.0.is_none())
+            .unwrap_or(s.timers.len());
         if index == s.timers.len() {
             s.timers.push((callback, value));
         } else {
@@ -558,7 +579,14 @@ fn run_step() -> bool {
                 make_current(s, id);
                 s.swapped = false;
                 let c = callbacks_of(s, id);
-                (c.display, if s.glut.frames_done == 0 { c.visibility } else { None })
+                (
+                    c.display,
+                    if s.glut.frames_done == 0 {
+                        c.visibility
+                    } else {
+                        None
+                    },
+                )
             });
             if let Some(v) = vis {
                 v(GLUT_VISIBLE);
@@ -569,7 +597,10 @@ fn run_step() -> bool {
             // Single-buffered windows end their frame when display returns; so does a
             // double-buffered one whose display never swapped.
             let (double, swapped) = with_state("glutMainLoop", |s| {
-                (s.glut.window(id).is_some_and(|w| w.double_buffered()), s.swapped)
+                (
+                    s.glut.window(id).is_some_and(|w| w.double_buffered()),
+                    s.swapped,
+                )
             });
             if !double || !swapped {
                 complete_frame(false);
@@ -687,16 +718,23 @@ pub extern "C" fn glutGet(what: GLenumInt) -> c_int {
             GLUT_WINDOW_WIDTH => w.map_or(0, |w| w.size.0),
             GLUT_WINDOW_HEIGHT => w.map_or(0, |w| w.size.1),
             GLUT_WINDOW_BUFFER_SIZE => 32,
-            GLUT_WINDOW_RED_SIZE | GLUT_WINDOW_GREEN_SIZE | GLUT_WINDOW_BLUE_SIZE
+            GLUT_WINDOW_RED_SIZE
+            | GLUT_WINDOW_GREEN_SIZE
+            | GLUT_WINDOW_BLUE_SIZE
             | GLUT_WINDOW_ALPHA_SIZE => 8,
             GLUT_WINDOW_DEPTH_SIZE => 24 * bit(GLUT_DEPTH),
             GLUT_WINDOW_STENCIL_SIZE => 8 * bit(GLUT_STENCIL),
-            GLUT_WINDOW_ACCUM_RED_SIZE | GLUT_WINDOW_ACCUM_GREEN_SIZE
-            | GLUT_WINDOW_ACCUM_BLUE_SIZE | GLUT_WINDOW_ACCUM_ALPHA_SIZE => 16 * bit(GLUT_ACCUM),
+            GLUT_WINDOW_ACCUM_RED_SIZE
+            | GLUT_WINDOW_ACCUM_GREEN_SIZE
+            | GLUT_WINDOW_ACCUM_BLUE_SIZE
+            | GLUT_WINDOW_ACCUM_ALPHA_SIZE => 16 * bit(GLUT_ACCUM),
             GLUT_WINDOW_DOUBLEBUFFER => bit(GLUT_DOUBLE),
             GLUT_WINDOW_RGBA => 1,
-            GLUT_WINDOW_PARENT | GLUT_WINDOW_NUM_CHILDREN | GLUT_WINDOW_COLORMAP_SIZE
-            | GLUT_WINDOW_NUM_SAMPLES | GLUT_WINDOW_STEREO => 0,
+            GLUT_WINDOW_PARENT
+            | GLUT_WINDOW_NUM_CHILDREN
+            | GLUT_WINDOW_COLORMAP_SIZE
+            | GLUT_WINDOW_NUM_SAMPLES
+            | GLUT_WINDOW_STEREO => 0,
             GLUT_WINDOW_CURSOR => GLUT_CURSOR_INHERIT,
             GLUT_SCREEN_WIDTH => SCREEN_SIZE.0,
             GLUT_SCREEN_HEIGHT => SCREEN_SIZE.1,

@@ -103,10 +103,10 @@ pub fn parse_events(script: &str) -> Result<Vec<Event>, String> {
 /// The GLUT_KEY_* code of a special key's name (LEFT, F1, PAGE_UP, ...).
 pub fn special_key(name: &str) -> Option<i32> {
     let n = name.to_ascii_uppercase();
-    if let Some(f) = n.strip_prefix('F') {
-        if let Ok(k) = f.parse::<i32>() {
-            return (1..=12).contains(&k).then_some(GLUT_KEY_F1 + k - 1);
-        }
+    if let Some(f) = n.strip_prefix('F')
+        && let Ok(k) = f.parse::<i32>()
+    {
+        return (1..=12).contains(&k).then_some(GLUT_KEY_F1 + k - 1);
     }
     Some(match n.as_str() {
         "LEFT" => GLUT_KEY_LEFT,
@@ -412,10 +412,10 @@ impl Glut {
 
     fn pending_reshape(&mut self) -> Option<Step> {
         for (i, w) in self.windows.iter_mut().enumerate() {
-            if let Some(w) = w {
-                if std::mem::take(&mut w.reshape) {
-                    return Some(Step::Reshape(i + 1, w.size.0, w.size.1));
-                }
+            if let Some(w) = w
+                && std::mem::take(&mut w.reshape)
+            {
+                return Some(Step::Reshape(i + 1, w.size.0, w.size.1));
             }
         }
         None

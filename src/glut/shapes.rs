@@ -202,10 +202,9 @@ pub fn solid_sphere(sink: &mut impl GeometrySink, radius: f64, slices: i32, stac
     };
     let (sl, st) = (i64::from(slices), i64::from(stacks));
     let last = a.len() as i64 - 1;
-    let Some(len) = count((sl + 1) * 2 * st) else {
+    let Some(mut idx) = count((sl + 1) * 2 * st).and_then(indices) else {
         return;
     };
-    let mut idx = Vec::with_capacity(len);
     // North cap: each ring vertex paired with the pole, the first repeated to close.
     for j in 0..sl {
         idx.extend([ushort(j + 1), ushort(0)]);
@@ -237,11 +236,12 @@ pub fn wire_sphere(sink: &mut impl GeometrySink, radius: f64, slices: i32, stack
     };
     let (sl, st) = (i64::from(slices), i64::from(stacks));
     let last = a.len() as i64 - 1;
-    let (Some(n_meridian), Some(n_parallel)) = (count(sl * (st + 1)), count(sl * (st - 1)))
-    else {
+    let (Some(mut meridians), Some(mut parallels)) = (
+        count(sl * (st + 1)).and_then(indices),
+        count(sl * (st - 1)).and_then(indices),
+    ) else {
         return;
     };
-    let mut meridians = Vec::with_capacity(n_meridian);
     for i in 0..sl {
         meridians.push(ushort(0));
         for j in 0..st - 1 {
@@ -249,7 +249,6 @@ pub fn wire_sphere(sink: &mut impl GeometrySink, radius: f64, slices: i32, stack
         }
         meridians.push(ushort(last));
     }
-    let mut parallels = Vec::with_capacity(n_parallel);
     for i in 0..st - 1 {
         for j in 0..sl {
             parallels.push(ushort(1 + i * sl + j));
@@ -312,10 +311,9 @@ pub fn solid_cone(sink: &mut impl GeometrySink, base: f64, height: f64, slices: 
         return;
     };
     let (sl, st) = (i64::from(slices), i64::from(stacks));
-    let Some(len) = count((sl + 1) * 2 * (st + 1)) else {
+    let Some(mut idx) = count((sl + 1) * 2 * (st + 1)).and_then(indices) else {
         return;
     };
-    let mut idx = Vec::with_capacity(len);
     for j in 0..sl {
         idx.extend([ushort(0), ushort(j + 1)]);
     }
@@ -339,7 +337,7 @@ fn side_strips(idx: &mut Vec<u32>, sl: i64, st: i64) {
 /// The generators of a wire cone or cylinder: for each slice the segment from its
 /// vertex on the first side ring to its vertex on side ring `stacks`.
 fn generator_lines(sl: i64, st: i64) -> Option<Vec<u32>> {
-    let mut idx = Vec::with_capacity(count(sl * 2)?);
+    let mut idx = indices(count(sl * 2)?)?;
     for i in 0..sl {
         idx.extend([ushort(1 + i + sl), ushort(1 + i + (st + 1) * sl)]);
     }
@@ -348,7 +346,7 @@ fn generator_lines(sl: i64, st: i64) -> Option<Vec<u32>> {
 
 /// The rings of a wire cone or cylinder: side rings `0..rings`, `slices` vertices each.
 fn side_rings(sl: i64, rings: i64) -> Option<Vec<u32>> {
-    let mut idx = Vec::with_capacity(count(sl * rings)?);
+    let mut idx = indices(count(sl * rings)?)?;
     for i in 0..rings {
         for j in 0..sl {
             idx.push(ushort(1 + (i + 1) * sl + j));
@@ -425,10 +423,9 @@ pub fn solid_cylinder(
     };
     let (sl, st) = (i64::from(slices), i64::from(stacks));
     let last = a.len() as i64 - 1;
-    let Some(len) = count((sl + 1) * 2 * (st + 2)) else {
+    let Some(mut idx) = count((sl + 1) * 2 * (st + 2)).and_then(indices) else {
         return;
     };
-    let mut idx = Vec::with_capacity(len);
     for j in 0..sl {
         idx.extend([ushort(0), ushort(j + 1)]);
     }
@@ -503,10 +500,9 @@ pub fn solid_torus(
         return;
     };
     let (ns, nr) = (i64::from(sides), i64::from(rings));
-    let Some(len) = count((nr + 1) * 2 * ns) else {
+    let Some(mut idx) = count((nr + 1) * 2 * ns).and_then(indices) else {
         return;
     };
-    let mut idx = Vec::with_capacity(len);
     for i in 0..ns {
         // The last strip pairs the last tube angle with the first.
         let step = if i == ns - 1 { -i } else { 1 };

@@ -481,7 +481,11 @@ fn draw_fan_triangle(
     // zero determinant as front-facing while culling and the polygon mode take it as
     // back-facing (`draw_pipe_twoside.c`, `draw_pipe_cull.c`): a degenerate triangle is
     // drawn in the back face's mode with the front colours.
-    let back_colors = if ds.faces.front_ccw { det > 0.0 } else { det < 0.0 };
+    let back_colors = if ds.faces.front_ccw {
+        det > 0.0
+    } else {
+        det < 0.0
+    };
     let sh = shading[if back_colors { 1 } else { 0 }];
     let offset_index = match mode {
         PolygonMode::Point => 0,
