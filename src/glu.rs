@@ -791,10 +791,12 @@ pub const MAX_STACKS: GLint = 1 << 14;
 /// normals for the same quadric and orientation):
 /// - GLU_FLAT normals with GLU_POINT (sphere and cylinder) or GLU_SILHOUETTE (sphere
 ///   normals, and the cylinder's lengthwise lines) use the smooth normals;
-/// - a filled, untextured GLU_SMOOTH sphere with more stacks than slices gives its
-///   −z pole the normal (sin a · s, cos a · s, c) where a = 2π·stacks/slices is taken
-///   past the end of the slice table (libGLU reads table entry `stacks`), s, c the sine
-///   and cosine of the pole angle (s is about −8.7e-8, so only the tiny x, y differ).
+/// - a filled, untextured GLU_SMOOTH sphere gives its −z pole the normal
+///   (t[stacks] · s, t'[stacks] · s, c), with t, t' the slice sine / cosine tables and
+///   s, c the (oriented) sine and cosine of the pole angle π rounded to float; with more
+///   stacks than slices libGLU reads past the filled part of t, t', and this module takes
+///   those entries as 0, giving (±0, ±0, c): libGLU gives x, y of about 1e-7 or less
+///   there (s is about ∓8.7e-8), whatever was in its stack memory.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Quadric {
     draw_style: GLenum,
@@ -1031,12 +1033,7 @@ impl Quadric {
                         GLU_SMOOTH => {
                             // libGLU takes the slice-table entry `stacks` here (see the
                             // type's documentation for stacks > slices).
-                            let (sa, ca) = if nt <= ns {
-                                (sin_a2[nt], cos_a2[nt])
-                            } else {
-                                let (s, c) = sin_cos(turn(nt as f64, slices));
-                                (s as f32, c as f32)
-                            };
+                            let (sa, ca) = if nt <= ns { (sin_a2[nt], cos_a2[nt]) } else { (0.0, 0.0) };
                             sink.normal(sa * sin_b2[nt], ca * sin_b2[nt], cos_b2[nt]);
                             (sin_b2[nt - 1], cos_b2[nt - 1])
                         }
