@@ -29,6 +29,18 @@ typedef void GLvoid;
 
 const OSMESA_PREAMBLE: &str = "#include <GL/gl.h>\n";
 
+const GLU_PREAMBLE: &str = "\
+#include <GL/gl.h>
+/* The generic callback type of gluQuadricCallback and friends: unprototyped in C, so
+ * that callbacks of any signature can be passed as in libGLU's header. */
+#ifdef __cplusplus
+typedef void (GLAPIENTRY *_GLUfuncptr)(void);
+#else
+typedef void (GLAPIENTRY *_GLUfuncptr)();
+#endif
+typedef struct GLUquadric GLUquadricObj;
+";
+
 const GLUT_PREAMBLE: &str = "\
 #include <GL/gl.h>
 #include <GL/glu.h>
@@ -85,6 +97,13 @@ const HEADERS: &[Header] = &[
         doc: "litgl: GLUT (the freeglut API), headless: windows are off-screen, frames are PNG files.",
     },
     Header {
+        name: "glu.h",
+        guard: "__glu_h__",
+        sources: &["src/glu.rs", "src/ffi/glu.rs"],
+        preamble: GLU_PREAMBLE,
+        doc: "litgl: GLU 1.3 (matrices, projection, quadrics) as libGLU 9.0 computes it.",
+    },
+    Header {
         name: "osmesa.h",
         guard: "OSMESA_H",
         sources: &["src/ffi/osmesa.rs"],
@@ -115,6 +134,12 @@ fn generate(h: &Header, out: &Path) -> String {
         cbindgen::ItemType::OpaqueItems,
         cbindgen::ItemType::Functions,
     ];
+    // Declared by the GLU preamble with libGLU's unprototyped form.
+    config.export.exclude = vec!["GluCallback".to_string()];
+    config
+        .export
+        .rename
+        .insert("GluCallback".to_string(), "_GLUfuncptr".to_string());
     config.function.sort_by = Some(cbindgen::SortKey::None);
     config.constant.sort_by = Some(cbindgen::SortKey::None);
     let mut builder = cbindgen::Builder::new().with_config(config);
@@ -130,7 +155,7 @@ fn generate(h: &Header, out: &Path) -> String {
 /// Lists every `#[unsafe(no_mangle)]` function of the ffi modules.
 fn procs_table(out: &Path) {
     let mut entries = String::new();
-    for module in ["gl", "glut", "osmesa"] {
+    for module in ["gl", "glu", "glut", "osmesa"] {
         let src = fs::read_to_string(format!("src/ffi/{module}.rs")).expect("read ffi source");
         let mut exported = false;
         for line in src.lines() {
@@ -167,6 +192,8 @@ fn main() {
     println!("cargo:rerun-if-changed=src/types.rs");
     println!("cargo:rerun-if-changed=src/consts.rs");
     println!("cargo:rerun-if-changed=src/ffi");
+    println!("cargo:rerun-if-changed=src/glu.rs");
+    println!("cargo:rerun-if-changed=src/glut/consts.rs");
     println!("cargo:rerun-if-env-changed=CI");
     procs_table(&out);
     let write_include = std::env::var_os("CI").is_none();

@@ -287,11 +287,16 @@ impl Framebuffer {
         out
     }
 
-    /// Writes the colour buffer to a PNG file, top row first.
-    pub fn write_png(&self, path: &std::path::Path) -> Result<(), String> {
+    /// Writes the colour buffer to a PNG file, top row first. With `opaque`, alpha is
+    /// written as 255 (a window without an alpha channel).
+    pub fn write_png(&self, path: &std::path::Path, opaque: bool) -> Result<(), String> {
+        let mut rgba = self.to_rgba_top_down();
+        if opaque {
+            rgba.chunks_exact_mut(4).for_each(|p| p[3] = 255);
+        }
         image::save_buffer(
             path,
-            &self.to_rgba_top_down(),
+            &rgba,
             self.width as u32,
             self.height as u32,
             image::ColorType::Rgba8,

@@ -54,6 +54,61 @@ impl GeometrySink for Context {
     fn vertex(&mut self, x: f32, y: f32, z: f32) {
         Context::vertex(self, x, y, z, 1.0);
     }
+
+    fn draw_indexed(&mut self, mode: GLenum, positions: &[f32], normals: &[f32], indices: &[u32]) {
+        Context::draw_indexed(self, mode, positions, normals, indices);
+    }
+}
+
+/// The GLUT fonts draw into a context with the GL calls freeglut makes.
+impl crate::glut::fonts::FontSink for Context {
+    fn push_unpack_defaults(&mut self) {
+        use crate::consts::*;
+        self.push_client_attrib(GL_CLIENT_PIXEL_STORE_BIT);
+        for (pname, value) in [
+            (GL_UNPACK_SWAP_BYTES, 0),
+            (GL_UNPACK_LSB_FIRST, 0),
+            (GL_UNPACK_ROW_LENGTH, 0),
+            (GL_UNPACK_SKIP_ROWS, 0),
+            (GL_UNPACK_SKIP_PIXELS, 0),
+            (GL_UNPACK_ALIGNMENT, 1),
+        ] {
+            self.pixel_store(pname, value);
+        }
+    }
+
+    fn pop_unpack(&mut self) {
+        self.pop_client_attrib();
+    }
+
+    fn bitmap(
+        &mut self,
+        width: i32,
+        height: i32,
+        xorig: f32,
+        yorig: f32,
+        xmove: f32,
+        ymove: f32,
+        bitmap: &[u8],
+    ) {
+        Context::bitmap(self, width, height, xorig, yorig, xmove, ymove, bitmap);
+    }
+
+    fn begin_line_strip(&mut self) {
+        Context::begin(self, crate::consts::GL_LINE_STRIP);
+    }
+
+    fn vertex2(&mut self, x: f32, y: f32) {
+        Context::vertex(self, x, y, 0.0, 1.0);
+    }
+
+    fn end(&mut self) {
+        Context::end(self);
+    }
+
+    fn translate(&mut self, x: f32, y: f32, z: f32) {
+        Context::translate(self, x, y, z);
+    }
 }
 
 /// A sink that records every call, for tests.

@@ -458,10 +458,14 @@ fn error_text(code: GLenum) -> Option<&'static str> {
         return Some(s);
     }
     if (GLU_NURBS_ERROR1..=GLU_NURBS_ERROR37).contains(&code) {
-        return NURBS_ERROR_STRINGS.get((code - GLU_NURBS_ERROR1) as usize).copied();
+        return NURBS_ERROR_STRINGS
+            .get((code - GLU_NURBS_ERROR1) as usize)
+            .copied();
     }
     if (GLU_TESS_ERROR1..=GLU_TESS_ERROR6).contains(&code) {
-        return TESS_ERROR_STRINGS.get((code - GLU_TESS_ERROR1) as usize).copied();
+        return TESS_ERROR_STRINGS
+            .get((code - GLU_TESS_ERROR1) as usize)
+            .copied();
     }
     None
 }
@@ -585,7 +589,10 @@ pub fn look_at(eye: [f64; 3], center: [f64; 3], up: [f64; 3]) -> LookAt {
         m[c * 4 + 2] = -forward[c];
     }
     m[15] = 1.0;
-    LookAt { matrix: m, translation: [-eye[0], -eye[1], -eye[2]] }
+    LookAt {
+        matrix: m,
+        translation: [-eye[0], -eye[1], -eye[2]],
+    }
 }
 
 /// libGLU's float normalisation: the length is the float square root of the float sum
@@ -602,7 +609,11 @@ fn normalize_f(v: &mut [f32; 3]) {
 
 /// The float cross product a × b, each component a difference of two float products.
 fn cross_f(a: &[f32; 3], b: &[f32; 3]) -> [f32; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 /// The two GL calls of gluPickMatrix.
@@ -619,23 +630,35 @@ pub struct PickMatrix {
 /// call (`delta_x <= 0` or `delta_y <= 0`; NaN passes that test as in libGLU).
 ///
 /// libGLU computes in double and rounds each argument to float: translation
-/// ((vp[2] − 2(x − vp[0])) / Δx, (vp[3] − 2(y − vp[1])) / Δy, 0), scale
-/// (vp[2] / Δx, vp[3] / Δy, 1).
-pub fn pick_matrix(x: f64, y: f64, delta_x: f64, delta_y: f64, viewport: &[GLint; 4]) -> Option<PickMatrix> {
+/// ((vp\[2\] − 2(x − vp\[0\])) / Δx, (vp\[3\] − 2(y − vp\[1\])) / Δy, 0), scale
+/// (vp\[2\] / Δx, vp\[3\] / Δy, 1).
+pub fn pick_matrix(
+    x: f64,
+    y: f64,
+    delta_x: f64,
+    delta_y: f64,
+    viewport: &[GLint; 4],
+) -> Option<PickMatrix> {
     if delta_x <= 0.0 || delta_y <= 0.0 {
         return None;
     }
     let [vx, vy, vw, vh] = viewport.map(f64::from);
     Some(PickMatrix {
-        translation: [((vw - 2.0 * (x - vx)) / delta_x) as f32, ((vh - 2.0 * (y - vy)) / delta_y) as f32, 0.0],
+        translation: [
+            ((vw - 2.0 * (x - vx)) / delta_x) as f32,
+            ((vh - 2.0 * (y - vy)) / delta_y) as f32,
+            0.0,
+        ],
         scale: [(vw / delta_x) as f32, (vh / delta_y) as f32, 1.0],
     })
 }
 
-const IDENTITY_D: [f64; 16] = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+const IDENTITY_D: [f64; 16] = [
+    1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+];
 
 /// m · v for a column-major m, each component summed left to right:
-/// ((v0·m[i] + v1·m[4+i]) + v2·m[8+i]) + v3·m[12+i].
+/// `((v0·m[i] + v1·m[4+i]) + v2·m[8+i]) + v3·m[12+i]`.
 fn mat_vec(m: &[f64; 16], v: &[f64; 4]) -> [f64; 4] {
     let mut out = [0.0; 4];
     for (i, o) in out.iter_mut().enumerate() {
@@ -651,8 +674,10 @@ fn mat_mul(a: &[f64; 16], b: &[f64; 16]) -> [f64; 16] {
     let mut r = [0.0; 16];
     for i in 0..4 {
         for j in 0..4 {
-            r[i * 4 + j] =
-                a[i * 4] * b[j] + a[i * 4 + 1] * b[4 + j] + a[i * 4 + 2] * b[8 + j] + a[i * 4 + 3] * b[12 + j];
+            r[i * 4 + j] = a[i * 4] * b[j]
+                + a[i * 4 + 1] * b[4 + j]
+                + a[i * 4 + 2] * b[8 + j]
+                + a[i * 4 + 3] * b[12 + j];
         }
     }
     r
@@ -666,6 +691,7 @@ fn invert(m: &[f64; 16]) -> Option<[f64; 16]> {
     // Each cofactor: the six terms (sign, i, j, k) meaning ±m[i]·m[j]·m[k], summed in
     // this order. A minus sign on the first term is a negated first factor.
     type Term = (f64, usize, usize, usize);
+    #[rustfmt::skip]
     const COFACTORS: [[Term; 6]; 16] = [
         [(1., 5, 10, 15), (-1., 5, 11, 14), (-1., 9, 6, 15), (1., 9, 7, 14), (1., 13, 6, 11), (-1., 13, 7, 10)],
         [(-1., 1, 10, 15), (1., 1, 11, 14), (1., 9, 2, 15), (-1., 9, 3, 14), (-1., 13, 2, 11), (1., 13, 3, 10)],
@@ -707,9 +733,14 @@ fn invert(m: &[f64; 16]) -> Option<[f64; 16]> {
 /// returns GL_FALSE (the clip w is exactly 0).
 ///
 /// As libGLU: eye = model · (x, y, z, 1), clip = proj · eye (each row summed left to
-/// right), divide x, y, z by w, map each to v · 0.5 + 0.5, then x · vp[2] + vp[0] and
-/// y · vp[3] + vp[1].
-pub fn project(obj: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: &[GLint; 4]) -> Option<[f64; 3]> {
+/// right), divide x, y, z by w, map each to v · 0.5 + 0.5, then x · vp\[2\] + vp\[0\] and
+/// y · vp\[3\] + vp\[1\].
+pub fn project(
+    obj: [f64; 3],
+    model: &[f64; 16],
+    proj: &[f64; 16],
+    viewport: &[GLint; 4],
+) -> Option<[f64; 3]> {
     let eye = mat_vec(model, &[obj[0], obj[1], obj[2], 1.0]);
     let clip = mat_vec(proj, &eye);
     if clip[3] == 0.0 {
@@ -725,12 +756,22 @@ pub fn project(obj: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: &[G
 /// returns GL_FALSE (proj × model has a zero determinant, or the resulting w is 0).
 ///
 /// As libGLU: the inverse of proj × model (see `mat_mul` / `invert`), applied to
-/// ((x − vp[0]) / vp[2] · 2 − 1, (y − vp[1]) / vp[3] · 2 − 1, z · 2 − 1, 1), then x, y, z
+/// ((x − vp\[0\]) / vp\[2\] · 2 − 1, (y − vp\[1\]) / vp\[3\] · 2 − 1, z · 2 − 1, 1), then x, y, z
 /// divided by w.
-pub fn unproject(win: [f64; 3], model: &[f64; 16], proj: &[f64; 16], viewport: &[GLint; 4]) -> Option<[f64; 3]> {
+pub fn unproject(
+    win: [f64; 3],
+    model: &[f64; 16],
+    proj: &[f64; 16],
+    viewport: &[GLint; 4],
+) -> Option<[f64; 3]> {
     let inverse = invert(&mat_mul(model, proj))?;
     let [vx, vy, vw, vh] = viewport.map(f64::from);
-    let v = [(win[0] - vx) / vw * 2.0 - 1.0, (win[1] - vy) / vh * 2.0 - 1.0, win[2] * 2.0 - 1.0, 1.0];
+    let v = [
+        (win[0] - vx) / vw * 2.0 - 1.0,
+        (win[1] - vy) / vh * 2.0 - 1.0,
+        win[2] * 2.0 - 1.0,
+        1.0,
+    ];
     let out = mat_vec(&inverse, &v);
     if out[3] == 0.0 {
         return None;
@@ -792,7 +833,7 @@ pub const MAX_STACKS: GLint = 1 << 14;
 /// - GLU_FLAT normals with GLU_POINT (sphere and cylinder) or GLU_SILHOUETTE (sphere
 ///   normals, and the cylinder's lengthwise lines) use the smooth normals;
 /// - a filled, untextured GLU_SMOOTH sphere gives its −z pole the normal
-///   (t[stacks] · s, t'[stacks] · s, c), with t, t' the slice sine / cosine tables and
+///   (t\[stacks\] · s, t'\[stacks\] · s, c), with t, t' the slice sine / cosine tables and
 ///   s, c the (oriented) sine and cosine of the pole angle π rounded to float; with more
 ///   stacks than slices libGLU reads past the filled part of t, t', and this module takes
 ///   those entries as 0, giving (±0, ±0, c): libGLU gives x, y of about 1e-7 or less
@@ -831,7 +872,12 @@ fn ratio(k: GLint, n: GLint) -> f32 {
 impl Quadric {
     /// gluNewQuadric: GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, no texture coordinates.
     pub const fn new() -> Self {
-        Quadric { draw_style: GLU_FILL, normals: GLU_SMOOTH, orientation: GLU_OUTSIDE, texture: false }
+        Quadric {
+            draw_style: GLU_FILL,
+            normals: GLU_SMOOTH,
+            orientation: GLU_OUTSIDE,
+            texture: false,
+        }
     }
 
     /// The draw style (GLU_FILL, GLU_LINE, GLU_POINT or GLU_SILHOUETTE).
@@ -900,7 +946,11 @@ impl Quadric {
     /// callback); for anything else it reports GLU_INVALID_ENUM through the callback
     /// already stored, keeping it. Returns that error.
     pub fn check_callback(which: GLenum) -> Result<(), GLenum> {
-        if which == GLU_ERROR { Ok(()) } else { Err(GLU_INVALID_ENUM) }
+        if which == GLU_ERROR {
+            Ok(())
+        } else {
+            Err(GLU_INVALID_ENUM)
+        }
     }
 
     fn outside(&self) -> bool {
@@ -1033,7 +1083,11 @@ impl Quadric {
                         GLU_SMOOTH => {
                             // libGLU takes the slice-table entry `stacks` here (see the
                             // type's documentation for stacks > slices).
-                            let (sa, ca) = if nt <= ns { (sin_a2[nt], cos_a2[nt]) } else { (0.0, 0.0) };
+                            let (sa, ca) = if nt <= ns {
+                                (sin_a2[nt], cos_a2[nt])
+                            } else {
+                                (0.0, 0.0)
+                            };
                             sink.normal(sa * sin_b2[nt], ca * sin_b2[nt], cos_b2[nt]);
                             (sin_b2[nt - 1], cos_b2[nt - 1])
                         }
@@ -1074,12 +1128,14 @@ impl Quadric {
                     // First and second normal of each pair: (sin, cos) down the sphere.
                     let (first, second) = match normals {
                         GLU_FLAT => ((0.0, 0.0), (sin_b3[j + 1], cos_b3[j + 1])),
-                        GLU_SMOOTH if out => ((sin_b2[j + 1], cos_b2[j + 1]), (sin_b2[j], cos_b2[j])),
+                        GLU_SMOOTH if out => {
+                            ((sin_b2[j + 1], cos_b2[j + 1]), (sin_b2[j], cos_b2[j]))
+                        }
                         GLU_SMOOTH => ((sin_b2[j], cos_b2[j]), (sin_b2[j + 1], cos_b2[j + 1])),
                         _ => ((0.0, 0.0), (0.0, 0.0)),
                     };
-                    // Outside: the lower-index (+z side) row first... of the pair, the
-                    // j+1 vertex comes first; inside, the j vertex.
+                    // Each pair: outside, the vertex on boundary j+1 (further from +z)
+                    // first; inside, the one on boundary j first.
                     let (row_a, row_b) = if out { (j + 1, j) } else { (j, j + 1) };
                     let pos = |k: usize| if k == j { (r_lo, z_lo) } else { (r_hi, z_hi) };
                     sink.begin(GL_QUAD_STRIP);
@@ -1093,8 +1149,12 @@ impl Quadric {
                         let (r, z) = pos(row_a);
                         sink.vertex(r * sin_a[i], r * cos_a[i], z);
                         match normals {
-                            GLU_SMOOTH => sink.normal(sin_a2[i] * second.0, cos_a2[i] * second.0, second.1),
-                            GLU_FLAT => sink.normal(sin_a3[i] * second.0, cos_a3[i] * second.0, second.1),
+                            GLU_SMOOTH => {
+                                sink.normal(sin_a2[i] * second.0, cos_a2[i] * second.0, second.1)
+                            }
+                            GLU_FLAT => {
+                                sink.normal(sin_a3[i] * second.0, cos_a3[i] * second.0, second.1)
+                            }
                             _ => {}
                         }
                         if tex {
@@ -1127,8 +1187,12 @@ impl Quadric {
                     sink.begin(GL_LINE_STRIP);
                     for i in 0..=ns {
                         match normals {
-                            GLU_FLAT => sink.normal(sin_a3[i] * sin_b2[j], cos_a3[i] * sin_b2[j], cos_b2[j]),
-                            GLU_SMOOTH => sink.normal(sin_a2[i] * sin_b2[j], cos_a2[i] * sin_b2[j], cos_b2[j]),
+                            GLU_FLAT => {
+                                sink.normal(sin_a3[i] * sin_b2[j], cos_a3[i] * sin_b2[j], cos_b2[j])
+                            }
+                            GLU_SMOOTH => {
+                                sink.normal(sin_a2[i] * sin_b2[j], cos_a2[i] * sin_b2[j], cos_b2[j])
+                            }
                             _ => {}
                         }
                         if tex {
@@ -1143,8 +1207,12 @@ impl Quadric {
                     sink.begin(GL_LINE_STRIP);
                     for j in 0..=nt {
                         match normals {
-                            GLU_FLAT => sink.normal(sin_a2[i] * sin_b3[j], cos_a2[i] * sin_b3[j], cos_b3[j]),
-                            GLU_SMOOTH => sink.normal(sin_a2[i] * sin_b2[j], cos_a2[i] * sin_b2[j], cos_b2[j]),
+                            GLU_FLAT => {
+                                sink.normal(sin_a2[i] * sin_b3[j], cos_a2[i] * sin_b3[j], cos_b3[j])
+                            }
+                            GLU_SMOOTH => {
+                                sink.normal(sin_a2[i] * sin_b2[j], cos_a2[i] * sin_b2[j], cos_b2[j])
+                            }
                             _ => {}
                         }
                         if tex {
@@ -1213,7 +1281,14 @@ impl Quadric {
             sin_c3[i] = (f64::from(xy_oriented) * s) as f32;
             cos_c3[i] = (f64::from(xy_oriented) * c) as f32;
         }
-        for t in [&mut sin_c, &mut cos_c, &mut sin_c2, &mut cos_c2, &mut sin_c3, &mut cos_c3] {
+        for t in [
+            &mut sin_c,
+            &mut cos_c,
+            &mut sin_c2,
+            &mut cos_c2,
+            &mut sin_c3,
+            &mut cos_c3,
+        ] {
             t[ns] = t[0];
         }
 
@@ -1403,7 +1478,10 @@ impl Quadric {
         let r_at = |j: GLint| (outer - f64::from(delta * ratio(j, loops))) as f32;
         let tex_r = |r: f32| (f64::from(r) / outer / 2.0) as f32;
         let tex_at = |t: f32, i: usize| {
-            ((f64::from(t * sin_c[i]) + 0.5) as f32, (f64::from(t * cos_c[i]) + 0.5) as f32)
+            (
+                (f64::from(t * sin_c[i]) + 0.5) as f32,
+                (f64::from(t * cos_c[i]) + 0.5) as f32,
+            )
         };
         let put = |sink: &mut S, r: f32, t: f32, i: usize| {
             if tex {
@@ -1457,7 +1535,11 @@ impl Quadric {
                 };
                 for j in 0..rings {
                     let (r_lo, r_hi) = (r_at(j), r_at(j + 1));
-                    let (t_lo, t_hi) = if tex { (tex_r(r_lo), tex_r(r_hi)) } else { (0.0, 0.0) };
+                    let (t_lo, t_hi) = if tex {
+                        (tex_r(r_lo), tex_r(r_hi))
+                    } else {
+                        (0.0, 0.0)
+                    };
                     sink.begin(GL_QUAD_STRIP);
                     for i in 0..=ns {
                         if self.outside() {
@@ -1493,7 +1575,11 @@ impl Quadric {
                                 (f64::from(cos_c[i] / 2.0) + 0.5) as f32,
                             );
                         }
-                        sink.vertex((inner * f64::from(sin_c[i])) as f32, (inner * f64::from(cos_c[i])) as f32, 0.0);
+                        sink.vertex(
+                            (inner * f64::from(sin_c[i])) as f32,
+                            (inner * f64::from(cos_c[i])) as f32,
+                            0.0,
+                        );
                     }
                     sink.end();
                 } else {
@@ -1518,5 +1604,1061 @@ impl Quadric {
             _ => {}
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Call, Recorder};
+
+    fn f(bits: u32) -> f32 {
+        f32::from_bits(bits)
+    }
+
+    /// The calls of a recorder with floats as bit patterns (so that −0 ≠ +0 and NaN = NaN).
+    fn bits(r: &Recorder) -> Vec<(char, [u32; 3])> {
+        r.calls
+            .iter()
+            .map(|c| match c {
+                Call::Begin(m) => ('B', [*m, 0, 0]),
+                Call::End => ('E', [0; 3]),
+                Call::Normal(v) => ('N', v.map(f32::to_bits)),
+                Call::TexCoord(v) => ('T', [v[0].to_bits(), v[1].to_bits(), 0]),
+                Call::Vertex(v) => ('V', v.map(f32::to_bits)),
+            })
+            .collect()
+    }
+
+    fn count(r: &Recorder, mode: GLenum) -> usize {
+        r.calls.iter().filter(|c| **c == Call::Begin(mode)).count()
+    }
+
+    fn quadric(style: GLenum, normals: GLenum, orientation: GLenum, texture: bool) -> Quadric {
+        let mut q = Quadric::new();
+        q.set_draw_style(style).unwrap();
+        q.set_normals(normals).unwrap();
+        q.set_orientation(orientation).unwrap();
+        q.set_texture(texture);
+        q
+    }
+
+    #[test]
+    fn perspective_90_degrees_square_near_1_far_3() {
+        let m = perspective(90.0, 1.0, 1.0, 3.0).unwrap();
+        // cot 45° in double: cos(π/4) / sin(π/4) = 0.7071067811865476 / 0.7071067811865475,
+        // one ulp above 1, as libGLU gets it.
+        let cot = f64::from_bits(0x3ff0_0000_0000_0001);
+        assert_eq!(m[0], cot);
+        assert_eq!(m[5], cot);
+        // −(3 + 1) / 2 and −2·1·3 / 2.
+        assert_eq!(m[10], -2.0);
+        assert_eq!(m[14], -3.0);
+        assert_eq!(m[11], -1.0);
+        assert_eq!(m[15], 0.0);
+        for i in [1, 2, 3, 4, 6, 7, 8, 9, 12, 13] {
+            assert_eq!(m[i], 0.0, "entry {i}");
+        }
+        // aspect 2 halves the x scale.
+        assert_eq!(perspective(90.0, 2.0, 1.0, 3.0).unwrap()[0], cot / 2.0);
+    }
+
+    #[test]
+    fn perspective_rejects_what_libglu_rejects() {
+        assert_eq!(perspective(45.0, 1.0, 2.0, 2.0), None); // far == near
+        assert_eq!(perspective(0.0, 1.0, 1.0, 10.0), None); // sin 0 = 0
+        assert_eq!(perspective(45.0, 0.0, 1.0, 10.0), None); // aspect 0
+        // sin(π) in double is 1.2e-16, not 0: libGLU goes ahead with a huge cotangent.
+        let m = perspective(360.0, 1.0, 1.0, 10.0).unwrap();
+        assert!(m[5] < -1e15);
+        // NaN passes every test, as in libGLU.
+        assert!(perspective(f64::NAN, 1.0, 1.0, 10.0).unwrap()[0].is_nan());
+        assert!(perspective(60.0, f64::NAN, 1.0, 10.0).unwrap()[0].is_nan());
+    }
+
+    #[test]
+    fn look_at_from_plus_z() {
+        let l = look_at([0.0, 0.0, 5.0], [0.0; 3], [0.0, 1.0, 0.0]);
+        // Captured from libGLU 9.0.2: side (1, −0, 0), up (0, 1, 0), −forward (−0, −0, 1).
+        let expect = [
+            0x3f80_0000,
+            0,
+            0x8000_0000,
+            0,
+            0x8000_0000,
+            0x3f80_0000,
+            0x8000_0000,
+            0,
+            0,
+            0,
+            0x3f80_0000,
+            0,
+            0,
+            0,
+            0,
+            0x3f80_0000,
+        ];
+        assert_eq!(l.matrix.map(f32::to_bits), expect);
+        assert_eq!(
+            l.translation.map(f64::to_bits),
+            [
+                (-0.0f64).to_bits(),
+                (-0.0f64).to_bits(),
+                (-5.0f64).to_bits()
+            ]
+        );
+    }
+
+    #[test]
+    fn look_at_degenerate_vectors_stay_finite() {
+        // Eye at the centre: forward is 0, normalisation leaves it so, the 3x3 is all 0.
+        let l = look_at([1.0, 2.0, 3.0], [1.0, 2.0, 3.0], [0.0, 1.0, 0.0]);
+        assert!(l.matrix[..15].iter().all(|&x| x == 0.0));
+        assert_eq!(l.matrix[15], 1.0);
+        assert_eq!(l.translation, [-1.0, -2.0, -3.0]);
+        // Up parallel to forward: side is 0, so is the new up; only −forward remains.
+        let l = look_at([0.0, 0.0, 5.0], [0.0; 3], [0.0, 0.0, 1.0]);
+        assert_eq!(l.matrix[10], 1.0);
+        assert!([0, 1, 4, 5, 8, 9].iter().all(|&i| l.matrix[i] == 0.0));
+        // NaN does not panic.
+        assert!(look_at([f64::NAN; 3], [0.0; 3], [0.0, 1.0, 0.0]).matrix[0].is_nan());
+    }
+
+    #[test]
+    fn look_at_normalises_in_float() {
+        // forward (3, 4, 0) / 5 = (0.6, 0.8, 0) in float; up z: side = f × up = (0.8, −0.6, 0).
+        let l = look_at([0.0; 3], [3.0, 4.0, 0.0], [0.0, 0.0, 1.0]);
+        assert_eq!(l.matrix[2], -0.6f32);
+        assert_eq!(l.matrix[6], -0.8f32);
+        assert_eq!(l.matrix[0], 0.8f32);
+        assert_eq!(l.matrix[4], -0.6f32);
+        // up' = side × forward = (0, 0, 0.8·0.8 + 0.6·0.6) in float.
+        assert_eq!(l.matrix[9], 0.8f32 * 0.8 - (-0.6f32) * 0.6);
+    }
+
+    #[test]
+    fn ortho_2d_is_glortho_with_unit_depth() {
+        assert_eq!(
+            ortho_2d(0.0, 640.0, 0.0, 480.0),
+            [0.0, 640.0, 0.0, 480.0, -1.0, 1.0]
+        );
+    }
+
+    #[test]
+    fn pick_matrix_values() {
+        let vp = [0, 0, 100, 100];
+        // Centred pick: no translation, scale 100 / 10.
+        let p = pick_matrix(50.0, 50.0, 10.0, 10.0, &vp).unwrap();
+        assert_eq!(p.translation, [0.0, 0.0, 0.0]);
+        assert_eq!(p.scale, [10.0, 10.0, 1.0]);
+        // (100 − 2·25) / 10 = 5, (100 − 2·75) / 10 = −5.
+        let p = pick_matrix(25.0, 75.0, 10.0, 10.0, &vp).unwrap();
+        assert_eq!(p.translation, [5.0, -5.0, 0.0]);
+        // The viewport origin is subtracted first: (200 − 2·(30 − 10)) / 4 = 40.
+        let p = pick_matrix(30.0, 10.0, 4.0, 2.0, &[10, 10, 200, 100]).unwrap();
+        assert_eq!(p.translation, [40.0, 50.0, 0.0]);
+        assert_eq!(p.scale, [50.0, 50.0, 1.0]);
+        assert_eq!(pick_matrix(1.0, 1.0, 0.0, 1.0, &vp), None);
+        assert_eq!(pick_matrix(1.0, 1.0, 1.0, -1.0, &vp), None);
+        assert!(pick_matrix(1.0, 1.0, f64::NAN, 1.0, &vp).unwrap().scale[0].is_nan());
+    }
+
+    #[test]
+    fn project_and_unproject() {
+        let vp = [0, 0, 100, 50];
+        assert_eq!(
+            project([0.0; 3], &IDENTITY_D, &IDENTITY_D, &vp),
+            Some([50.0, 25.0, 0.5])
+        );
+        assert_eq!(
+            project([1.0, -1.0, 1.0], &IDENTITY_D, &IDENTITY_D, &vp),
+            Some([100.0, 0.0, 1.0])
+        );
+        // A point in the eye plane of a perspective projection has clip w = 0.
+        let proj = perspective(90.0, 1.0, 1.0, 3.0).unwrap();
+        assert_eq!(project([1.0, 1.0, 0.0], &IDENTITY_D, &proj, &vp), None);
+        // Round trip through a translation and a perspective.
+        let mut model = IDENTITY_D;
+        model[12] = 0.25;
+        model[14] = -2.0;
+        let win = project([0.5, -0.25, 0.0], &model, &proj, &vp).unwrap();
+        let obj = unproject(win, &model, &proj, &vp).unwrap();
+        for (a, b) in obj.iter().zip([0.5, -0.25, 0.0]) {
+            assert!((a - b).abs() < 1e-12, "{obj:?}");
+        }
+        let obj4 = unproject4([win[0], win[1], win[2], 1.0], &model, &proj, &vp, 0.0, 1.0).unwrap();
+        let w = obj4[3];
+        assert!((obj4[0] / w - 0.5).abs() < 1e-12);
+        // Singular products fail.
+        assert_eq!(unproject([1.0; 3], &[0.0; 16], &proj, &vp), None);
+        assert_eq!(
+            unproject4([1.0; 4], &IDENTITY_D, &[0.0; 16], &vp, 0.0, 1.0),
+            None
+        );
+        // Clip w 0 on input to unproject4 gives a zero w out of a linear map: None.
+        assert_eq!(
+            unproject4(
+                [50.0, 25.0, 0.5, 0.0],
+                &IDENTITY_D,
+                &IDENTITY_D,
+                &vp,
+                0.0,
+                1.0
+            ),
+            None
+        );
+        // A zero-sized viewport divides by zero without failing (NaN / inf), as in libGLU.
+        assert!(unproject([1.0; 3], &IDENTITY_D, &IDENTITY_D, &[0, 0, 0, 0]).is_some());
+    }
+
+    #[test]
+    fn inverse_of_a_known_matrix() {
+        // diag(2, 4, 8, 1) with a translation (1, 2, 3): the inverse is diag(1/2, 1/4, 1/8)
+        // with translation (−1/2, −1/2, −3/8), all exact in double.
+        let m = [
+            2.0, 0.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 0.0, 8.0, 0.0, 1.0, 2.0, 3.0, 1.0,
+        ];
+        let inv = invert(&m).unwrap();
+        let expect = [
+            0.5, 0.0, 0.0, 0.0, 0.0, 0.25, 0.0, 0.0, 0.0, 0.0, 0.125, 0.0, -0.5, -0.5, -0.375, 1.0,
+        ];
+        assert_eq!(inv, expect);
+        // The product libGLU forms is proj × model for column-major matrices.
+        let mut t = IDENTITY_D;
+        t[12] = 3.0;
+        let p = mat_mul(&t, &m);
+        assert_eq!(p[12], 2.0 * 3.0 + 1.0);
+    }
+
+    #[test]
+    fn strings() {
+        assert_eq!(error_string(0), Some("no error"));
+        assert_eq!(error_string(0x0500), Some("invalid enumerant"));
+        assert_eq!(error_string(0x0506), Some("invalid framebuffer operation"));
+        assert_eq!(error_string(0x8031), Some("table too large"));
+        assert_eq!(error_string(GLU_INVALID_VALUE), Some("invalid value"));
+        assert_eq!(
+            error_string(GLU_INCOMPATIBLE_GL_VERSION),
+            Some("incompatible gl version")
+        );
+        assert_eq!(
+            error_string(GLU_NURBS_ERROR1),
+            Some("spline order un-supported")
+        );
+        assert_eq!(
+            error_string(GLU_NURBS_ERROR34),
+            Some("negative byte-stride encounteed")
+        );
+        assert_eq!(
+            error_string(GLU_NURBS_ERROR37),
+            Some("duplicate point on piecewise linear trimming curve")
+        );
+        assert_eq!(
+            error_string(GLU_TESS_MISSING_BEGIN_POLYGON),
+            Some("gluTessBeginPolygon() must precede a gluTessEndPolygon()")
+        );
+        assert_eq!(
+            error_string(GLU_TESS_NEED_COMBINE_CALLBACK),
+            Some("need combine callback")
+        );
+        for none in [
+            1,
+            0x0507,
+            GLU_TESS_ERROR7,
+            GLU_TESS_ERROR8,
+            GLU_NURBS_ERROR1 - 1,
+            GLU_NURBS_ERROR37 + 1,
+            u32::MAX,
+        ] {
+            assert_eq!(error_string(none), None, "{none}");
+            assert_eq!(error_string_c(none), None);
+        }
+        assert_eq!(error_string_c(GLU_OUT_OF_MEMORY), Some(c"out of memory"));
+        assert_eq!(get_string(GLU_VERSION), Some("1.3"));
+        assert_eq!(
+            get_string(GLU_EXTENSIONS),
+            Some("GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess ")
+        );
+        assert_eq!(get_string_c(GLU_VERSION), Some(c"1.3"));
+        assert_eq!(get_string(0x1F00), None);
+        // Every table entry is NUL-terminated exactly once.
+        let all = ERROR_STRINGS
+            .iter()
+            .map(|e| e.1)
+            .chain(NURBS_ERROR_STRINGS)
+            .chain(TESS_ERROR_STRINGS);
+        for s in all.chain([VERSION_STRING, EXTENSIONS_STRING]) {
+            assert!(c_text(s).is_some(), "{s:?}");
+        }
+    }
+
+    #[test]
+    fn check_extension_matches_whole_space_separated_words() {
+        let list = get_string(GLU_EXTENSIONS).map(str::as_bytes);
+        assert!(check_extension(b"GLU_EXT_nurbs_tessellator", list));
+        assert!(check_extension(b"GLU_EXT_object_space_tess", list));
+        assert!(!check_extension(b"GLU_EXT", list));
+        assert!(!check_extension(b"", list));
+        assert!(!check_extension(b"", Some(b" ")));
+        assert!(!check_extension(b"a", None));
+        // A tab does not separate words.
+        assert!(!check_extension(b"A", Some(b"A\tB")));
+        assert!(check_extension(b"B", Some(b"  A  B ")));
+    }
+
+    #[test]
+    fn quadric_state() {
+        let mut q = Quadric::default();
+        assert_eq!(
+            (q.draw_style(), q.normals(), q.orientation(), q.texture()),
+            (GLU_FILL, GLU_SMOOTH, GLU_OUTSIDE, false)
+        );
+        assert_eq!(q.set_normals(GLU_FILL), Err(GLU_INVALID_ENUM));
+        assert_eq!(q.set_draw_style(GLU_SMOOTH), Err(GLU_INVALID_ENUM));
+        assert_eq!(q.set_orientation(0), Err(GLU_INVALID_ENUM));
+        assert_eq!(q, Quadric::new());
+        q.set_draw_style(GLU_SILHOUETTE).unwrap();
+        q.set_normals(GLU_NONE).unwrap();
+        q.set_orientation(GLU_INSIDE).unwrap();
+        q.set_texture(true);
+        assert_eq!(
+            (q.draw_style(), q.normals(), q.orientation(), q.texture()),
+            (GLU_SILHOUETTE, GLU_NONE, GLU_INSIDE, true)
+        );
+        assert_eq!(Quadric::check_callback(GLU_ERROR), Ok(()));
+        assert_eq!(
+            Quadric::check_callback(GLU_TESS_BEGIN),
+            Err(GLU_INVALID_ENUM)
+        );
+    }
+
+    #[test]
+    fn sphere_4_slices_2_stacks_as_libglu_draws_it() {
+        let mut r = Recorder::default();
+        Quadric::new().sphere(&mut r, 1.0, 4, 2).unwrap();
+        // Captured from libGLU 9.0.2. 0xb33bbd2e is cos(π/2 rounded to float), −4.37e-8
+        // (the equator's z, and the x, y of slice 1), 0xb3bbbd2e sin(π rounded to float),
+        // 0x324cde2e cos(3π/2 rounded to float); the +z fan runs round from slice 4 = 0.
+        let n = |x, y, z| ('N', [x, y, z]);
+        let v = |x, y, z| ('V', [x, y, z]);
+        let (b, e) = (('B', [GL_TRIANGLE_FAN, 0, 0]), ('E', [0; 3]));
+        let z = 0xb33b_bd2e;
+        let ring = [
+            [0, 0x3f80_0000, z],
+            [0xbf80_0000, 0x324c_de2e, z],
+            [0xb3bb_bd2e, 0xbf80_0000, z],
+            [0x3f80_0000, 0xb33b_bd2e, z],
+            [0, 0x3f80_0000, z],
+        ];
+        let mut expect = vec![n(0, 0, 0x3f80_0000), b, v(0, 0, 0x3f80_0000)];
+        for p in ring {
+            expect.push(n(p[0], p[1], p[2]));
+            expect.push(v(p[0], p[1], p[2]));
+        }
+        expect.push(e);
+        // The −z pole's normal: (sin π · sin π, cos π · sin π, −1) in float.
+        expect.extend([
+            n(0x2809_aded, 0x33bb_bd2e, 0xbf80_0000),
+            b,
+            v(0, 0, 0xbf80_0000),
+        ]);
+        for p in [ring[4], ring[3], ring[2], ring[1], ring[0]] {
+            expect.push(n(p[0], p[1], p[2]));
+            expect.push(v(p[0], p[1], p[2]));
+        }
+        expect.push(e);
+        assert_eq!(bits(&r), expect);
+        assert_eq!(
+            f(0xb33b_bd2e),
+            (std::f64::consts::FRAC_PI_2 as f32 as f64).cos() as f32
+        );
+    }
+
+    #[test]
+    fn cylinder_flat_inside_textured_as_libglu_draws_it() {
+        let mut r = Recorder::default();
+        quadric(GLU_FILL, GLU_FLAT, GLU_INSIDE, true)
+            .cylinder(&mut r, 1.0, 0.5, 2.0, 3, 1)
+            .unwrap();
+        // Captured from libGLU 9.0.2 (first two of the four vertex pairs).
+        let expect_start = [
+            ('B', [GL_QUAD_STRIP, 0, 0]),
+            ('N', [0x3f57_1542, 0xbef8_5b42, 0x3e78_5b43]),
+            ('T', [0x3f80_0000, 0x3f80_0000, 0]),
+            ('V', [0, 0x3f00_0000, 0x4000_0000]),
+            ('T', [0x3f80_0000, 0, 0]),
+            ('V', [0, 0x3f80_0000, 0]),
+            ('N', [0xbf57_1542, 0xbef8_5b42, 0x3e78_5b43]),
+            ('T', [0x3f2a_aaaa, 0x3f80_0000, 0]),
+            ('V', [0x3edd_b3d7, 0xbe80_0001, 0x4000_0000]),
+            ('T', [0x3f2a_aaaa, 0, 0]),
+            ('V', [0x3f5d_b3d7, 0xbf00_0001, 0]),
+        ];
+        let got = bits(&r);
+        assert_eq!(got[..expect_start.len()], expect_start);
+        // z normal (1 − 0.5) / √(0.25 + 4) and the xy ratio 2 / √4.25 (inside: negated).
+        let length = (0.25f64 + 4.0).sqrt() as f32;
+        assert_eq!(f(0x3e78_5b43), 0.5 / length);
+        assert_eq!(r.vertex_count(), 8);
+        assert_eq!(got.last(), Some(&('E', [0; 3])));
+    }
+
+    #[test]
+    fn partial_disk_lines_as_libglu_draws_them() {
+        let mut r = Recorder::default();
+        quadric(GLU_LINE, GLU_SMOOTH, GLU_OUTSIDE, false)
+            .partial_disk(&mut r, 0.5, 1.0, 2, 1, 0.0, 90.0)
+            .unwrap();
+        let one = 0x3f80_0000;
+        let half = 0x3f00_0000;
+        let (d1, d2) = (0x3f35_04f3, 0x3eb5_04f3); // √½ and √½ / 2 in float
+        let (c1, c2) = (0xb33b_bd2e, 0xb2bb_bd2e); // cos(π/2 in float), and half of it
+        let strip = |pts: &[[u32; 2]]| {
+            let mut v = vec![('B', [GL_LINE_STRIP, 0, 0])];
+            v.extend(pts.iter().map(|p| ('V', [p[0], p[1], 0])));
+            v.push(('E', [0; 3]));
+            v
+        };
+        let mut expect = vec![('N', [0, 0, one])];
+        expect.extend(strip(&[[0, one], [d1, d1], [one, c1]]));
+        expect.extend(strip(&[[0, half], [d2, d2], [half, c2]]));
+        expect.extend(strip(&[[0, one], [0, half]]));
+        expect.extend(strip(&[[d1, d1], [d2, d2]]));
+        expect.extend(strip(&[[one, c1], [half, c2]]));
+        assert_eq!(bits(&r), expect);
+    }
+
+    #[test]
+    fn vertex_counts_per_style() {
+        let (n, m) = (7usize, 5usize);
+        let count_of = |style, tex, shape: &dyn Fn(&Quadric, &mut Recorder)| {
+            let mut r = Recorder::default();
+            shape(&quadric(style, GLU_SMOOTH, GLU_OUTSIDE, tex), &mut r);
+            r
+        };
+        let sphere = |q: &Quadric, r: &mut Recorder| q.sphere(r, 1.0, n as i32, m as i32).unwrap();
+        let r = count_of(GLU_FILL, false, &sphere);
+        assert_eq!(r.vertex_count(), 2 * (n + 2) + (m - 2) * 2 * (n + 1));
+        assert_eq!(
+            (count(&r, GL_TRIANGLE_FAN), count(&r, GL_QUAD_STRIP)),
+            (2, m - 2)
+        );
+        let r = count_of(GLU_FILL, true, &sphere);
+        assert_eq!(r.vertex_count(), m * 2 * (n + 1));
+        assert_eq!(count(&r, GL_QUAD_STRIP), m);
+        assert_eq!(
+            count_of(GLU_POINT, false, &sphere).vertex_count(),
+            (m + 1) * n
+        );
+        let r = count_of(GLU_LINE, false, &sphere);
+        assert_eq!(r.vertex_count(), (m - 1) * (n + 1) + n * (m + 1));
+        assert_eq!(count(&r, GL_LINE_STRIP), m - 1 + n);
+        assert_eq!(bits(&count_of(GLU_SILHOUETTE, false, &sphere)), bits(&r));
+
+        let cylinder = |q: &Quadric, r: &mut Recorder| {
+            q.cylinder(r, 1.0, 0.5, 2.0, n as i32, m as i32).unwrap()
+        };
+        assert_eq!(
+            count_of(GLU_FILL, false, &cylinder).vertex_count(),
+            m * 2 * (n + 1)
+        );
+        assert_eq!(
+            count_of(GLU_POINT, false, &cylinder).vertex_count(),
+            n * (m + 1)
+        );
+        assert_eq!(
+            count_of(GLU_LINE, false, &cylinder).vertex_count(),
+            (m + 1) * (n + 1) + n * (m + 1)
+        );
+        assert_eq!(
+            count_of(GLU_SILHOUETTE, false, &cylinder).vertex_count(),
+            2 * (n + 1) + n * (m + 1)
+        );
+
+        let disk = |q: &Quadric, r: &mut Recorder| q.disk(r, 0.0, 1.0, n as i32, m as i32).unwrap();
+        let r = count_of(GLU_FILL, false, &disk);
+        assert_eq!(r.vertex_count(), (n + 2) + (m - 1) * 2 * (n + 1));
+        assert_eq!(
+            (count(&r, GL_TRIANGLE_FAN), count(&r, GL_QUAD_STRIP)),
+            (1, m - 1)
+        );
+        let annulus =
+            |q: &Quadric, r: &mut Recorder| q.disk(r, 0.5, 1.0, n as i32, m as i32).unwrap();
+        assert_eq!(
+            count_of(GLU_FILL, false, &annulus).vertex_count(),
+            m * 2 * (n + 1)
+        );
+        assert_eq!(
+            count_of(GLU_POINT, false, &annulus).vertex_count(),
+            n * (m + 1)
+        );
+        assert_eq!(
+            count_of(GLU_LINE, false, &annulus).vertex_count(),
+            (m + 1) * (n + 1) + n * (m + 1)
+        );
+        assert_eq!(
+            count_of(GLU_SILHOUETTE, false, &annulus).vertex_count(),
+            2 * (n + 1)
+        );
+        let arc = |q: &Quadric, r: &mut Recorder| {
+            q.partial_disk(r, 0.5, 1.0, n as i32, m as i32, 10.0, 90.0)
+                .unwrap()
+        };
+        assert_eq!(
+            count_of(GLU_POINT, false, &arc).vertex_count(),
+            (n + 1) * (m + 1)
+        );
+        assert_eq!(
+            count_of(GLU_SILHOUETTE, false, &arc).vertex_count(),
+            2 * (m + 1) + 2 * (n + 1)
+        );
+        // Inner == outer: one strip in line style, one arc in silhouette style.
+        let ring = |q: &Quadric, r: &mut Recorder| q.disk(r, 1.0, 1.0, n as i32, m as i32).unwrap();
+        assert_eq!(count_of(GLU_LINE, false, &ring).vertex_count(), n + 1);
+        assert_eq!(count_of(GLU_SILHOUETTE, false, &ring).vertex_count(), n + 1);
+    }
+
+    #[test]
+    fn normals_per_setting() {
+        let normals_of = |normals, shape: &dyn Fn(&Quadric, &mut Recorder)| {
+            let mut r = Recorder::default();
+            shape(&quadric(GLU_FILL, normals, GLU_OUTSIDE, false), &mut r);
+            r.calls
+                .iter()
+                .filter(|c| matches!(c, Call::Normal(_)))
+                .count()
+        };
+        let sphere = |q: &Quadric, r: &mut Recorder| q.sphere(r, 1.0, 6, 4).unwrap();
+        assert_eq!(normals_of(GLU_NONE, &sphere), 0);
+        // Smooth: one per vertex plus one for each pole.
+        assert_eq!(normals_of(GLU_SMOOTH, &sphere), 2 * 8 + 2 * 2 * 7);
+        // Flat: one per face (the +z fan's first ring vertex has none).
+        assert_eq!(normals_of(GLU_FLAT, &sphere), 6 + 7 + 2 * 7);
+        let disk = |q: &Quadric, r: &mut Recorder| q.disk(r, 0.0, 1.0, 6, 4).unwrap();
+        assert_eq!(normals_of(GLU_SMOOTH, &disk), 1);
+        assert_eq!(normals_of(GLU_NONE, &disk), 0);
+        let mut r = Recorder::default();
+        quadric(GLU_FILL, GLU_FLAT, GLU_INSIDE, false)
+            .disk(&mut r, 0.0, 1.0, 6, 4)
+            .unwrap();
+        assert_eq!(r.calls[0], Call::Normal([0.0, 0.0, -1.0]));
+    }
+
+    #[test]
+    fn bad_arguments_draw_nothing() {
+        let q = Quadric::new();
+        let mut r = Recorder::default();
+        let bad = Err(GLU_INVALID_VALUE);
+        assert_eq!(q.sphere(&mut r, 1.0, 1, 4), bad);
+        assert_eq!(q.sphere(&mut r, 1.0, 4, 0), bad);
+        assert_eq!(q.sphere(&mut r, -1.0, 4, 4), bad);
+        assert_eq!(q.sphere(&mut r, 1.0, i32::MIN, 4), bad);
+        assert_eq!(q.cylinder(&mut r, -1.0, 1.0, 1.0, 4, 4), bad);
+        assert_eq!(q.cylinder(&mut r, 1.0, -1.0, 1.0, 4, 4), bad);
+        assert_eq!(q.cylinder(&mut r, 1.0, 1.0, -1.0, 4, 4), bad);
+        assert_eq!(q.cylinder(&mut r, 1.0, 1.0, 1.0, 1, 4), bad);
+        assert_eq!(q.cylinder(&mut r, 1.0, 1.0, 1.0, 4, 0), bad);
+        assert_eq!(q.cylinder(&mut r, 2.0, 2.0, 0.0, 4, 4), bad); // zero length
+        assert_eq!(q.disk(&mut r, 0.0, 0.0, 4, 4), bad);
+        assert_eq!(q.disk(&mut r, -0.5, 1.0, 4, 4), bad);
+        assert_eq!(q.disk(&mut r, 2.0, 1.0, 4, 4), bad);
+        assert_eq!(q.disk(&mut r, 0.0, 1.0, 1, 4), bad);
+        assert_eq!(q.disk(&mut r, 0.0, 1.0, 4, 0), bad);
+        assert_eq!(q.partial_disk(&mut r, 0.0, 1.0, 4, -3, 0.0, 90.0), bad);
+        assert!(r.calls.is_empty());
+        // A zero-radius sphere and a zero-height cone are fine.
+        assert_eq!(q.sphere(&mut r, 0.0, 4, 4), Ok(()));
+        assert_eq!(q.cylinder(&mut r, 1.0, 0.0, 0.0, 4, 4), Ok(()));
+    }
+
+    #[test]
+    fn counts_are_clamped() {
+        let q = quadric(GLU_POINT, GLU_NONE, GLU_OUTSIDE, false);
+        let mut r = Recorder::default();
+        // libGLU draws at most 239 slices and 239 sphere stacks.
+        q.sphere(&mut r, 1.0, i32::MAX, i32::MAX).unwrap();
+        assert_eq!(r.vertex_count(), 240 * 239);
+        // Cylinder stacks and disk loops are clamped by litgl only.
+        let mut r = Recorder::default();
+        q.cylinder(&mut r, 1.0, 1.0, 1.0, 2, i32::MAX).unwrap();
+        assert_eq!(r.vertex_count(), 2 * (MAX_STACKS as usize + 1));
+        let mut r = Recorder::default();
+        q.disk(&mut r, 0.5, 1.0, 2, i32::MAX).unwrap();
+        assert_eq!(r.vertex_count(), 2 * (MAX_STACKS as usize + 1));
+    }
+
+    #[test]
+    fn sweep_angles_are_normalised_as_in_libglu() {
+        let q = quadric(GLU_LINE, GLU_NONE, GLU_OUTSIDE, false);
+        let draw = |start, sweep| {
+            let mut r = Recorder::default();
+            q.partial_disk(&mut r, 0.5, 1.0, 8, 2, start, sweep)
+                .unwrap();
+            bits(&r)
+        };
+        // Below −360 becomes a full +360 turn, above 360 is 360.
+        assert_eq!(draw(0.0, -400.0), draw(0.0, 360.0));
+        assert_eq!(draw(30.0, 1000.0), draw(30.0, 360.0));
+        assert_eq!(draw(0.0, 360.0), {
+            let mut r = Recorder::default();
+            q.disk(&mut r, 0.5, 1.0, 8, 2).unwrap();
+            bits(&r)
+        });
+        // A negative sweep starts at start + sweep.
+        assert_eq!(draw(0.0, -90.0), draw(-90.0, 90.0));
+        // −360 exactly becomes 360 from −360, which is a full disk (slices edges only).
+        let mut r = Recorder::default();
+        q.partial_disk(&mut r, 0.5, 1.0, 8, 2, 0.0, -360.0).unwrap();
+        assert_eq!(count(&r, GL_LINE_STRIP), 3 + 8);
+    }
+
+    #[test]
+    fn nan_and_infinite_inputs_do_not_panic() {
+        for style in [GLU_FILL, GLU_LINE, GLU_POINT, GLU_SILHOUETTE] {
+            for normals in [GLU_SMOOTH, GLU_FLAT, GLU_NONE] {
+                for orientation in [GLU_OUTSIDE, GLU_INSIDE] {
+                    for tex in [false, true] {
+                        let q = quadric(style, normals, orientation, tex);
+                        let mut r = Recorder::default();
+                        for x in [f64::NAN, f64::INFINITY, f64::MAX, 0.0] {
+                            let _ = q.sphere(&mut r, x, 5, 239);
+                            let _ = q.cylinder(&mut r, x, 1.0, x, 5, 3);
+                            let _ = q.cylinder(&mut r, 1.0, x, 1.0, 239, 2);
+                            let _ = q.partial_disk(&mut r, 0.0, x, 5, 3, x, x);
+                            let _ = q.partial_disk(&mut r, x, x, 5, 3, 0.0, x);
+                            let _ = q.disk(&mut r, x, 1.0, 2, 1);
+                        }
+                    }
+                }
+            }
+        }
+        let nan = [f64::NAN; 16];
+        assert_eq!(
+            project([f64::NAN; 3], &nan, &nan, &[0, 0, 1, 1]).map(|v| v[0].is_nan()),
+            Some(true)
+        );
+        assert!(unproject([0.0; 3], &nan, &nan, &[0, 0, 1, 1]).is_some());
+        let _ = unproject(
+            [0.0; 3],
+            &[f64::INFINITY; 16],
+            &IDENTITY_D,
+            &[i32::MIN, i32::MAX, 0, -1],
+        );
+        let _ = pick_matrix(
+            f64::INFINITY,
+            f64::NAN,
+            1.0,
+            1.0,
+            &[i32::MIN, i32::MAX, i32::MIN, i32::MAX],
+        );
+    }
+
+    /// One quadric call of the comparison with libGLU.
+    #[derive(Clone, Copy, Debug)]
+    enum Shape {
+        /// gluSphere(radius, slices, stacks).
+        Sphere(f64, GLint, GLint),
+        /// gluCylinder(base, top, height, slices, stacks).
+        Cylinder(f64, f64, f64, GLint, GLint),
+        /// gluDisk(inner, outer, slices, loops).
+        Disk(f64, f64, GLint, GLint),
+        /// gluPartialDisk(inner, outer, slices, loops, start, sweep).
+        PartialDisk(f64, f64, GLint, GLint, f64, f64),
+    }
+
+    /// The combinations of a shape and quadric state where libGLU 9.0 reads normal tables
+    /// it never filled (see [`Quadric`]): its output there depends on stack garbage, so they
+    /// are left out of the comparison. Sphere and cylinder with GLU_FLAT in GLU_POINT or
+    /// GLU_SILHOUETTE style; a filled, untextured, GLU_SMOOTH sphere with more stacks than
+    /// slices (after the clamp to 239).
+    fn excluded(shape: Shape, style: GLenum, normals: GLenum, texture: bool) -> bool {
+        let flat_unfilled = normals == GLU_FLAT && (style == GLU_POINT || style == GLU_SILHOUETTE);
+        match shape {
+            Shape::Cylinder(..) => flat_unfilled,
+            Shape::Sphere(_, slices, stacks) => {
+                flat_unfilled
+                    || (style == GLU_FILL
+                        && normals == GLU_SMOOTH
+                        && !texture
+                        && stacks.min(MAX_SPHERE_STACKS) > slices.min(MAX_SLICES))
+            }
+            Shape::Disk(..) | Shape::PartialDisk(..) => false,
+        }
+    }
+
+    /// 64-bit FNV-1a.
+    struct Fnv(u64);
+
+    impl Fnv {
+        fn byte(&mut self, b: u8) {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        fn word(&mut self, w: u32) {
+            w.to_le_bytes().into_iter().for_each(|b| self.byte(b));
+        }
+        fn floats(&mut self, v: &[f32]) {
+            v.iter().for_each(|x| self.word(x.to_bits()));
+        }
+    }
+
+    /// The digest of one draw style of one shape, as the tracer below computes it: for
+    /// every normals (GLU_SMOOTH, GLU_FLAT, GLU_NONE) × orientation (GLU_OUTSIDE,
+    /// GLU_INSIDE) × texture (off, on) in that nesting order, unless [`excluded`], the
+    /// byte `Q`, then each call (`B` mode, `E`, `N` x y z, `T` s t, `V` x y z, every value
+    /// a little-endian u32, floats as their bits), then `X` and the error code (0 if
+    /// none). Returns the number of GL calls and the hash.
+    fn libglu_digest(shape: Shape, style: GLenum) -> (usize, u64) {
+        let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+        let mut calls = 0;
+        for normals in [GLU_SMOOTH, GLU_FLAT, GLU_NONE] {
+            for orientation in [GLU_OUTSIDE, GLU_INSIDE] {
+                for texture in [false, true] {
+                    if excluded(shape, style, normals, texture) {
+                        continue;
+                    }
+                    let q = quadric(style, normals, orientation, texture);
+                    let mut r = Recorder::default();
+                    let result = match shape {
+                        Shape::Sphere(radius, slices, stacks) => {
+                            q.sphere(&mut r, radius, slices, stacks)
+                        }
+                        Shape::Cylinder(base, top, height, slices, stacks) => {
+                            q.cylinder(&mut r, base, top, height, slices, stacks)
+                        }
+                        Shape::Disk(inner, outer, slices, loops) => {
+                            q.disk(&mut r, inner, outer, slices, loops)
+                        }
+                        Shape::PartialDisk(inner, outer, slices, loops, start, sweep) => {
+                            q.partial_disk(&mut r, inner, outer, slices, loops, start, sweep)
+                        }
+                    };
+                    h.byte(b'Q');
+                    for call in &r.calls {
+                        match call {
+                            Call::Begin(mode) => {
+                                h.byte(b'B');
+                                h.word(*mode);
+                            }
+                            Call::End => h.byte(b'E'),
+                            Call::Normal(v) => {
+                                h.byte(b'N');
+                                h.floats(v);
+                            }
+                            Call::TexCoord(v) => {
+                                h.byte(b'T');
+                                h.floats(v);
+                            }
+                            Call::Vertex(v) => {
+                                h.byte(b'V');
+                                h.floats(v);
+                            }
+                        }
+                    }
+                    h.byte(b'X');
+                    h.word(result.err().unwrap_or(0));
+                    calls += r.calls.len();
+                }
+            }
+        }
+        (calls, h.0)
+    }
+
+    /// Each shape with the (number of calls, digest) per draw style (GLU_FILL, GLU_POINT,
+    /// GLU_LINE, GLU_SILHOUETTE) that libGLU 9.0.2 (Debian bookworm's libglu1-mesa
+    /// 9.0.2-1.1, x86-64) gives, computed by this C program with the rows of this table
+    /// as its input:
+    ///
+    /// ```text
+    /// grep -o '^ *(Shape::[^)]*)' src/glu.rs | sed 's/^ *(//' | ./trace
+    /// ```
+    ///
+    /// It defines glBegin, glEnd, glNormal3f, glTexCoord2f and glVertex3f itself, so that
+    /// the dynamic linker binds libGLU's calls to them rather than to libGL's (every GL
+    /// call of libGLU's quadrics is one of these five), and prints the rows below:
+    ///
+    /// ```c
+    /// // cc -rdynamic trace.c -lGLU -lGL -o trace
+    /// #include <GL/glu.h>
+    /// #include <stdint.h>
+    /// #include <stdio.h>
+    /// #include <stdlib.h>
+    /// #include <string.h>
+    /// static uint64_t h; static unsigned long n; static GLenum err;
+    /// static void b(unsigned x) { h = (h ^ (uint8_t)x) * 0x100000001b3ULL; }
+    /// static void w(uint32_t x) { for (int i = 0; i < 32; i += 8) b(x >> i); }
+    /// static void f(float x) { uint32_t u; memcpy(&u, &x, 4); w(u); }
+    /// void glBegin(GLenum m) { n++; b('B'); w(m); }
+    /// void glEnd(void) { n++; b('E'); }
+    /// void glNormal3f(float x, float y, float z) { n++; b('N'); f(x); f(y); f(z); }
+    /// void glTexCoord2f(float s, float t) { n++; b('T'); f(s); f(t); }
+    /// void glVertex3f(float x, float y, float z) { n++; b('V'); f(x); f(y); f(z); }
+    /// static void GLAPIENTRY on_error(GLenum e) { err = e; }
+    /// int main(void) {
+    ///     GLenum st[] = {GLU_FILL, GLU_POINT, GLU_LINE, GLU_SILHOUETTE};
+    ///     GLenum nm[] = {GLU_SMOOTH, GLU_FLAT, GLU_NONE}, ori[] = {GLU_OUTSIDE, GLU_INSIDE};
+    ///     GLUquadric *q = gluNewQuadric();
+    ///     gluQuadricCallback(q, GLU_ERROR, (_GLUfuncptr)on_error);
+    ///     char line[256], kind[16];
+    ///     while (fgets(line, sizeof line, stdin)) {
+    ///         double a[6] = {0}; int k = 0; char *p = strchr(line, '(');
+    ///         if (!p || sscanf(line, "Shape::%15[A-Za-z]", kind) != 1) continue;
+    ///         for (*strchr(p, ')') = 0, p++; k < 6 && *p; k++) a[k] = strtod(p, &p), p += *p == ',' ? 2 : 0;
+    ///         int sph = !strcmp(kind, "Sphere"), cyl = !strcmp(kind, "Cylinder");
+    ///         int sl = (int)a[sph ? 1 : cyl ? 3 : 2], stk = (int)a[sph ? 2 : cyl ? 4 : 3];
+    ///         printf("        (%s), [", line);
+    ///         for (int s = 0; s < 4; s++) {
+    ///             h = 0xcbf29ce484222325ULL; n = 0;
+    ///             gluQuadricDrawStyle(q, st[s]);
+    ///             for (int i = 0; i < 12; i++) {
+    ///                 int t = i & 1, o = i >> 1 & 1, m = i >> 2;
+    ///                 /* Skipped: libGLU reads normal tables it never filled (see `excluded`). */
+    ///                 if ((sph || cyl) && nm[m] == GLU_FLAT && (st[s] == GLU_POINT || st[s] == GLU_SILHOUETTE)) continue;
+    ///                 if (sph && st[s] == GLU_FILL && nm[m] == GLU_SMOOTH && !t && (stk > 239 ? 239 : stk) > (sl > 239 ? 239 : sl)) continue;
+    ///                 gluQuadricNormals(q, nm[m]); gluQuadricOrientation(q, ori[o]); gluQuadricTexture(q, t);
+    ///                 b('Q'); err = 0;
+    ///                 if (sph) gluSphere(q, a[0], sl, stk);
+    ///                 else if (cyl) gluCylinder(q, a[0], a[1], a[2], sl, stk);
+    ///                 else if (!strcmp(kind, "Disk")) gluDisk(q, a[0], a[1], sl, stk);
+    ///                 else gluPartialDisk(q, a[0], a[1], sl, stk, a[4], a[5]);
+    ///                 b('X'); w(err);
+    ///             }
+    ///             printf("(%lu, 0x%016llx)%s", n, (unsigned long long)h, s < 3 ? ", " : "]),\n");
+    ///         }
+    ///     }
+    ///     return 0;
+    /// }
+    /// ```
+    #[rustfmt::skip]
+    const LIBGLU_CASES: &[(Shape, [(usize, u64); 4])] = &[
+        (Shape::Cylinder(1.0, 0.5, 2.0, 3, 1), [(200, 0x2756c81c6f17c107), (100, 0xd36e6076f1956e11), (460, 0x6cd074720e496391), (292, 0x7fb377525ae2ab39)]),
+        (Shape::Cylinder(1.0, 1.0, 1.0, 8, 4), [(1680, 0x55fb704f7d888c8b), (528, 0xd586f62033e1e6c1), (2266, 0x507608b6810947df), (960, 0xdef493b95829fd45)]),
+        (Shape::Cylinder(0.0, 1.5, 2.5, 7, 3), [(1128, 0xf904055235465171), (380, 0x7cb1e6cc1ef28d95), (1656, 0x9ef05cd0d69b6c85), (764, 0x1ea32efee5747015)]),
+        (Shape::Cylinder(0.75, 0.0, 1.0, 12, 5), [(2980, 0x2123baa40bb32373), (928, 0x0e165b7cd6d0d335), (3852, 0x7a87d309af8c9d8d), (1552, 0x9bc8ef6b36b91345)]),
+        (Shape::Cylinder(1.0, 0.0, 0.0, 5, 2), [(576, 0x40a5a94bcdc3a40b), (216, 0x899e6cb2fff5619d), (970, 0x638034c78b74359d), (504, 0xb52842edf40c0b85)]),
+        (Shape::Cylinder(0.3, 0.7, 0.1, 2, 2), [(312, 0xe4689ae10ef296c5), (96, 0x0239ac23d303c935), (478, 0x8f3da73eeb162975), (240, 0x0fcd33a75da595e1)]),
+        (Shape::Cylinder(1.0, 0.5, 2.0, 400, 2), [(21168, 0xee1ecad9e5f13221), (9576, 0xb5db45c100146f79), (39346, 0x2ebf79ff96976855), (21096, 0x9f13660a15ffdafd)]),
+        (Shape::Cylinder(2.0, 1.0, 3.0, 17, 300), [(244800, 0x972ca3aa233275a5), (61488, 0x4329eddf4d205ced), (240742, 0x3fc1d6611fd4a323), (62352, 0xeb2c5ae5ef158b3d)]),
+        (Shape::Cylinder(0.123, 4.56, 7.89, 13, 11), [(7040, 0x9bc7ab8192379fa5), (1940, 0x7369486289416581), (7880, 0x17ad05381a7c5a21), (2612, 0x83ea416d28ae8e9d)]),
+        (Shape::Cylinder(1e-3, 2.5e3, 0.333, 239, 1), [(10584, 0xe27e6f4a3e507a9b), (6708, 0xa94b771a5d5392a5), (28780, 0xcec8d051b81a83f5), (18228, 0x13f790d147bb62c5)]),
+        (Shape::Cylinder(1.0, 1.0, 1.0, 1, 4), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Cylinder(1.0, 1.0, 1.0, -5, 4), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Cylinder(1.0, 1.0, 1.0, 4, 0), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Cylinder(-1.0, 1.0, 1.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Cylinder(1.0, -1.0, 1.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Cylinder(1.0, 1.0, -1.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Cylinder(2.0, 2.0, 0.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Sphere(1.0, 8, 4), [(1694, 0x27a24886cf1226b2), (656, 0xafae6adcbe7c50f1), (2006, 0xce215b669fcbf571), (1248, 0x6245f43f72b5b295)]),
+        (Shape::Sphere(1.5, 3, 1), [(250, 0x85b79c607f31087d), (112, 0x59ed3e965112dd59), (228, 0x27e21dca39c09945), (144, 0xbc955a0a25c098b5)]),
+        (Shape::Sphere(0.5, 2, 2), [(302, 0xc4fd2a1d649a2313), (112, 0x0f5d5623df09a5ad), (306, 0x1230a1db1e22d653), (192, 0xe890c2eca4d479f5)]),
+        (Shape::Sphere(2.0, 12, 7), [(4342, 0x7da98d5e152b5809), (1552, 0x7aaa525cf046af59), (4956, 0x46505db15b3d8eb9), (3072, 0x66ae9ef30f48d795)]),
+        (Shape::Sphere(1.0, 5, 9), [(2298, 0x6fd7225122b94b99), (816, 0x6a1002f5daef6d65), (2860, 0x093372223fccf02d), (1776, 0xd2027c21c4a8fc65)]),
+        (Shape::Sphere(0.0, 4, 3), [(726, 0xbf65a525317a382b), (272, 0x2cd5fb90ef2b6625), (820, 0xb76ae548efcee759), (512, 0xc76a83007cd3c815)]),
+        (Shape::Sphere(1.0, 250, 3), [(30806, 0x2b1b5ba8017dc62f), (15312, 0xa389f98cb2298f35), (43120, 0x1d8f53e478616355), (26832, 0xb82b5250ee22dd15)]),
+        (Shape::Sphere(1.0, 3, 250), [(42994, 0x4ed5699d64d7e895), (11536, 0x74b69a6b1971282d), (49256, 0xd1e9e40acc8da8bd), (30608, 0xed2824efb2574125)]),
+        (Shape::Sphere(3.7, 13, 6), [(3966, 0xd75e08108e014e20), (1472, 0x4a043a34e4972309), (4618, 0xc01150fbce9a9e2f), (2864, 0x1475a3df4e46d38d)]),
+        (Shape::Sphere(0.01, 16, 16), [(13182, 0xd5764a97eb668d0c), (4368, 0xecb62c8280aae075), (14446, 0x16bdd86b40b97233), (8928, 0xe140b18fc12b6361)]),
+        (Shape::Sphere(1.0, 1, 4), [(0, 0xd5ca76cd9a561021), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Sphere(1.0, 4, 0), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Sphere(-1.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55), (0, 0x394be81fb60e621d), (0, 0xd182f34e12da1a55)]),
+        (Shape::Disk(0.0, 1.0, 8, 3), [(908, 0xf2b81755f5f5ad75), (608, 0x9f318d08947addcd), (1520, 0x0886522600a74059), (380, 0xfd4e911a5748646d)]),
+        (Shape::Disk(0.5, 1.0, 7, 2), [(632, 0x3ed206150e493ab9), (410, 0xd8f61ad9d74db015), (1058, 0xe029b4c2c218ad65), (344, 0xb0f9b72c28ed6e81)]),
+        (Shape::Disk(1.0, 1.0, 6, 3), [(836, 0x9e064e7d3877689d), (464, 0xba3c4a86a8e7f155), (158, 0x86040114759668c1), (158, 0x86040114759668c1)]),
+        (Shape::Disk(0.0, 2.0, 2, 1), [(104, 0xc360d39159fa6b95), (104, 0xb5da36a6b9a9a605), (284, 0x50687a04714ba305), (164, 0xe8d736ff3bb03841)]),
+        (Shape::Disk(0.25, 3.0, 300, 4), [(34664, 0x6b2ce7f564f949a5), (21542, 0xf4dfe9bbd857d98b), (48974, 0xd6f6f7e345c3ba23), (8696, 0xe747a1e8f464833d)]),
+        (Shape::Disk(0.0, 1.0, 5, 1), [(158, 0x8fd009cdec384f3d), (212, 0x2d91948ad2785d91), (572, 0x4e1f8305ecad5185), (272, 0x2e6728e8c74421f1)]),
+        (Shape::Disk(0.0, 0.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d)]),
+        (Shape::Disk(-0.5, 1.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d)]),
+        (Shape::Disk(2.0, 1.0, 4, 4), [(0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d)]),
+        (Shape::Disk(0.0, 1.0, 1, 4), [(0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d)]),
+        (Shape::Disk(0.0, 1.0, 4, 0), [(0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d)]),
+        (Shape::PartialDisk(0.5, 1.0, 6, 2, 10.0, 90.0), [(560, 0xe5174482e3c5865b), (410, 0x046765911e7bb313), (1004, 0xa796a201d02b6101), (464, 0xb6c31699fdbaf8f9)]),
+        (Shape::PartialDisk(0.0, 1.0, 8, 3, 30.0, -120.0), [(908, 0xe267a096be8f000f), (680, 0x252050285558901d), (1616, 0xcc29226bb04e41ed), (572, 0x6f9c1a1bd67a62c1)]),
+        (Shape::PartialDisk(0.5, 1.0, 5, 2, 0.0, 400.0), [(488, 0x2909c5d725294dfd), (302, 0x7a28cde91fa7c925), (794, 0x4b7e71fa23d2409d), (272, 0x0a7496b93b765bcd)]),
+        (Shape::PartialDisk(0.5, 1.0, 5, 2, 45.0, -400.0), [(488, 0x47208e9f98ebfb0d), (302, 0x8a79890e34087ecd), (794, 0xe10718dcaf8127f5), (272, 0xc3e6d0f9046f4a09)]),
+        (Shape::PartialDisk(1.0, 1.0, 7, 3, 20.0, 200.0), [(944, 0x2bf6116782e9c02d), (608, 0x185f72797d25b0dd), (176, 0xfb952c25c5430b71), (368, 0xfe675f1390d76ef1)]),
+        (Shape::PartialDisk(0.0, 2.0, 9, 4, -75.0, 270.0), [(1382, 0x1df769e3b443a553), (932, 0xfb37d0d9b02860a1), (2168, 0x94fd6bb71c12f175), (644, 0x2a6661ecb4304759)]),
+        (Shape::PartialDisk(0.3, 0.9, 4, 1, 0.0, 360.0), [(212, 0xf74477a795e9204d), (176, 0x4ba0c769f00879ad), (476, 0x807d31922a5cf145), (236, 0x31b606c013ab5edd)]),
+        (Shape::PartialDisk(0.0, 1.0, 3, 2, 0.0, -360.0), [(290, 0xccb0d84d768cc991), (194, 0x30ce456494349ba5), (530, 0xd469426da863d21d), (200, 0x51908295e7c76cb1)]),
+        (Shape::PartialDisk(0.2, 1.0, 10, 3, 123.4, 0.0), [(1268, 0x124888e0c02d1b01), (824, 0x6129b8566baa68e5), (1952, 0x6ea52143c789d04d), (644, 0x4f2137405491907d)]),
+        (Shape::PartialDisk(0.0, 1.0, 6, 2, 90.0, 360.0), [(452, 0x6a928f2d1ec4b55f), (356, 0xce7ea404e1610fc1), (926, 0xb68ca15221058359), (308, 0x89c4dbd1326b5e6d)]),
+        (Shape::PartialDisk(1.0, 1.0, 5, 2, 0.0, 360.0), [(488, 0xa67ca3764f69745d), (302, 0x12126d25384555db), (140, 0x1587f8323b859b55), (140, 0x1587f8323b859b55)]),
+        (Shape::PartialDisk(0.7, 2.5, 11, 5, -33.3, -77.7), [(2288, 0x009ddbfa305dead3), (1328, 0x50aad6edb9930049), (3032, 0xde19ce708635b8ed), (752, 0xd1f2f1447c0cf1bd)]),
+        (Shape::PartialDisk(0.0, 1.0, 400, 2, 5.0, 355.0), [(13034, 0xbf7119807674f4d7), (12992, 0xdd4b76e97cac7f8d), (31760, 0x894338356cd7bc89), (8852, 0x1d0010cae28cbbbd)]),
+        (Shape::PartialDisk(0.5, 1.0, 4, 2, 0.0, -90.0), [(416, 0x429c0562d52d6f69), (302, 0x9d8ebf0019afa3ed), (740, 0x1ceaa2d36f024235), (392, 0xf13f2de37fc02d0d)]),
+        (Shape::PartialDisk(0.5, 1.0, 4, 0, 0.0, 90.0), [(0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d), (0, 0x394be81fb60e621d)]),
+    ];
+
+    #[test]
+    fn quadrics_match_libglu_call_for_call() {
+        let styles = [GLU_FILL, GLU_POINT, GLU_LINE, GLU_SILHOUETTE];
+        let mut mismatches = Vec::new();
+        for (k, &(shape, expect)) in LIBGLU_CASES.iter().enumerate() {
+            for (&style, &want) in styles.iter().zip(expect.iter()) {
+                let got = libglu_digest(shape, style);
+                if got != want {
+                    mismatches.push(format!(
+                        "row {k} {shape:?} style {style}: libGLU {want:x?}, litgl {got:x?}"
+                    ));
+                }
+            }
+        }
+        assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
+    }
+
+    /// The matrix helpers and gluProject / gluUnProject / gluUnProject4 against libGLU
+    /// 9.0.2 (the same Debian build as [`LIBGLU_CASES`]): 500 pseudo-random argument sets
+    /// and the rejected cases, hashed as this C program hashes libGLU's GL calls (its own
+    /// glMultMatrixd, glMultMatrixf, glTranslated, glTranslatef, glScalef and glOrtho take
+    /// libGLU's calls) and results; it prints the expected (calls, hash):
+    ///
+    /// ```c
+    /// /* cc -rdynamic mtrace.c -lGLU -lGL -o mtrace */
+    /// #include <GL/glu.h>
+    /// #include <stdint.h>
+    /// #include <stdio.h>
+    /// #include <string.h>
+    /// static uint64_t h = 0xcbf29ce484222325ULL, rng = 1; static unsigned long n;
+    /// static void b(unsigned x) { h = (h ^ (uint8_t)x) * 0x100000001b3ULL; }
+    /// static void w(uint32_t x) { for (int i = 0; i < 32; i += 8) b(x >> i); }
+    /// static void f(float x) { uint32_t u; memcpy(&u, &x, 4); w(u); }
+    /// static void d(double x) { uint64_t u; memcpy(&u, &x, 8); w((uint32_t)u); w(u >> 32); }
+    /// void glMultMatrixd(const double *m) { n++; b('D'); for (int i = 0; i < 16; i++) d(m[i]); }
+    /// void glMultMatrixf(const float *m) { n++; b('F'); for (int i = 0; i < 16; i++) f(m[i]); }
+    /// void glTranslated(double x, double y, double z) { n++; b('t'); d(x); d(y); d(z); }
+    /// void glTranslatef(float x, float y, float z) { n++; b('T'); f(x); f(y); f(z); }
+    /// void glScalef(float x, float y, float z) { n++; b('S'); f(x); f(y); f(z); }
+    /// void glOrtho(double l, double r, double bo, double t, double ne, double fa) {
+    ///     n++; b('O'); d(l); d(r); d(bo); d(t); d(ne); d(fa); }
+    /// /* uniform in [lo, lo + span) */
+    /// static double u(double lo, double span) {
+    ///     rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+    ///     return lo + (double)(rng >> 11) / 9007199254740992.0 * span;
+    /// }
+    /// int main(void) {
+    ///     for (int k = 0; k < 500; k++) {
+    ///         double a[16], m[16], p[16], o[4]; GLint vp[4];
+    ///         for (int i = 0; i < 16; i++) a[i] = u(-10, 20);
+    ///         for (int i = 0; i < 16; i++) m[i] = u(-2, 4);
+    ///         for (int i = 0; i < 16; i++) p[i] = u(-2, 4);
+    ///         for (int i = 0; i < 4; i++) vp[i] = (GLint)u(i < 2 ? -50 : 1, i < 2 ? 100 : 999);
+    ///         gluPerspective(a[0] * 9 + 90, a[1] / 4 + 2.5, a[2] + 10, a[3] * k / 100);
+    ///         gluLookAt(a[4], a[5], a[6], a[7], a[8], a[9], a[10], a[11], a[12]);
+    ///         gluPickMatrix(a[13], a[14], a[15] / 2, a[0] - 5, vp);
+    ///         gluOrtho2D(a[1], a[2], a[3], a[4]);
+    ///         GLint r = gluProject(a[5], a[6], a[7], m, p, vp, &o[0], &o[1], &o[2]);
+    ///         b('P'); w(r); if (r) { d(o[0]); d(o[1]); d(o[2]); }
+    ///         r = gluUnProject(a[8], a[9], a[10], m, p, vp, &o[0], &o[1], &o[2]);
+    ///         b('U'); w(r); if (r) { d(o[0]); d(o[1]); d(o[2]); }
+    ///         r = gluUnProject4(a[11], a[12], a[13], a[14], m, p, vp, a[15], a[0], &o[0], &o[1], &o[2], &o[3]);
+    ///         b('4'); w(r); if (r) { d(o[0]); d(o[1]); d(o[2]); d(o[3]); }
+    ///     }
+    ///     /* What libGLU rejects: no GL call, GL_FALSE. */
+    ///     double z[16] = {0}, id[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, o[4];
+    ///     GLint vp[4] = {0, 0, 100, 100};
+    ///     gluPerspective(0, 1, 1, 2); gluPerspective(45, 0, 1, 2); gluPerspective(45, 1, 2, 2);
+    ///     gluPerspective(360, 1, 1, 10); gluPickMatrix(1, 1, 0, 1, vp); gluPickMatrix(1, 1, 1, -1, vp);
+    ///     b('P'); w(gluProject(1, 2, 3, id, z, vp, &o[0], &o[1], &o[2]));
+    ///     b('U'); w(gluUnProject(1, 2, 3, z, id, vp, &o[0], &o[1], &o[2]));
+    ///     b('4'); w(gluUnProject4(1, 2, 3, 0, id, id, vp, 0, 1, &o[0], &o[1], &o[2], &o[3]));
+    ///     printf("(%lu, 0x%016llx)\n", n, (unsigned long long)h);
+    ///     return 0;
+    /// }
+    /// ```
+    #[test]
+    fn matrices_and_projection_match_libglu() {
+        let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+        let mut calls = 0usize;
+        let mut rng = 1u64;
+        let mut u = |lo: f64, span: f64| {
+            rng = rng
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            lo + (rng >> 11) as f64 / 9_007_199_254_740_992.0 * span
+        };
+        let doubles = |h: &mut Fnv, v: &[f64]| {
+            for x in v {
+                let bits = x.to_bits();
+                h.word(bits as u32);
+                h.word((bits >> 32) as u32);
+            }
+        };
+        let result = |h: &mut Fnv, tag: u8, v: Option<&[f64]>| {
+            h.byte(tag);
+            h.word(u32::from(v.is_some()));
+            if let Some(v) = v {
+                doubles(h, v);
+            }
+        };
+        for k in 0..500 {
+            let a: [f64; 16] = std::array::from_fn(|_| u(-10.0, 20.0));
+            let m: [f64; 16] = std::array::from_fn(|_| u(-2.0, 4.0));
+            let p: [f64; 16] = std::array::from_fn(|_| u(-2.0, 4.0));
+            // As C's (GLint) cast: truncated towards zero.
+            let vp: [GLint; 4] = std::array::from_fn(|i| {
+                (if i < 2 {
+                    u(-50.0, 100.0)
+                } else {
+                    u(1.0, 999.0)
+                }) as GLint
+            });
+            let far = a[3] * f64::from(k) / 100.0;
+            if let Some(pm) = perspective(a[0] * 9.0 + 90.0, a[1] / 4.0 + 2.5, a[2] + 10.0, far) {
+                calls += 1;
+                h.byte(b'D');
+                doubles(&mut h, &pm);
+            }
+            let l = look_at(
+                [a[4], a[5], a[6]],
+                [a[7], a[8], a[9]],
+                [a[10], a[11], a[12]],
+            );
+            calls += 2;
+            h.byte(b'F');
+            h.floats(&l.matrix);
+            h.byte(b't');
+            doubles(&mut h, &l.translation);
+            if let Some(pick) = pick_matrix(a[13], a[14], a[15] / 2.0, a[0] - 5.0, &vp) {
+                calls += 2;
+                h.byte(b'T');
+                h.floats(&pick.translation);
+                h.byte(b'S');
+                h.floats(&pick.scale);
+            }
+            calls += 1;
+            h.byte(b'O');
+            doubles(&mut h, &ortho_2d(a[1], a[2], a[3], a[4]));
+            let o = project([a[5], a[6], a[7]], &m, &p, &vp);
+            result(&mut h, b'P', o.as_ref().map(|v| &v[..]));
+            let o = unproject([a[8], a[9], a[10]], &m, &p, &vp);
+            result(&mut h, b'U', o.as_ref().map(|v| &v[..]));
+            let o = unproject4([a[11], a[12], a[13], a[14]], &m, &p, &vp, a[15], a[0]);
+            result(&mut h, b'4', o.as_ref().map(|v| &v[..]));
+        }
+        // What libGLU rejects: no GL call, GL_FALSE.
+        let vp = [0, 0, 100, 100];
+        assert_eq!(perspective(0.0, 1.0, 1.0, 2.0), None);
+        assert_eq!(perspective(45.0, 0.0, 1.0, 2.0), None);
+        assert_eq!(perspective(45.0, 1.0, 2.0, 2.0), None);
+        let pm = perspective(360.0, 1.0, 1.0, 10.0).unwrap();
+        calls += 1;
+        h.byte(b'D');
+        doubles(&mut h, &pm);
+        assert_eq!(pick_matrix(1.0, 1.0, 0.0, 1.0, &vp), None);
+        assert_eq!(pick_matrix(1.0, 1.0, 1.0, -1.0, &vp), None);
+        let zero = [0.0; 16];
+        let o = project([1.0, 2.0, 3.0], &IDENTITY_D, &zero, &vp);
+        result(&mut h, b'P', o.as_ref().map(|v| &v[..]));
+        let o = unproject([1.0, 2.0, 3.0], &zero, &IDENTITY_D, &vp);
+        result(&mut h, b'U', o.as_ref().map(|v| &v[..]));
+        let o = unproject4(
+            [1.0, 2.0, 3.0, 0.0],
+            &IDENTITY_D,
+            &IDENTITY_D,
+            &vp,
+            0.0,
+            1.0,
+        );
+        result(&mut h, b'4', o.as_ref().map(|v| &v[..]));
+        assert_eq!((calls, h.0), (2123, 0x790b_ba0e_bb77_2498));
     }
 }

@@ -24,6 +24,7 @@ pub mod error;
 pub mod framebuffer;
 pub mod geometry;
 pub mod get;
+pub mod glu;
 pub mod glut;
 pub mod matrix;
 pub mod pipeline;

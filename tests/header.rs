@@ -37,7 +37,15 @@ fn headers_compile_cleanly_in_c_and_cpp() {
     let src = dir.join("all.c");
     std::fs::write(
         &src,
-        "#include <GL/gl.h>\n#include <GL/osmesa.h>\nint main(void) { return GL_TRIANGLES == 4 && OSMESA_RGBA == GL_RGBA ? 0 : 1; }\n",
+        "#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/osmesa.h>\n#include <GL/glut.h>\n#include <GL/freeglut.h>\n\
+         static void on_error(GLenum e) { (void)e; }\n\
+         int main(void) {\n\
+           GLUquadricObj *q = gluNewQuadric();\n\
+           gluQuadricCallback(q, GLU_ERROR, (_GLUfuncptr)on_error);\n\
+           gluDeleteQuadric(q);\n\
+           return GL_TRIANGLES == 4 && OSMESA_RGBA == GL_RGBA && GLU_FILL == 100012\n\
+             && GLUT_BITMAP_HELVETICA_18 != GLUT_STROKE_ROMAN ? 0 : 1;\n\
+         }\n",
     )
     .unwrap();
     let include = root().join("include");

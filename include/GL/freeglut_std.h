@@ -787,6 +787,208 @@ void glutDetachMenu(int _button);
  */
 const void *glutGetProcAddress(const char *name);
 
+/*
+ glutSolidSphere: a sphere about the z axis.
+ */
+void glutSolidSphere(GLdouble radius, GLint slices, GLint stacks);
+
+/*
+ glutWireSphere: a sphere's lines of latitude and longitude.
+ */
+void glutWireSphere(GLdouble radius, GLint slices, GLint stacks);
+
+/*
+ glutSolidCone: a cone along +z with its base at z = 0.
+ */
+void glutSolidCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
+
+/*
+ glutWireCone: a cone's lines.
+ */
+void glutWireCone(GLdouble base, GLdouble height, GLint slices, GLint stacks);
+
+/*
+ glutSolidCylinder: a closed cylinder along +z from z = 0.
+ */
+void glutSolidCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks);
+
+/*
+ glutWireCylinder: a cylinder's lines.
+ */
+void glutWireCylinder(GLdouble radius, GLdouble height, GLint slices, GLint stacks);
+
+/*
+ glutSolidTorus: a torus about the z axis.
+ */
+void glutSolidTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLint rings);
+
+/*
+ glutWireTorus: a torus's lines.
+ */
+void glutWireTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLint rings);
+
+/*
+ glutSolidCube: a cube of side `size` centred on the origin.
+ */
+void glutSolidCube(GLdouble size);
+
+/*
+ glutWireCube: a cube's edges.
+ */
+void glutWireCube(GLdouble size);
+
+/*
+ glutSolidTetrahedron: the regular tetrahedron of radius √3.
+ */
+void glutSolidTetrahedron(void);
+
+/*
+ glutWireTetrahedron: its edges.
+ */
+void glutWireTetrahedron(void);
+
+/*
+ glutSolidOctahedron: the regular octahedron of radius 1.
+ */
+void glutSolidOctahedron(void);
+
+/*
+ glutWireOctahedron: its edges.
+ */
+void glutWireOctahedron(void);
+
+/*
+ glutSolidDodecahedron: the regular dodecahedron of radius √3.
+ */
+void glutSolidDodecahedron(void);
+
+/*
+ glutWireDodecahedron: its edges.
+ */
+void glutWireDodecahedron(void);
+
+/*
+ glutSolidIcosahedron: the regular icosahedron of radius 1.
+ */
+void glutSolidIcosahedron(void);
+
+/*
+ glutWireIcosahedron: its edges.
+ */
+void glutWireIcosahedron(void);
+
+/*
+ glutSolidRhombicDodecahedron: the rhombic dodecahedron of freeglut.
+ */
+void glutSolidRhombicDodecahedron(void);
+
+/*
+ glutWireRhombicDodecahedron: its edges.
+ */
+void glutWireRhombicDodecahedron(void);
+
+/*
+ glutSolidTeapot: the Newell teapot.
+ */
+void glutSolidTeapot(GLdouble size);
+
+/*
+ glutWireTeapot: the teapot's patch grid lines.
+ */
+void glutWireTeapot(GLdouble size);
+
+/*
+ glutSolidTeacup: freeglut's teacup.
+ */
+void glutSolidTeacup(GLdouble size);
+
+/*
+ glutWireTeacup: its grid lines.
+ */
+void glutWireTeacup(GLdouble size);
+
+/*
+ glutSolidTeaspoon: freeglut's teaspoon.
+ */
+void glutSolidTeaspoon(GLdouble size);
+
+/*
+ glutWireTeaspoon: its grid lines.
+ */
+void glutWireTeaspoon(GLdouble size);
+
+/*
+ glutSolidSierpinskiSponge: the Sierpinski tetrahedron of `num_levels` levels.
+ */
+void glutSolidSierpinskiSponge(int num_levels, const GLdouble *offset, GLdouble scale);
+
+/*
+ glutWireSierpinskiSponge: its edges.
+ */
+void glutWireSierpinskiSponge(int num_levels, const GLdouble *offset, GLdouble scale);
+
+/*
+ glutBitmapCharacter: draws one glyph at the raster position with glBitmap and moves
+ the raster position by its width.
+ */
+void glutBitmapCharacter(void *font, int character);
+
+/*
+ glutBitmapString: draws a string of glyphs; '\n' starts a new line below.
+ */
+void glutBitmapString(void *font, const unsigned char *string);
+
+/*
+ glutBitmapWidth: the advance of one glyph in pixels.
+ */
+int glutBitmapWidth(void *font, int character);
+
+/*
+ glutBitmapLength: the width of the longest line of a string in pixels.
+ */
+int glutBitmapLength(void *font, const unsigned char *string);
+
+/*
+ glutBitmapHeight: the line height of a bitmap font in pixels.
+ */
+int glutBitmapHeight(void *font);
+
+/*
+ glutStrokeCharacter: draws one stroke glyph as line strips and translates by its
+ advance.
+ */
+void glutStrokeCharacter(void *font, int character);
+
+/*
+ glutStrokeString: draws a string of stroke glyphs; '\n' starts a new line below.
+ */
+void glutStrokeString(void *font, const unsigned char *string);
+
+/*
+ glutStrokeWidth: the advance of one stroke glyph, rounded to an integer.
+ */
+int glutStrokeWidth(void *font, int character);
+
+/*
+ glutStrokeWidthf: the advance of one stroke glyph.
+ */
+GLfloat glutStrokeWidthf(void *font, int character);
+
+/*
+ glutStrokeLength: the width of the longest line of a string, rounded.
+ */
+int glutStrokeLength(void *font, const unsigned char *string);
+
+/*
+ glutStrokeLengthf: the width of the longest line of a string.
+ */
+GLfloat glutStrokeLengthf(void *font, const unsigned char *string);
+
+/*
+ glutStrokeHeight: the line height of a stroke font.
+ */
+GLfloat glutStrokeHeight(void *font);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

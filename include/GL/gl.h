@@ -2156,6 +2156,147 @@ void glReadPixels(GLint x,
                   void *pixels);
 
 /*
+ Sets the current raster position.
+ */
+void glRasterPos2s(GLshort x, GLshort y);
+
+/*
+ Sets the current raster position from an array of 2 values.
+ */
+void glRasterPos2sv(const GLshort *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos2i(GLint x, GLint y);
+
+/*
+ Sets the current raster position from an array of 2 values.
+ */
+void glRasterPos2iv(const GLint *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos2f(GLfloat x, GLfloat y);
+
+/*
+ Sets the current raster position from an array of 2 values.
+ */
+void glRasterPos2fv(const GLfloat *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos2d(GLdouble x, GLdouble y);
+
+/*
+ Sets the current raster position from an array of 2 values.
+ */
+void glRasterPos2dv(const GLdouble *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos3s(GLshort x, GLshort y, GLshort z);
+
+/*
+ Sets the current raster position from an array of 3 values.
+ */
+void glRasterPos3sv(const GLshort *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos3i(GLint x, GLint y, GLint z);
+
+/*
+ Sets the current raster position from an array of 3 values.
+ */
+void glRasterPos3iv(const GLint *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+/*
+ Sets the current raster position from an array of 3 values.
+ */
+void glRasterPos3fv(const GLfloat *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+/*
+ Sets the current raster position from an array of 3 values.
+ */
+void glRasterPos3dv(const GLdouble *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w);
+
+/*
+ Sets the current raster position from an array of 4 values.
+ */
+void glRasterPos4sv(const GLshort *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos4i(GLint x, GLint y, GLint z, GLint w);
+
+/*
+ Sets the current raster position from an array of 4 values.
+ */
+void glRasterPos4iv(const GLint *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+/*
+ Sets the current raster position from an array of 4 values.
+ */
+void glRasterPos4fv(const GLfloat *v);
+
+/*
+ Sets the current raster position.
+ */
+void glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+/*
+ Sets the current raster position from an array of 4 values.
+ */
+void glRasterPos4dv(const GLdouble *v);
+
+/*
+ Draws a bitmap at the raster position and moves the raster position.
+ */
+void glBitmap(GLsizei width,
+              GLsizei height,
+              GLfloat xorig,
+              GLfloat yorig,
+              GLfloat xmove,
+              GLfloat ymove,
+              const GLubyte *bitmap);
+
+/*
+ Saves client state (GL_CLIENT_PIXEL_STORE_BIT: the pixel-store parameters).
+ */
+void glPushClientAttrib(GLbitfield mask);
+
+/*
+ Restores the client state saved by the matching glPushClientAttrib.
+ */
+void glPopClientAttrib(void);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

@@ -9,6 +9,9 @@
 //! (Mesa's FLUSH_VERTICES).
 
 mod lighting;
+mod raster;
+
+pub use raster::{MAX_CLIENT_ATTRIB_STACK_DEPTH, RasterPosition};
 
 use glam::{Mat4, Vec3, Vec4};
 
@@ -81,6 +84,10 @@ pub struct Context {
     batch: Batch,
     scratch: Scratch,
     pixel_store: PixelStore,
+    client_stack: Vec<raster::ClientAttribs>,
+    bitmap_cache: Option<Box<raster::BitmapCache>>,
+    /// The state as of the last draw or glBitmap (Mesa's last state validation).
+    validated: Option<raster::Validated>,
     ever_bound: bool,
     dirty: bool,
 }
@@ -110,6 +117,9 @@ impl Context {
             batch: Batch::default(),
             scratch: Scratch::default(),
             pixel_store: PixelStore::default(),
+            client_stack: Vec::new(),
+            bitmap_cache: None,
+            validated: None,
             ever_bound: false,
             dirty: false,
         }
@@ -168,7 +178,19 @@ impl Context {
         if self.batch.is_empty() {
             return;
         }
-        let ds = DrawState::new(&self.state, &self.fb);
+        // Mesa flushes its bitmap cache before a draw validates the new state.
+        self.flush_bitmap_cache();
+        self.validated = Some(raster::Validated::of(&self.state));
+        let mut ds = DrawState::new(&self.state, &self.fb);
+        if ds.lighting.is_none() && !self.batch.color_varying() {
+            // The colour is the same current value for every vertex: Mesa's fragment
+            // program reads it as a constant, so it is never interpolated.
+            ds.constant_color = self
+                .batch
+                .vertices()
+                .first()
+                .map(|v| pipeline::fragment::unorm8x4(v.color.to_array()));
+        }
         pipeline::draw_batch(&ds, &mut self.fb, &self.batch, &mut self.scratch);
         self.batch.clear();
         self.dirty = true;
@@ -181,6 +203,7 @@ impl Context {
     /// viewport and scissor box to the whole buffer.
     pub fn bind_framebuffer(&mut self, width: i32, height: i32) -> GlResult {
         self.flush_vertices();
+        self.flush_bitmap_cache();
         if width != self.fb.width() || height != self.fb.height() {
             self.fb = Framebuffer::new(width, height, self.config.depth_bits)?;
         }
@@ -244,7 +267,15 @@ impl Context {
     /// glColor4f (integer forms are converted by `color_from_*` first).
     #[inline]
     pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
-        self.state.current.color = Vec4::new(r, g, b, a);
+        let c = Vec4::new(r, g, b, a);
+        if self.batch.open_mode().is_some() {
+            self.batch.mark_color_varying();
+        } else if !self.batch.color_varying() && c != self.state.current.color {
+            // Following Mesa's vbo: outside glBegin/glEnd the colour is a current value,
+            // not a vertex attribute; what was drawn with the old one is drawn first.
+            self.flush_vertices();
+        }
+        self.state.current.color = c;
         if self.state.lighting.color_material_enabled {
             self.track_color();
         }
@@ -254,6 +285,37 @@ impl Context {
     #[inline]
     pub fn normal(&mut self, x: f32, y: f32, z: f32) {
         self.state.current.normal = Vec3::new(x, y, z);
+    }
+
+    /// glDrawElements(mode, ...) over client arrays of positions and normals (three
+    /// floats per vertex each), as GLUT draws its shapes: one primitive of `mode` whose
+    /// vertices are `indices` into the arrays. As with GL 1.1 vertex arrays, the current
+    /// normal is left as it was (array elements do not change current attributes), and a
+    /// call between glBegin and glEnd is GL_INVALID_OPERATION.
+    pub fn draw_indexed(
+        &mut self,
+        mode: GLenum,
+        positions: &[f32],
+        normals: &[f32],
+        indices: &[u32],
+    ) {
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
+        let saved = self.state.current.normal;
+        self.begin(mode);
+        for &i in indices {
+            let i = i as usize * 3;
+            if let Some(n) = normals.get(i..i + 3) {
+                self.normal(n[0], n[1], n[2]);
+            }
+            if let Some(p) = positions.get(i..i + 3) {
+                self.vertex(p[0], p[1], p[2], 1.0);
+            }
+        }
+        self.end();
+        self.state.current.normal = saved;
     }
 
     // ---- Matrices (GL 1.5 §2.11.2) ---------------------------------------------------
@@ -577,6 +639,7 @@ impl Context {
                 return Err(GlError::InvalidValue);
             }
             self.flush_vertices();
+            self.flush_bitmap_cache();
             let rect: PixelRect = pipeline::clip_rect(&self.state, &self.fb);
             if mask & GL_COLOR_BUFFER_BIT != 0 {
                 let c = self.state.color.clear_color.to_array();
@@ -629,7 +692,10 @@ impl Context {
     /// glFlush: draws everything pending.
     pub fn flush(&mut self) {
         match self.outside_begin_end() {
-            Ok(()) => self.flush_vertices(),
+            Ok(()) => {
+                self.flush_vertices();
+                self.flush_bitmap_cache();
+            }
             Err(e) => self.error(e),
         }
     }
@@ -694,6 +760,7 @@ impl Context {
             self.outside_begin_end()?;
             let req = readpixels::Request::new(x, y, width, height, format, ty, &self.fb)?;
             self.flush_vertices();
+            self.flush_bitmap_cache();
             req.read(&self.fb, &self.pixel_store, dst);
             Ok(())
         })();
@@ -710,15 +777,22 @@ impl Context {
 
     /// litglWritePNG: draws everything pending and writes the colour buffer to `path`.
     pub fn write_png(&mut self, path: &std::path::Path) -> Result<(), String> {
+        self.write_png_as(path, false)
+    }
+
+    /// Writes the colour buffer to `path` like `write_png`, with alpha 255 when `opaque`
+    /// (how a window without an alpha channel reads back).
+    pub fn write_png_as(&mut self, path: &std::path::Path, opaque: bool) -> Result<(), String> {
         if self.outside_begin_end().is_err() {
             self.error(GlError::InvalidOperation);
             return Err("called between glBegin and glEnd".into());
         }
         self.flush_vertices();
+        self.flush_bitmap_cache();
         if self.fb.width() == 0 {
             return Err("no framebuffer is bound".into());
         }
-        self.fb.write_png(path)
+        self.fb.write_png(path, opaque)
     }
 }
 

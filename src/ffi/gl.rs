@@ -1071,6 +1071,235 @@ pub unsafe extern "C" fn glReadPixels(
     })
 }
 
+// ---- Raster position and bitmaps (GL 1.5 §2.13, §3.7) -----------------------------
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2s(x: GLshort, y: GLshort) {
+    with_current("glRasterPos2s", |c| {
+        c.raster_pos(x as f32, y as f32, 0.0, 1.0)
+    })
+}
+/// Sets the current raster position from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 2>(v) } {
+        with_current("glRasterPos2sv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, 0.0, 1.0)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2i(x: GLint, y: GLint) {
+    with_current("glRasterPos2i", |c| {
+        c.raster_pos(x as f32, y as f32, 0.0, 1.0)
+    })
+}
+/// Sets the current raster position from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 2>(v) } {
+        with_current("glRasterPos2iv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, 0.0, 1.0)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2f(x: GLfloat, y: GLfloat) {
+    with_current("glRasterPos2f", |c| c.raster_pos(x, y, 0.0, 1.0))
+}
+/// Sets the current raster position from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 2>(v) } {
+        with_current("glRasterPos2fv", |c| c.raster_pos(v[0], v[1], 0.0, 1.0))
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos2d(x: GLdouble, y: GLdouble) {
+    with_current("glRasterPos2d", |c| {
+        c.raster_pos(x as f32, y as f32, 0.0, 1.0)
+    })
+}
+/// Sets the current raster position from an array of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos2dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 2 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 2>(v) } {
+        with_current("glRasterPos2dv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, 0.0, 1.0)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3s(x: GLshort, y: GLshort, z: GLshort) {
+    with_current("glRasterPos3s", |c| {
+        c.raster_pos(x as f32, y as f32, z as f32, 1.0)
+    })
+}
+/// Sets the current raster position from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 3>(v) } {
+        with_current("glRasterPos3sv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, v[2] as f32, 1.0)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3i(x: GLint, y: GLint, z: GLint) {
+    with_current("glRasterPos3i", |c| {
+        c.raster_pos(x as f32, y as f32, z as f32, 1.0)
+    })
+}
+/// Sets the current raster position from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 3>(v) } {
+        with_current("glRasterPos3iv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, v[2] as f32, 1.0)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_current("glRasterPos3f", |c| c.raster_pos(x, y, z, 1.0))
+}
+/// Sets the current raster position from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 3>(v) } {
+        with_current("glRasterPos3fv", |c| c.raster_pos(v[0], v[1], v[2], 1.0))
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos3d(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_current("glRasterPos3d", |c| {
+        c.raster_pos(x as f32, y as f32, z as f32, 1.0)
+    })
+}
+/// Sets the current raster position from an array of 3 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos3dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 3>(v) } {
+        with_current("glRasterPos3dv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, v[2] as f32, 1.0)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
+    with_current("glRasterPos4s", |c| {
+        c.raster_pos(x as f32, y as f32, z as f32, w as f32)
+    })
+}
+/// Sets the current raster position from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4sv(v: *const GLshort) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLshort, 4>(v) } {
+        with_current("glRasterPos4sv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4i(x: GLint, y: GLint, z: GLint, w: GLint) {
+    with_current("glRasterPos4i", |c| {
+        c.raster_pos(x as f32, y as f32, z as f32, w as f32)
+    })
+}
+/// Sets the current raster position from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4iv(v: *const GLint) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLint, 4>(v) } {
+        with_current("glRasterPos4iv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
+        })
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
+    with_current("glRasterPos4f", |c| c.raster_pos(x, y, z, w))
+}
+/// Sets the current raster position from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4fv(v: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLfloat, 4>(v) } {
+        with_current("glRasterPos4fv", |c| c.raster_pos(v[0], v[1], v[2], v[3]))
+    }
+}
+/// Sets the current raster position.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRasterPos4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
+    with_current("glRasterPos4d", |c| {
+        c.raster_pos(x as f32, y as f32, z as f32, w as f32)
+    })
+}
+/// Sets the current raster position from an array of 4 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRasterPos4dv(v: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(v) = unsafe { read_array::<GLdouble, 4>(v) } {
+        with_current("glRasterPos4dv", |c| {
+            c.raster_pos(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32)
+        })
+    }
+}
+/// Draws a bitmap at the raster position and moves the raster position.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glBitmap(
+    width: GLsizei,
+    height: GLsizei,
+    xorig: GLfloat,
+    yorig: GLfloat,
+    xmove: GLfloat,
+    ymove: GLfloat,
+    bitmap: *const GLubyte,
+) {
+    with_current("glBitmap", |c| {
+        let len = c.bitmap_len(width, height);
+        let data: &[u8] = if bitmap.is_null() || len == 0 || len > isize::MAX as usize {
+            &[]
+        } else {
+            // SAFETY: the caller passes a bitmap of the size the arguments and the unpack
+            // parameters describe, which is `len` bytes (GL 1.5 §3.7).
+            unsafe { std::slice::from_raw_parts(bitmap, len) }
+        };
+        c.bitmap(width, height, xorig, yorig, xmove, ymove, data)
+    })
+}
+
+/// Saves client state (GL_CLIENT_PIXEL_STORE_BIT: the pixel-store parameters).
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
+    with_current("glPushClientAttrib", |c| c.push_client_attrib(mask))
+}
+
+/// Restores the client state saved by the matching glPushClientAttrib.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopClientAttrib() {
+    with_current("glPopClientAttrib", |c| c.pop_client_attrib())
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

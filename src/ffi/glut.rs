@@ -17,7 +17,8 @@ use super::osmesa::{
 use super::with_current;
 use crate::consts::{GL_RGBA, GL_UNSIGNED_BYTE};
 use crate::glut::consts::*;
-use crate::glut::{Event, Glut, SCREEN_SIZE, Step};
+use crate::glut::{Event, Glut, SCREEN_SIZE, Step, fonts, shapes, teapot};
+use crate::types::{GLdouble, GLfloat, GLint};
 
 /// A display, idle or close callback.
 pub type GlutVoidFunc = Option<extern "C" fn()>;
@@ -150,16 +151,19 @@ fn make_current(state: &mut State, id: usize) {
 }
 
 /// Writes the finished frame of the current window.
-fn complete_frame(repeat: bool) {
-    let path = with_state("glutSwapBuffers", |s| {
+fn complete_frame() {
+    let (path, opaque) = with_state("glutSwapBuffers", |s| {
         let n = s.glut.frame_done();
-        Glut::frame_path(&s.output, n, s.glut.frames_wanted)
+        let alpha = s
+            .glut
+            .window(s.glut.current)
+            .is_some_and(|w| w.display_mode & GLUT_ALPHA as u32 != 0);
+        (Glut::frame_path(&s.output, n, s.glut.frames_wanted), !alpha)
     });
-    let _ = repeat;
+    // A window without GLUT_ALPHA has no alpha channel: it reads back as 255.
     let written = with_current("glutSwapBuffers", |c| {
-        c.write_png(std::path::Path::new(&path))
-            .err()
-            .or(Some(String::new()))
+        let p = std::path::Path::new(&path);
+        c.write_png_as(p, opaque).err().or(Some(String::new()))
     });
     match written {
         Some(e) if e.is_empty() => {}
@@ -454,7 +458,7 @@ pub extern "C" fn glutSwapBuffers() {
         s.glut.window(id).is_some_and(|w| w.double_buffered())
     });
     if double {
-        complete_frame(false);
+        complete_frame();
     }
 }
 
@@ -603,12 +607,12 @@ fn run_step() -> bool {
                 )
             });
             if !double || !swapped {
-                complete_frame(false);
+                complete_frame();
             }
         }
         Step::Repeat(id) => {
             with_state("glutMainLoop", |s| make_current(s, id));
-            complete_frame(true);
+            complete_frame();
         }
         Step::Idle => {
             if let Some(f) = with_state("glutMainLoop", |s| s.idle) {
@@ -863,4 +867,364 @@ pub unsafe extern "C" fn glutGetProcAddress(name: *const c_char) -> *const c_voi
         Some(f) => f as *const c_void,
         None => std::ptr::null(),
     }
+}
+
+// ---- Shapes (freeglut 3.4's geometry, see `glut::shapes` and `glut::teapot`) ---------
+
+/// glutSolidSphere: a sphere about the z axis.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidSphere(radius: GLdouble, slices: GLint, stacks: GLint) {
+    with_current("glutSolidSphere", |c| {
+        shapes::solid_sphere(c, radius, slices, stacks)
+    })
+}
+
+/// glutWireSphere: a sphere's lines of latitude and longitude.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireSphere(radius: GLdouble, slices: GLint, stacks: GLint) {
+    with_current("glutWireSphere", |c| {
+        shapes::wire_sphere(c, radius, slices, stacks)
+    })
+}
+
+/// glutSolidCone: a cone along +z with its base at z = 0.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
+    with_current("glutSolidCone", |c| {
+        shapes::solid_cone(c, base, height, slices, stacks)
+    })
+}
+
+/// glutWireCone: a cone's lines.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCone(base: GLdouble, height: GLdouble, slices: GLint, stacks: GLint) {
+    with_current("glutWireCone", |c| {
+        shapes::wire_cone(c, base, height, slices, stacks)
+    })
+}
+
+/// glutSolidCylinder: a closed cylinder along +z from z = 0.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCylinder(
+    radius: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    with_current("glutSolidCylinder", |c| {
+        shapes::solid_cylinder(c, radius, height, slices, stacks)
+    })
+}
+
+/// glutWireCylinder: a cylinder's lines.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCylinder(
+    radius: GLdouble,
+    height: GLdouble,
+    slices: GLint,
+    stacks: GLint,
+) {
+    with_current("glutWireCylinder", |c| {
+        shapes::wire_cylinder(c, radius, height, slices, stacks)
+    })
+}
+
+/// glutSolidTorus: a torus about the z axis.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTorus(
+    innerRadius: GLdouble,
+    outerRadius: GLdouble,
+    sides: GLint,
+    rings: GLint,
+) {
+    with_current("glutSolidTorus", |c| {
+        shapes::solid_torus(c, innerRadius, outerRadius, sides, rings)
+    })
+}
+
+/// glutWireTorus: a torus's lines.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTorus(
+    innerRadius: GLdouble,
+    outerRadius: GLdouble,
+    sides: GLint,
+    rings: GLint,
+) {
+    with_current("glutWireTorus", |c| {
+        shapes::wire_torus(c, innerRadius, outerRadius, sides, rings)
+    })
+}
+
+/// glutSolidCube: a cube of side `size` centred on the origin.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidCube(size: GLdouble) {
+    with_current("glutSolidCube", |c| shapes::solid_cube(c, size))
+}
+
+/// glutWireCube: a cube's edges.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireCube(size: GLdouble) {
+    with_current("glutWireCube", |c| shapes::wire_cube(c, size))
+}
+
+/// glutSolidTetrahedron: the regular tetrahedron of radius √3.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTetrahedron() {
+    with_current("glutSolidTetrahedron", shapes::solid_tetrahedron)
+}
+
+/// glutWireTetrahedron: its edges.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTetrahedron() {
+    with_current("glutWireTetrahedron", shapes::wire_tetrahedron)
+}
+
+/// glutSolidOctahedron: the regular octahedron of radius 1.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidOctahedron() {
+    with_current("glutSolidOctahedron", shapes::solid_octahedron)
+}
+
+/// glutWireOctahedron: its edges.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireOctahedron() {
+    with_current("glutWireOctahedron", shapes::wire_octahedron)
+}
+
+/// glutSolidDodecahedron: the regular dodecahedron of radius √3.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidDodecahedron() {
+    with_current("glutSolidDodecahedron", shapes::solid_dodecahedron)
+}
+
+/// glutWireDodecahedron: its edges.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireDodecahedron() {
+    with_current("glutWireDodecahedron", shapes::wire_dodecahedron)
+}
+
+/// glutSolidIcosahedron: the regular icosahedron of radius 1.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidIcosahedron() {
+    with_current("glutSolidIcosahedron", shapes::solid_icosahedron)
+}
+
+/// glutWireIcosahedron: its edges.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireIcosahedron() {
+    with_current("glutWireIcosahedron", shapes::wire_icosahedron)
+}
+
+/// glutSolidRhombicDodecahedron: the rhombic dodecahedron of freeglut.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidRhombicDodecahedron() {
+    with_current("glutSolidRhombicDodecahedron", |c| {
+        shapes::solid_rhombic_dodecahedron(c)
+    })
+}
+
+/// glutWireRhombicDodecahedron: its edges.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireRhombicDodecahedron() {
+    with_current("glutWireRhombicDodecahedron", |c| {
+        shapes::wire_rhombic_dodecahedron(c)
+    })
+}
+
+/// glutSolidTeapot: the Newell teapot.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeapot(size: GLdouble) {
+    with_current("glutSolidTeapot", |c| teapot::solid_teapot(c, size))
+}
+
+/// glutWireTeapot: the teapot's patch grid lines.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeapot(size: GLdouble) {
+    with_current("glutWireTeapot", |c| teapot::wire_teapot(c, size))
+}
+
+/// glutSolidTeacup: freeglut's teacup.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeacup(size: GLdouble) {
+    with_current("glutSolidTeacup", |c| teapot::solid_teacup(c, size))
+}
+
+/// glutWireTeacup: its grid lines.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeacup(size: GLdouble) {
+    with_current("glutWireTeacup", |c| teapot::wire_teacup(c, size))
+}
+
+/// glutSolidTeaspoon: freeglut's teaspoon.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutSolidTeaspoon(size: GLdouble) {
+    with_current("glutSolidTeaspoon", |c| teapot::solid_teaspoon(c, size))
+}
+
+/// glutWireTeaspoon: its grid lines.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutWireTeaspoon(size: GLdouble) {
+    with_current("glutWireTeaspoon", |c| teapot::wire_teaspoon(c, size))
+}
+
+/// Reads the sponge offset (the origin for NULL, where freeglut would crash).
+unsafe fn sponge_offset(offset: *const GLdouble) -> [f64; 3] {
+    // SAFETY: the caller passes NULL or 3 readable values.
+    unsafe { super::read_array::<GLdouble, 3>(offset) }.unwrap_or([0.0; 3])
+}
+
+/// glutSolidSierpinskiSponge: the Sierpinski tetrahedron of `num_levels` levels.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutSolidSierpinskiSponge(
+    num_levels: c_int,
+    offset: *const GLdouble,
+    scale: GLdouble,
+) {
+    // SAFETY: as sponge_offset.
+    let o = unsafe { sponge_offset(offset) };
+    with_current("glutSolidSierpinskiSponge", |c| {
+        shapes::solid_sierpinski_sponge(c, num_levels, o, scale)
+    })
+}
+
+/// glutWireSierpinskiSponge: its edges.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutWireSierpinskiSponge(
+    num_levels: c_int,
+    offset: *const GLdouble,
+    scale: GLdouble,
+) {
+    // SAFETY: as sponge_offset.
+    let o = unsafe { sponge_offset(offset) };
+    with_current("glutWireSierpinskiSponge", |c| {
+        shapes::wire_sierpinski_sponge(c, num_levels, o, scale)
+    })
+}
+
+// ---- Fonts (freeglut 3.4's glyphs, see `glut::fonts`) ---------------------------------
+
+/// The font index of a GLUT font handle (the GLUT_BITMAP_* / GLUT_STROKE_* values);
+/// anything else is no font, and draws nothing.
+fn font_index(font: *mut c_void) -> usize {
+    font as usize
+}
+
+/// The bytes of a C string before its NUL (empty for NULL).
+///
+/// # Safety
+/// `s` is NULL or a NUL-terminated string.
+unsafe fn c_bytes<'a>(s: *const c_uchar) -> &'a [u8] {
+    if s.is_null() {
+        return &[];
+    }
+    // SAFETY: the caller passes a NUL-terminated string.
+    unsafe { CStr::from_ptr(s.cast()) }.to_bytes()
+}
+
+/// glutBitmapCharacter: draws one glyph at the raster position with glBitmap and moves
+/// the raster position by its width.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapCharacter(font: *mut c_void, character: c_int) {
+    with_current("glutBitmapCharacter", |c| {
+        fonts::bitmap_character(c, font_index(font), character)
+    })
+}
+
+/// glutBitmapString: draws a string of glyphs; '\n' starts a new line below.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutBitmapString(font: *mut c_void, string: *const c_uchar) {
+    // SAFETY: the caller passes NULL or a NUL-terminated string.
+    let s = unsafe { c_bytes(string) };
+    with_current("glutBitmapString", |c| {
+        fonts::bitmap_string(c, font_index(font), s)
+    })
+}
+
+/// glutBitmapWidth: the advance of one glyph in pixels.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapWidth(font: *mut c_void, character: c_int) -> c_int {
+    super::boundary("glutBitmapWidth", || {
+        fonts::bitmap_width(font_index(font), character)
+    })
+}
+
+/// glutBitmapLength: the width of the longest line of a string in pixels.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutBitmapLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    // SAFETY: the caller passes NULL or a NUL-terminated string.
+    let s = unsafe { c_bytes(string) };
+    super::boundary("glutBitmapLength", || {
+        fonts::bitmap_length(font_index(font), s)
+    })
+}
+
+/// glutBitmapHeight: the line height of a bitmap font in pixels.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutBitmapHeight(font: *mut c_void) -> c_int {
+    super::boundary("glutBitmapHeight", || {
+        fonts::bitmap_height(font_index(font))
+    })
+}
+
+/// glutStrokeCharacter: draws one stroke glyph as line strips and translates by its
+/// advance.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeCharacter(font: *mut c_void, character: c_int) {
+    with_current("glutStrokeCharacter", |c| {
+        fonts::stroke_character(c, font_index(font), character)
+    })
+}
+
+/// glutStrokeString: draws a string of stroke glyphs; '\n' starts a new line below.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutStrokeString(font: *mut c_void, string: *const c_uchar) {
+    // SAFETY: the caller passes NULL or a NUL-terminated string.
+    let s = unsafe { c_bytes(string) };
+    with_current("glutStrokeString", |c| {
+        fonts::stroke_string(c, font_index(font), s)
+    })
+}
+
+/// glutStrokeWidth: the advance of one stroke glyph, rounded to an integer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidth(font: *mut c_void, character: c_int) -> c_int {
+    super::boundary("glutStrokeWidth", || {
+        fonts::stroke_width(font_index(font), character)
+    })
+}
+
+/// glutStrokeWidthf: the advance of one stroke glyph.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeWidthf(font: *mut c_void, character: c_int) -> GLfloat {
+    super::boundary("glutStrokeWidthf", || {
+        fonts::stroke_width_f(font_index(font), character)
+    })
+}
+
+/// glutStrokeLength: the width of the longest line of a string, rounded.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutStrokeLength(font: *mut c_void, string: *const c_uchar) -> c_int {
+    // SAFETY: the caller passes NULL or a NUL-terminated string.
+    let s = unsafe { c_bytes(string) };
+    super::boundary("glutStrokeLength", || {
+        fonts::stroke_length(font_index(font), s)
+    })
+}
+
+/// glutStrokeLengthf: the width of the longest line of a string.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glutStrokeLengthf(font: *mut c_void, string: *const c_uchar) -> GLfloat {
+    // SAFETY: the caller passes NULL or a NUL-terminated string.
+    let s = unsafe { c_bytes(string) };
+    super::boundary("glutStrokeLengthf", || {
+        fonts::stroke_length_f(font_index(font), s)
+    })
+}
+
+/// glutStrokeHeight: the line height of a stroke font.
+#[unsafe(no_mangle)]
+pub extern "C" fn glutStrokeHeight(font: *mut c_void) -> GLfloat {
+    super::boundary("glutStrokeHeight", || {
+        fonts::stroke_height(font_index(font))
+    })
 }

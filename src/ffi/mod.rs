@@ -11,6 +11,7 @@
 //! never calls back into C while it holds that borrow.
 
 pub mod gl;
+pub mod glu;
 pub mod glut;
 pub mod osmesa;
 pub mod procs;

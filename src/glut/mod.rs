@@ -16,6 +16,9 @@
 //!   `NAME-0001.png`, ... when more than one frame is written).
 
 pub mod consts;
+pub mod fonts;
+pub mod shapes;
+pub mod teapot;
 
 use consts::*;
 

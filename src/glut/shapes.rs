@@ -395,7 +395,11 @@ fn cylinder_arrays(radius: f32, height: f32, slices: i32, stacks: i32) -> Option
     }
     for _ in 0..=stacks {
         for j in 0..slices as usize {
-            a.set(v, [cos[j] * radius, sin[j] * radius, z], [cos[j], sin[j], 0.0]);
+            a.set(
+                v,
+                [cos[j] * radius, sin[j] * radius, z],
+                [cos[j], sin[j], 0.0],
+            );
             v += 1;
         }
         z += z_step;
@@ -960,9 +964,12 @@ mod tests {
         let mut checked = 0;
         for prim in p {
             for t in triangles(prim) {
-                let face = cross(sub(t[1].0, t[0].0), sub(t[2].0, t[0].0));
+                let (e1, e2) = (sub(t[1].0, t[0].0), sub(t[2].0, t[0].0));
+                let face = cross(e1, e2);
                 let area = dot(face, face).sqrt();
-                if area < 1e-9 {
+                // Skip degenerate triangles and slivers (such as those at a cone's apex,
+                // whose ring has a radius of float rounding error).
+                if area <= 1e-6 * dot(e1, e1).max(dot(e2, e2)) {
                     continue;
                 }
                 let n = [0, 1, 2].map(|i| t.iter().map(|v| f64::from(v.1[i])).sum::<f64>());
@@ -974,30 +981,51 @@ mod tests {
         checked
     }
 
-    fn check_unit_normals(p: &[Prim]) {
+    /// Checks that every normal has one of the lengths `want`.
+    fn check_normal_length(p: &[Prim], want: &[f64]) {
         for prim in p {
             for (_, n) in &prim.verts {
                 let len = n.iter().map(|&x| f64::from(x) * f64::from(x)).sum::<f64>();
-                assert!((len.sqrt() - 1.0).abs() < 1e-5, "normal {n:?} is not unit");
+                let ok = want.iter().any(|w| (len.sqrt() - w).abs() < 1e-5);
+                assert!(ok, "normal {n:?}: not {want:?} long");
             }
         }
+    }
+
+    fn check_unit_normals(p: &[Prim]) {
+        check_normal_length(p, &[1.0]);
     }
 
     #[test]
     fn circle_table_matches_float_arithmetic() {
         let (sin, cos) = circle_table(-4, false).unwrap();
         assert_eq!(sin.len(), 5);
-        // The step is -2 * (float)pi / 4 in float; its sine in double is -1 exactly
-        // after rounding, its cosine a tiny positive number.
+        // The step is -2 * (float)pi / 4 in float, a little beyond -pi/2: its sine rounds
+        // to -1, its cosine is -4.371139e-8.
         let step = -2.0 * std::f64::consts::PI as f32 / 4.0;
         assert_eq!(sin[1], -1.0);
         assert_eq!(cos[1], f64::from(step).cos() as f32);
-        assert_eq!(cos[1].to_bits(), 0xb3bb_bd2e_u32.wrapping_add(0)); // -8.742278e-8
+        assert_eq!(cos[1].to_bits(), 0xb33b_bd2e);
         assert_eq!((sin[4], cos[4]), (0.0, 1.0));
         let (sin, cos) = circle_table(3, true).unwrap();
         assert_eq!((sin[3], cos[3]), (0.0, -1.0));
-        assert_eq!(sin[0], 0.0);
-        assert_eq!(cos[0], 1.0);
+        assert_eq!((sin[0], cos[0]), (0.0, 1.0));
+    }
+
+    #[test]
+    fn sphere_matches_freeglut_bits() {
+        // Vertices 2 and 5 of freeglut 3.4's glutSolidSphere(1, 4, 3), as captured from
+        // the real library: float products of the float tables.
+        let a = sphere_arrays(1.0, 4, 3).unwrap();
+        let bits = |i: usize| [0, 1, 2].map(|k| a.pos[3 * i + k].to_bits());
+        assert_eq!(bits(2), [0xb322_9634, 0xbf5d_b3d8, 0x3eff_ffff]);
+        assert_eq!(bits(5), [0x3f5d_b3d7, 0x0000_0000, 0xbf00_0001]);
+        assert_eq!(a.pos, a.nrm);
+        // glutSolidTorus(0.3, 1, 12, 24): vertex 1 of the first strip is vertex 1.
+        let p = prims(|r| solid_torus(r, 0.3, 1.0, 12, 24));
+        let (v, n) = p[0].verts[1];
+        assert_eq!(v.map(f32::to_bits), [0x3fa1_4160, 0, 0xbe19_999a]);
+        assert_eq!(n.map(f32::to_bits), [0x3f5d_b3d7, 0, 0xbf00_0000]);
     }
 
     #[test]
@@ -1024,7 +1052,14 @@ mod tests {
 
     #[test]
     fn sphere_bad_arguments_draw_nothing() {
-        for (sl, st) in [(0, 5), (5, 1), (5, 0), (-3, 4), (i32::MIN, 3), (3, i32::MIN)] {
+        for (sl, st) in [
+            (0, 5),
+            (5, 1),
+            (5, 0),
+            (-3, 4),
+            (i32::MIN, 3),
+            (3, i32::MIN),
+        ] {
             assert!(prims(|r| solid_sphere(r, 1.0, sl, st)).is_empty());
             assert!(prims(|r| wire_sphere(r, 1.0, sl, st)).is_empty());
         }
@@ -1125,10 +1160,17 @@ mod tests {
             (solid_rhombic_dodecahedron, 72),
             (|r| solid_sierpinski_sponge(r, 2, [0.0; 3], 1.0), 16 * 12),
         ];
-        for (draw, n) in solids {
+        for (k, (draw, n)) in solids.into_iter().enumerate() {
             let p = prims(draw);
             assert_eq!(structure(&p), vec![(GL_TRIANGLES, n)]);
-            check_unit_normals(&p);
+            // freeglut's icosahedron normals and the slanted faces' normals of its
+            // rhombic dodecahedron are not unit vectors (so GL_NORMALIZE changes them).
+            let len: &[f64] = match k {
+                4 => &[0.957_454_1],
+                5 => &[1.0, 0.5f64.sqrt()],
+                _ => &[1.0],
+            };
+            check_normal_length(&p, len);
             assert_eq!(check_winding(&p), n / 3);
             // Flat shading: the three vertices of a triangle share the face normal, and
             // it is the geometric normal of the triangle.
@@ -1136,7 +1178,7 @@ mod tests {
                 assert!(t[0].1 == t[1].1 && t[1].1 == t[2].1);
                 let face = cross(sub(t[1].0, t[0].0), sub(t[2].0, t[0].0));
                 let n = t[0].1.map(f64::from);
-                let c = dot(face, n) / dot(face, face).sqrt();
+                let c = dot(face, n) / dot(face, face).sqrt() / dot(n, n).sqrt();
                 assert!((c - 1.0).abs() < 1e-6, "{t:?}");
             }
         }
@@ -1170,7 +1212,7 @@ mod tests {
                 [1.5, -1.5, 1.5],
             ]
         );
-        let p = prims(|r| solid_dodecahedron(r));
+        let p = prims(solid_dodecahedron);
         // A pentagon's third triangle is corners (4, 2, 3) of face 0: (1,1,1), (-φ',0,φ),
         // (φ',0,φ).
         assert_eq!(p[0].verts[6].0, [1.0, 1.0, 1.0]);

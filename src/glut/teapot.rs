@@ -736,3 +736,177 @@ static TEASPOON_PATCHES: [[u8; 16]; 16] = [
     [132, 132, 139, 114, 135, 140, 141, 117, 138, 142, 143, 121, 101, 108, 109,  78],
 ];
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Call, Recorder};
+
+    /// One vertex as drawn: position, normal and texture coordinates (if any).
+    type Vert = ([f32; 3], [f32; 3], Option<[f32; 2]>);
+
+    /// The primitives a piece draws: mode and vertices.
+    fn prims(draw: impl FnOnce(&mut Recorder)) -> Vec<(u32, Vec<Vert>)> {
+        let mut r = Recorder::default();
+        draw(&mut r);
+        let mut out: Vec<(u32, Vec<Vert>)> = Vec::new();
+        let (mut n, mut t) = ([f32::NAN; 3], None);
+        for call in r.calls {
+            match call {
+                Call::Begin(mode) => out.push((mode, Vec::new())),
+                Call::Normal(v) => n = v,
+                Call::TexCoord(v) => t = Some(v),
+                Call::Vertex(v) => out.last_mut().unwrap().1.push((v, n, t)),
+                Call::End => t = None,
+            }
+        }
+        out
+    }
+
+    fn bits3(v: [f32; 3]) -> [u32; 3] {
+        v.map(f32::to_bits)
+    }
+
+    #[test]
+    fn draw_structure() {
+        type Draw = fn(&mut Recorder);
+        let solids: [(Draw, usize); 3] = [
+            (|r| solid_teapot(r, 1.0), 32),
+            (|r| solid_teacup(r, 1.0), 26),
+            (|r| solid_teaspoon(r, 1.0), 16),
+        ];
+        for (draw, patches) in solids {
+            let p = prims(draw);
+            assert_eq!(p.len(), 1);
+            assert_eq!(p[0].0, GL_TRIANGLES);
+            assert_eq!(p[0].1.len(), patches * 7 * 7 * 6);
+            assert!(p[0].1.iter().all(|v| v.2.is_some()));
+        }
+        let wires: [(Draw, usize); 3] = [
+            (|r| wire_teapot(r, 1.0), 32),
+            (|r| wire_teacup(r, 1.0), 26),
+            (|r| wire_teaspoon(r, 1.0), 16),
+        ];
+        for (draw, patches) in wires {
+            let p = prims(draw);
+            assert_eq!(p.len(), patches * 20);
+            assert!(p.iter().all(|(m, v)| *m == GL_LINE_STRIP && v.len() == 10));
+            assert!(p.iter().flat_map(|s| &s.1).all(|v| v.2.is_none()));
+        }
+    }
+
+    #[test]
+    fn matches_freeglut_bits() {
+        // Vertices captured from freeglut 3.4's glutSolidTeapot(0.5) and
+        // glutSolidTeaspoon(1.0) (elements 0, 98, 4998 and 0, 998 of the triangle list).
+        let p = prims(|r| solid_teapot(r, 0.5));
+        let v = &p[0].1;
+        assert_eq!(bits3(v[0].0), [0x3eb3_3333, 0x3e53_3334, 0]);
+        assert_eq!(bits3(v[0].1), [0xbf67_21dc, 0xbedc_204a, 0]);
+        assert_eq!(v[0].2, Some([0.0, 0.0]));
+        assert_eq!(bits3(v[98].0), [0x3e8b_9c1e, 0x3e6b_e2bb, 0x3e60_4418]);
+        assert_eq!(bits3(v[98].1), [0xbea9_0868, 0x3f68_03c2, 0xbe87_1675]);
+        let t = v[98].2.unwrap().map(f32::to_bits);
+        assert_eq!(t, [0x3edb_6db7, 0x3edb_6db7]);
+        // A turned copy of a patch: its x normal is -0.0, the negation of a zero.
+        assert_eq!(bits3(v[4998].0), [0, 0x3e90_0000, 0xbd4c_cccd]);
+        assert_eq!(bits3(v[4998].1), [0x8000_0000, 0x3f4c_ccca, 0xbf19_999d]);
+
+        let p = prims(|r| solid_teaspoon(r, 1.0));
+        let v = &p[0].1;
+        assert_eq!(bits3(v[0].0), [0xbd9a_b29f, 0xbbce_1c58, 0]);
+        assert_eq!(bits3(v[0].1), [0x3f40_a8a0, 0x3f28_9409, 0]);
+        assert_eq!(bits3(v[998].0), [0xbd4b_d486, 0xbcaa_8945, 0xbdae_a8e7]);
+        assert_eq!(bits3(v[998].1), [0xbf18_4a71, 0xbf38_9ae4, 0xbeb5_d187]);
+    }
+
+    #[test]
+    fn copies_and_pole_normals() {
+        let n = SOLID_GRID;
+        let m = TEAPOT.tessellate(1.0, n);
+        let at = |v: &[f32], i: usize| [v[3 * i], v[3 * i + 1], v[3 * i + 2]];
+        let per = n * n;
+        for i in 0..per {
+            let [x, y, z] = at(&m.pos, i);
+            assert_eq!(at(&m.pos, per + i), [z, y, -x]);
+            assert_eq!(at(&m.pos, 2 * per + i), [-x, y, -z]);
+            assert_eq!(at(&m.pos, 3 * per + i), [-z, y, x]);
+        }
+        // Input patch 6 (the first mirrored one) is output patch 24; its copy is 25,
+        // with the rows reversed.
+        for r in 0..n {
+            for c in 0..n {
+                let [x, y, z] = at(&m.pos, 24 * per + r * n + c);
+                assert_eq!(at(&m.pos, 25 * per + (n - 1 - r) * n + c), [x, y, -z]);
+            }
+        }
+        // The knob's tip (input patch 3, output 12..16) and the bottom's centre (input
+        // patch 5, output 20..24) get fixed normals on their first row.
+        for (patch, y) in [(12, 1.0), (20, -1.0)] {
+            for c in 0..n {
+                let nrm = at(&m.nrm, patch * per + c);
+                assert_eq!(nrm, [0.0, y, 0.0]);
+            }
+        }
+    }
+
+    #[test]
+    fn normals_are_unit_and_faces_clockwise() {
+        // Like GLUT's, freeglut's tea set has clockwise front faces: seen from the side
+        // its normals point to, almost every triangle winds clockwise. The teaspoon has
+        // a few 0 / 0 normals (its handle's tip is a degenerate patch edge), as in
+        // freeglut.
+        type Draw = fn(&mut Recorder);
+        let pieces: [(Draw, usize, usize, usize); 3] = [
+            (|r| solid_teapot(r, 1.0), 0, 12, 3108),
+            (|r| solid_teacup(r, 1.0), 0, 0, 2548),
+            (|r| solid_teaspoon(r, 1.0), 9, 0, 1554),
+        ];
+        for (draw, nans, ccw, checked) in pieces {
+            let p = prims(draw);
+            let v = &p[0].1;
+            let mut nan = 0;
+            for (_, n, _) in v {
+                if n.iter().any(|x| x.is_nan()) {
+                    nan += 1;
+                    continue;
+                }
+                let len = n.iter().map(|x| x * x).sum::<f32>().sqrt();
+                assert!((len - 1.0).abs() < 1e-5, "normal {n:?}");
+            }
+            assert_eq!(nan, nans);
+            let (mut agree, mut total) = (0, 0);
+            for t in v.chunks_exact(3) {
+                let d = |a: usize, b: usize| [0, 1, 2].map(|k| t[a].0[k] - t[b].0[k]);
+                let (e1, e2) = (d(1, 0), d(2, 0));
+                let f = [
+                    e1[1] * e2[2] - e1[2] * e2[1],
+                    e1[2] * e2[0] - e1[0] * e2[2],
+                    e1[0] * e2[1] - e1[1] * e2[0],
+                ];
+                let area = f.iter().map(|x| x * x).sum::<f32>().sqrt();
+                let n = [0, 1, 2].map(|k| t[0].1[k] + t[1].1[k] + t[2].1[k]);
+                if area < 1e-7 || n.iter().any(|x| x.is_nan()) {
+                    continue;
+                }
+                total += 1;
+                if f[0] * n[0] + f[1] * n[1] + f[2] * n[2] > 0.0 {
+                    agree += 1;
+                }
+            }
+            assert_eq!((agree, total), (ccw, checked));
+        }
+    }
+
+    #[test]
+    fn size_scales_positions() {
+        // A power-of-two size scales every position exactly and leaves the normals.
+        let a = TEACUP.tessellate(1.0, WIRE_GRID);
+        let b = TEACUP.tessellate(4.0, WIRE_GRID);
+        assert!(a.pos.iter().zip(&b.pos).all(|(x, y)| 4.0 * x == *y));
+        assert_eq!(a.nrm, b.nrm);
+        // Size 0 gives a point and normals of 0 / 0, as in freeglut.
+        let z = TEASPOON.tessellate(0.0, SOLID_GRID);
+        assert!(z.pos.iter().all(|&x| x == 0.0));
+        assert!(z.nrm.iter().all(|x| x.is_nan()));
+    }
+}

@@ -58,9 +58,25 @@ pub struct Batch {
     /// The front and back materials as they were before the first change in the batch.
     materials_at_start: Option<[Material; 2]>,
     material_changes: Vec<MaterialChange>,
+    /// Whether glColor was called between glBegin and glEnd in this batch (Mesa's vbo
+    /// then makes the colour a per-vertex attribute).
+    color_varying: bool,
 }
 
 impl Batch {
+    /// glColor between glBegin and glEnd: the colour becomes a per-vertex attribute of
+    /// this batch.
+    pub fn mark_color_varying(&mut self) {
+        self.color_varying = true;
+    }
+
+    /// Whether the colour is a per-vertex attribute of this batch. When it is not, every
+    /// vertex has the same colour, and Mesa's fixed-function fragment program reads it as
+    /// a constant instead of interpolating it (`ff_fragment_shader.cpp`).
+    pub fn color_varying(&self) -> bool {
+        self.color_varying
+    }
+
     /// Whether nothing is waiting to be drawn.
     pub fn is_empty(&self) -> bool {
         self.draws.is_empty()
@@ -160,6 +176,7 @@ impl Batch {
         self.open = None;
         self.materials_at_start = None;
         self.material_changes.clear();
+        self.color_varying = false;
     }
 }
 

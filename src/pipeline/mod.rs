@@ -114,6 +114,9 @@ pub struct DrawState {
     pub point_size: f32,
     /// GL_LINE_WIDTH, clamped to the supported range.
     pub line_width: f32,
+    /// Unlit batches whose colour is not a per-vertex attribute: that colour, for every
+    /// fragment (see `Batch::color_varying`).
+    pub constant_color: Option<[u8; 4]>,
 }
 
 impl DrawState {
@@ -173,6 +176,7 @@ impl DrawState {
             attrs,
             point_size: r.point_size.clamp(range_min, range_max),
             line_width: r.line_width.clamp(range_min, range_max),
+            constant_color: None,
         }
     }
 
@@ -337,7 +341,9 @@ fn with_shadings<R>(
     }
     let make = |front: bool| {
         let (primary, secondary) = ds.color_slots(front);
-        if ds.flat {
+        if let Some(c) = ds.constant_color {
+            Shading::Flat(c)
+        } else if ds.flat {
             Shading::Flat(raster::point::vertex_color(
                 provoking,
                 &Shading::Smooth { primary, secondary },

@@ -23,6 +23,8 @@ pub struct CurrentState {
     pub color: Vec4,
     /// GL_CURRENT_NORMAL. Default: (0, 0, 1).
     pub normal: Vec3,
+    /// The current raster position (glRasterPos).
+    pub raster_pos: crate::context::RasterPosition,
 }
 
 impl Default for CurrentState {
@@ -30,6 +32,7 @@ impl Default for CurrentState {
         CurrentState {
             color: Vec4::ONE,
             normal: Vec3::Z,
+            raster_pos: crate::context::RasterPosition::default(),
         }
     }
 }

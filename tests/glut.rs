@@ -1,0 +1,280 @@
+//! GLUT programs, headless: every program in c_examples/glut/ is built unchanged against
+//! litgl (`-I include -llitgl`) and run with no display; its first frame is compared with
+//! what the same program draws with freeglut 3.4 and Mesa 22.3.6 in a real window under
+//! Xvfb, committed as tests/mesa/glut_<name>.png. The reference frame is captured by
+//! tests/glut_capture/capture.c (preloaded), by the rule litgl's GLUT uses: the frame is
+//! complete at glutSwapBuffers (double-buffered) or when display returns, and no idle or
+//! timer callback runs before it.
+//!
+//! Where Xvfb, freeglut and Mesa are installed the references are rendered again and the
+//! test fails when the committed ones are stale (LITGL_UPDATE_MESA=1 rewrites them); with
+//! LITGL_REQUIRE_OSMESA=1 (CI) their absence is a failure.
+//!
+//! Tolerance: the Mesa comparisons' (at most 0.1% of pixels, off by at most 1), for the
+//! same reason: a value within about 1e-5 of a rounding boundary.
+//!
+//! Scripted frames and events (LITGL_FRAMES, LITGL_EVENTS) must give the same images on
+//! every run, and change them as the program's callbacks say.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+
+use common::*;
+
+fn programs() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join("c_examples/glut"))
+        .expect("c_examples/glut")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "c"))
+        .collect();
+    v.sort();
+    v
+}
+
+fn stem(p: &Path) -> String {
+    p.file_stem().unwrap().to_string_lossy().to_string()
+}
+
+/// Whether the reference toolchain (Xvfb, freeglut, Mesa's GL) is installed.
+fn have_freeglut() -> bool {
+    Path::new("/usr/bin/Xvfb").exists()
+        && Path::new("/usr/include/GL/freeglut.h").exists()
+        && Command::new("gcc")
+            .args(["-x", "c", "-", "-o", "/dev/null", "-lglut", "-lGLU", "-lGL"])
+            .stdin(Stdio::piped())
+            .spawn()
+            .and_then(|mut c| {
+                use std::io::Write;
+                c.stdin
+                    .take()
+                    .unwrap()
+                    .write_all(b"int main(void){return 0;}")?;
+                c.wait()
+            })
+            .is_ok_and(|s| s.success())
+}
+
+/// An Xvfb server for the duration of the test.
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    fn start() -> Xvfb {
+        // -displayfd makes Xvfb pick a free display and report it on the pipe.
+        let mut child = Command::new("Xvfb")
+            .args([
+                "-displayfd",
+                "1",
+                "-screen",
+                "0",
+                "1280x1024x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("start Xvfb");
+        let mut out = child.stdout.take().unwrap();
+        let mut text = String::new();
+        let mut buf = [0u8; 16];
+        use std::io::Read;
+        while !text.contains('\n') {
+            let n = out.read(&mut buf).expect("read Xvfb display");
+            if n == 0 {
+                break;
+            }
+            text.push_str(&String::from_utf8_lossy(&buf[..n]));
+        }
+        Xvfb {
+            child,
+            display: format!(":{}", text.trim()),
+        }
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn build_litgl(src: &Path, exe: &Path) {
+    let lib = lib_dir();
+    let out = Command::new("gcc")
+        .args(["-O1", "-Wall", "-Wextra", "-Werror"])
+        .arg("-I")
+        .arg(root().join("include"))
+        .arg(src)
+        .arg("-o")
+        .arg(exe)
+        .arg("-L")
+        .arg(&lib)
+        .arg("-llitgl")
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .arg("-lm")
+        .output()
+        .expect("gcc");
+    assert!(
+        out.status.success(),
+        "{}: {}",
+        src.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+fn render_litgl(exe: &Path, png: &Path, env: &[(&str, &str)]) -> Image {
+    let _ = std::fs::remove_file(png);
+    let mut all = vec![("LITGL_OUTPUT", png.to_str().unwrap())];
+    all.extend_from_slice(env);
+    run_env(exe, &[], &all);
+    read_png(png).unwrap_or_else(|| panic!("{} wrote no {}", exe.display(), png.display()))
+}
+
+fn render_freeglut(src: &Path, out: &Path, x: &Xvfb) -> Image {
+    let capture = out.join("capture.so");
+    if !capture.exists() {
+        let status = Command::new("gcc")
+            .args(["-shared", "-fPIC"])
+            .arg(root().join("tests/glut_capture/capture.c"))
+            .arg("-o")
+            .arg(&capture)
+            .args(["-ldl", "-lGL", "-lglut"])
+            .status()
+            .expect("gcc");
+        assert!(status.success(), "building the capture shim failed");
+    }
+    let name = stem(src);
+    let exe = out.join(format!("{name}.freeglut"));
+    let o = Command::new("gcc")
+        .arg(src)
+        .arg("-o")
+        .arg(&exe)
+        .args(["-lglut", "-lGLU", "-lGL", "-lm"])
+        .output()
+        .expect("gcc");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let pam = out.join(format!("{name}.freeglut.pam"));
+    let _ = std::fs::remove_file(&pam);
+    let status = Command::new(&exe)
+        .env("DISPLAY", &x.display)
+        .env("LD_PRELOAD", &capture)
+        .env("LITGL_CAPTURE", &pam)
+        .env("LIBGL_ALWAYS_SOFTWARE", "1")
+        .env("GALLIUM_DRIVER", "llvmpipe")
+        .status()
+        .expect("run under Xvfb");
+    assert!(
+        status.success(),
+        "{name} under freeglut exited with {status}"
+    );
+    read_pam(&pam)
+}
+
+#[test]
+fn glut_programs_match_freeglut_and_mesa() {
+    let programs = programs();
+    assert!(!programs.is_empty());
+    let available = have_freeglut();
+    if !available {
+        assert!(
+            !require_osmesa(),
+            "LITGL_REQUIRE_OSMESA=1 but Xvfb/freeglut/Mesa GL are missing"
+        );
+        eprintln!("note: no Xvfb/freeglut; comparing with the committed references only");
+    }
+    let xvfb = available.then(Xvfb::start);
+    let out = out_dir("glut");
+    let update = std::env::var("LITGL_UPDATE_MESA").is_ok_and(|v| v == "1");
+    let mut failures = Vec::new();
+    for src in &programs {
+        let name = stem(src);
+        let reference_path = root().join("tests/mesa").join(format!("glut_{name}.png"));
+        let mut reference = read_png(&reference_path);
+        if let Some(x) = &xvfb {
+            let fresh = render_freeglut(src, &out, x);
+            if update {
+                write_png(&reference_path, &fresh);
+                reference = Some(fresh);
+            } else if reference.as_ref() != Some(&fresh) {
+                failures.push(format!("{name}: committed reference is missing or stale"));
+            }
+        }
+        let exe = out.join(format!("{name}.litgl"));
+        build_litgl(src, &exe);
+        let ours = render_litgl(&exe, &out.join(format!("{name}.png")), &[]);
+        let Some(reference) = reference else {
+            failures.push(format!("{name}: no reference"));
+            continue;
+        };
+        match compare(&ours, &reference) {
+            Some(d) => {
+                println!(
+                    "{name:30} {:6} px  differing {:5}  >1: {:5}  max {:3}",
+                    d.pixels, d.differing, d.off_by_more_than_one, d.max
+                );
+                if d.differing > d.pixels / 1000 || d.max > 1 {
+                    write_png(
+                        &out.join(format!("{name}.diff.png")),
+                        &diff_image(&ours, &reference),
+                    );
+                    write_png(&out.join(format!("{name}.freeglut.png")), &reference);
+                    failures.push(format!(
+                        "{name}: outside tolerance; images in {}",
+                        out.display()
+                    ));
+                }
+            }
+            None => failures.push(format!("{name}: size differs")),
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn scripted_frames_and_events_are_deterministic() {
+    let out = out_dir("glut-frames");
+    let src = root().join("c_examples/glut/glut_rgb_cube.c");
+    let exe = out.join("cube");
+    build_litgl(&src, &exe);
+    // With three frames only numbered files are written: NAME-0001.png ...
+    let run3 = |tag: &str, env: &[(&str, &str)]| {
+        for n in 1..=3 {
+            let _ = std::fs::remove_file(out.join(format!("{tag}-{n:04}.png")));
+        }
+        let base = out.join(format!("{tag}.png"));
+        let mut all = vec![("LITGL_OUTPUT", base.to_str().unwrap())];
+        all.extend_from_slice(env);
+        run_env(&exe, &[], &all);
+    };
+    let read3 = |tag: &str| -> Vec<Image> {
+        (1..=3)
+            .map(|n| {
+                let p = out.join(format!("{tag}-{n:04}.png"));
+                read_png(&p).unwrap_or_else(|| panic!("missing {}", p.display()))
+            })
+            .collect()
+    };
+    run3("idle-a", &[("LITGL_FRAMES", "3")]);
+    run3("idle-b", &[("LITGL_FRAMES", "3")]);
+    let (a, b) = (read3("idle-a"), read3("idle-b"));
+    assert_eq!(a, b, "LITGL_FRAMES gives different images on two runs");
+    // The idle callback turns the cube between frames.
+    assert_ne!(a[0], a[1]);
+    assert_ne!(a[1], a[2]);
+    let events = "special:LEFT;frame;special:RIGHT;special:RIGHT;frame";
+    run3("ev-a", &[("LITGL_EVENTS", events)]);
+    run3("ev-b", &[("LITGL_EVENTS", events)]);
+    let (c, d) = (read3("ev-a"), read3("ev-b"));
+    assert_eq!(c, d, "LITGL_EVENTS gives different images on two runs");
+    assert_ne!(c[0], c[1]);
+    // LITGL_SIZE overrides the window size.
+    let small = out.join("small.png");
+    let img = render_litgl(&exe, &small, &[("LITGL_SIZE", "64x48")]);
+    assert_eq!((img.width, img.height), (64, 48));
+}
