@@ -103,7 +103,19 @@ fn render(args: &[String]) -> Result<ExitCode, String> {
     if !status.success() {
         return Err(format!("compiling {} failed", program.display()));
     }
+    // The frames a run writes: OUT, or OUT-0001, OUT-0002, ... when it draws several.
+    let numbered = |n: u32| {
+        PathBuf::from(litgl::glut::Glut::frame_path(
+            &output.to_string_lossy(),
+            n,
+            2,
+        ))
+    };
     let _ = std::fs::remove_file(&output);
+    (1..)
+        .map(numbered)
+        .take_while(|p| std::fs::remove_file(p).is_ok())
+        .for_each(drop);
     let status = Command::new(&exe)
         .args(&passthrough)
         .env("LITGL_OUTPUT", &output)
@@ -114,14 +126,21 @@ fn render(args: &[String]) -> Result<ExitCode, String> {
     if !status.success() {
         return Err(format!("{} exited with {status}", program.display()));
     }
-    if !output.exists() {
+    let frames: Vec<PathBuf> = if output.exists() {
+        vec![output.clone()]
+    } else {
+        (1..).map(numbered).take_while(|p| p.exists()).collect()
+    };
+    if frames.is_empty() {
         return Err(format!(
             "{} wrote no image to {}",
             program.display(),
             output.display()
         ));
     }
-    println!("{}", output.display());
+    for f in &frames {
+        println!("{}", f.display());
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -278,3 +278,65 @@ fn scripted_frames_and_events_are_deterministic() {
     let img = render_litgl(&exe, &small, &[("LITGL_SIZE", "64x48")]);
     assert_eq!((img.width, img.height), (64, 48));
 }
+
+/// `litgl render` (the README's main command) builds and runs a GLUT program headless and
+/// names every frame it wrote; `litgl compare` reports identical frames as identical and
+/// different ones as different, with a diff image.
+#[test]
+fn render_and_compare_commands() {
+    let out = out_dir("glut-cli");
+    let litgl = env!("CARGO_BIN_EXE_litgl");
+    // The command links against the liblitgl.so beside itself (target/debug), which
+    // lib_dir() brings up to date.
+    assert_eq!(lib_dir(), Path::new(litgl).parent().unwrap());
+    let src = root().join("c_examples/glut/glut_rgb_cube.c");
+    let run_cli = |args: &[&str]| -> (bool, String) {
+        let o = Command::new(litgl).args(args).output().expect("run litgl");
+        let text = String::from_utf8_lossy(&o.stdout).to_string();
+        (o.status.success(), text)
+    };
+    let one = out.join("one.png");
+    let (ok, text) = run_cli(&["render", src.to_str().unwrap(), "-o", one.to_str().unwrap()]);
+    assert!(ok, "litgl render failed: {text}");
+    assert_eq!(text.trim(), one.to_str().unwrap());
+    let direct_exe = out.join("cube");
+    build_litgl(&src, &direct_exe);
+    let direct = render_litgl(&direct_exe, &out.join("direct.png"), &[]);
+    assert_eq!(
+        read_png(&one),
+        Some(direct),
+        "litgl render draws another image"
+    );
+
+    let many = out.join("many.png");
+    let (ok, text) = run_cli(&[
+        "render",
+        src.to_str().unwrap(),
+        "-o",
+        many.to_str().unwrap(),
+        "--frames",
+        "2",
+        "--size",
+        "80x60",
+    ]);
+    assert!(ok, "litgl render --frames failed: {text}");
+    let frames: Vec<&str> = text.lines().collect();
+    assert_eq!(frames.len(), 2, "{text}");
+    let f1 = read_png(Path::new(frames[0])).expect("frame 1");
+    let f2 = read_png(Path::new(frames[1])).expect("frame 2");
+    assert_eq!((f1.width, f1.height), (80, 60));
+    assert_ne!(f1, f2, "the idle callback turns the cube between frames");
+
+    let (same, text) = run_cli(&["compare", frames[0], frames[0]]);
+    assert!(same && text.contains("differing 0 "), "{text}");
+    let diff = out.join("diff.png");
+    let (same, text) = run_cli(&[
+        "compare",
+        frames[0],
+        frames[1],
+        "-o",
+        diff.to_str().unwrap(),
+    ]);
+    assert!(!same && !text.contains("differing 0 "), "{text}");
+    assert!(read_png(&diff).is_some(), "no diff image written");
+}

@@ -63,6 +63,23 @@ impl ContextConfig {
     }
 }
 
+impl ContextConfig {
+    /// The buffers of a GLUT window asking for a depth, stencil or accumulation buffer,
+    /// as Mesa's GLX visuals give them (measured with freeglut under Xvfb): a 32-bit depth
+    /// buffer alone, or 24 depth bits beside an 8-bit stencil buffer.
+    pub fn window(depth: bool, stencil: bool, accum: bool) -> ContextConfig {
+        ContextConfig {
+            depth_bits: match (depth, stencil) {
+                (true, false) => 32,
+                (true, true) => 24,
+                _ => 0,
+            },
+            stencil_bits: if stencil { 8 } else { 0 },
+            accum_bits: if accum { 16 } else { 0 },
+        }
+    }
+}
+
 impl Default for ContextConfig {
     /// OSMesaCreateContext's buffers: 24 depth bits and 8 stencil bits.
     fn default() -> Self {

@@ -11,9 +11,7 @@ use std::ffi::CStr;
 use std::os::raw::{c_char, c_int, c_uchar, c_uint, c_void};
 use std::sync::Mutex;
 
-use super::osmesa::{
-    OSMesaContext, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent,
-};
+use super::osmesa::{OSMesaContext, OSMesaDestroyContext, OSMesaMakeCurrent};
 use super::with_current;
 use crate::consts::{GL_RGBA, GL_UNSIGNED_BYTE};
 use crate::glut::consts::*;
@@ -304,14 +302,13 @@ pub unsafe extern "C" fn glutCreateWindow(title: *const c_char) -> c_int {
     };
     with_state("glutCreateWindow", |s| {
         let mode = s.glut.init_display_mode;
-        let depth = if mode & GLUT_DEPTH as u32 != 0 { 24 } else { 0 };
-        let stencil = if mode & GLUT_STENCIL as u32 != 0 {
-            8
-        } else {
-            0
-        };
-        let accum = if mode & GLUT_ACCUM as u32 != 0 { 16 } else { 0 };
-        let ctx = OSMesaCreateContextExt(GL_RGBA, depth, stencil, accum, std::ptr::null_mut());
+        let has = |bit: c_uint| mode & bit != 0;
+        let config = crate::context::ContextConfig::window(
+            has(GLUT_DEPTH as c_uint),
+            has(GLUT_STENCIL as c_uint),
+            has(GLUT_ACCUM as c_uint),
+        );
+        let ctx = super::osmesa::create_context(GL_RGBA, config);
         if ctx.is_null() {
             return 0;
         }

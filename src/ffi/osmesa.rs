@@ -220,6 +220,13 @@ pub extern "C" fn OSMesaCreateContextExt(
         if !known {
             return std::ptr::null_mut();
         }
+        create_context(format, config)
+    })
+}
+
+/// A new context of a known `format` with the buffers of `config`, registered as live.
+pub(crate) fn create_context(format: GLenum, config: ContextConfig) -> OSMesaContext {
+    boundary("OSMesaCreateContextExt", || {
         let ctx = Box::new(osmesa_context {
             core: Context::new(config),
             format,

@@ -59,7 +59,11 @@ pub fn unorm8x4(c: [f32; 4]) -> [u8; 4] {
 #[inline]
 pub fn quantize_depth(z: f32, max: f32) -> u32 {
     let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
-    if max == 65535.0 {
+    if max > 16777216.0 {
+        // 32 bits: llvmpipe scales by 2^32 in float and truncates (measured through GLX
+        // windows, whose depth buffers are Z32_UNORM); 1.0 saturates.
+        (z * 4294967296.0) as u32
+    } else if max == 65535.0 {
         let t = z * (1.0 - 1.0 / 65536.0) + 128.0;
         t.to_bits() & 0xffff
     } else {
