@@ -41,6 +41,11 @@ impl Drop for Current {
     }
 }
 
+/// A GLUT font handle: the small integer freeglut's headers cast to a pointer.
+fn font(n: usize) -> *mut std::os::raw::c_void {
+    std::ptr::without_provenance_mut(n)
+}
+
 static LAST_ERROR: AtomicU32 = AtomicU32::new(0);
 static ERRORS: AtomicU32 = AtomicU32::new(0);
 
@@ -162,11 +167,11 @@ fn project_and_unproject_round_trip_and_refuse_null() {
     assert!(!gluErrorString(GL_INVALID_ENUM).is_null());
     assert!(gluErrorString(0x1234_5678).is_null());
     assert_eq!(
-        unsafe { gluCheckExtension(b"GLU_X\0".as_ptr(), b"GLU_Y GLU_X\0".as_ptr()) },
+        unsafe { gluCheckExtension(c"GLU_X".as_ptr().cast(), c"GLU_Y GLU_X".as_ptr().cast()) },
         1
     );
     assert_eq!(
-        unsafe { gluCheckExtension(b"GLU_X\0".as_ptr(), ptr::null()) },
+        unsafe { gluCheckExtension(c"GLU_X".as_ptr().cast(), ptr::null()) },
         0
     );
 }
@@ -254,8 +259,8 @@ fn shapes_and_fonts_without_a_context_or_with_bad_arguments_do_nothing() {
     // No context: silent no-ops.
     glutSolidTeapot(1.0);
     glutWireSphere(1.0, 8, 8);
-    glutBitmapCharacter(7usize as *mut _, b'A' as i32);
-    unsafe { glutBitmapString(2usize as *mut _, b"hello\0".as_ptr()) };
+    glutBitmapCharacter(font(7), b'A' as i32);
+    unsafe { glutBitmapString(font(2), c"hello".as_ptr().cast()) };
     let _c = Current::new(16, 16);
     glutSolidSphere(f64::NAN, -5, i32::MAX);
     glutSolidTorus(1.0, 2.0, i32::MIN, 3);
@@ -263,14 +268,14 @@ fn shapes_and_fonts_without_a_context_or_with_bad_arguments_do_nothing() {
     unsafe { glutSolidSierpinskiSponge(40, ptr::null(), 1.0) };
     unsafe { glutWireSierpinskiSponge(-1, ptr::null(), f64::INFINITY) };
     // Unknown font handles draw and measure nothing.
-    let bogus = 0xdead_beefusize as *mut std::os::raw::c_void;
+    let bogus = font(0xdead_beef);
     glutBitmapCharacter(bogus, b'A' as i32);
-    unsafe { glutStrokeString(bogus, b"x\0".as_ptr()) };
+    unsafe { glutStrokeString(bogus, c"x".as_ptr().cast()) };
     assert_eq!(glutBitmapWidth(bogus, b'A' as i32), 0);
     assert_eq!(unsafe { glutBitmapLength(bogus, ptr::null()) }, 0);
     assert_eq!(glutStrokeHeight(bogus), 0.0);
     // Real fonts measure as freeglut's do.
-    assert_eq!(glutBitmapHeight(5usize as *mut _), 29);
-    assert_eq!(glutStrokeWidth(1usize as *mut _, b'M' as i32), 105);
+    assert_eq!(glutBitmapHeight(font(5)), 29);
+    assert_eq!(glutStrokeWidth(font(1), b'M' as i32), 105);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }

@@ -6,10 +6,13 @@
  *     with the fill and break up into dashes;
  *   - middle, glEnable(GL_POLYGON_OFFSET_FILL) + glPolygonOffset(1, 1) while the solid
  *     is drawn pushes the fill back, and the glutWire* lines come out clean;
- *   - right, the same lines pulled forward instead: glEnable(GL_POLYGON_OFFSET_LINE) +
+ *   - right, the lines pulled forward instead: glEnable(GL_POLYGON_OFFSET_LINE) +
  *     glPolygonOffset(-1, -1) with glPolygonMode(GL_FRONT_AND_BACK, GL_LINE) and the
- *     glutSolid* shapes again (offset applies to polygons drawn as lines, never to
- *     GL_LINES, which is why glutWire* cannot be used there), showing the triangle edges.
+ *     glutSolid* shapes drawn again (the offset applies to polygons drawn as lines, never
+ *     to GL_LINES, so glutWire* cannot be used here), which shows their triangle edges.
+ *     Back faces are culled in that pass (glutSolidTeapot winds its faces clockwise,
+ *     hence glFrontFace(GL_CW) around it): the offset of the zero-area triangles at the
+ *     sphere's poles is undefined, and in some GLs it pulls the far pole's edges through.
  * Each panel is labelled with glRasterPos2i + glutBitmapString under gluOrtho2D.
  * The arrow keys turn the shapes, space toggles the idle spin and 'q' quits. */
 #include <GL/freeglut.h>
@@ -58,7 +61,7 @@ static void solid_shape(int i)
     if (i == 0)
         glutSolidTorus(0.28, 0.62, 8, 18);
     else if (i == 1)
-        glutSolidTeapot(0.55);
+        glutSolidTeapot(0.72);
     else
         glutSolidSphere(0.8, 14, 10);
 }
@@ -68,7 +71,7 @@ static void wire_shape(int i)
     if (i == 0)
         glutWireTorus(0.28, 0.62, 8, 18);
     else if (i == 1)
-        glutWireTeapot(0.55);
+        glutWireTeapot(0.72);
     else
         glutWireSphere(0.8, 14, 10);
 }
@@ -112,18 +115,23 @@ static void draw_panel(int panel)
         glEnable(GL_POLYGON_OFFSET_LINE);
         glPolygonOffset(-1.0f, -1.0f);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glEnable(GL_CULL_FACE);
     }
     for (i = 0; i < 3; i++) {
         glPushMatrix();
         place(i);
-        if (panel == 2)
+        if (panel == 2) {
+            /* freeglut's teapot winds its front faces clockwise */
+            glFrontFace(i == 1 ? GL_CW : GL_CCW);
             solid_shape(i);
-        else
+            glFrontFace(GL_CCW);
+        } else
             wire_shape(i);
         glPopMatrix();
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glDisable(GL_POLYGON_OFFSET_LINE);
+    glDisable(GL_CULL_FACE);
 }
 
 /* The panel labels and the lines between the panels, one unit a pixel. */

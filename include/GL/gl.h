@@ -2297,6 +2297,47 @@ void glPushClientAttrib(GLbitfield mask);
 void glPopClientAttrib(void);
 
 /*
+ Reserves `range` consecutive unused display-list names and returns the first.
+ */
+GLuint glGenLists(GLsizei range);
+
+/*
+ Starts compiling display list `list` (GL_COMPILE or GL_COMPILE_AND_EXECUTE).
+ */
+void glNewList(GLuint list, GLenum mode);
+
+/*
+ Ends the display list being compiled.
+ */
+void glEndList(void);
+
+/*
+ Executes a display list.
+ */
+void glCallList(GLuint list);
+
+/*
+ Executes the display lists named by `n` values of `type_` (offsets from the list
+ base). A NULL array does nothing beyond the argument checks.
+ */
+void glCallLists(GLsizei n, GLenum type_, const void *lists);
+
+/*
+ Sets the offset glCallLists adds to its names.
+ */
+void glListBase(GLuint base);
+
+/*
+ Deletes `range` display lists starting at `list`.
+ */
+void glDeleteLists(GLuint list, GLsizei range);
+
+/*
+ Whether `list` names a display list.
+ */
+GLboolean glIsList(GLuint list);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

@@ -5,6 +5,7 @@
 use glam::{Vec3, Vec4};
 
 use super::Context;
+use super::lists::{Command, record};
 use crate::consts::*;
 use crate::enums::{CullFaceMode, FrontFace, PolygonMode};
 use crate::error::{GlError, GlResult};
@@ -40,6 +41,7 @@ impl Context {
     /// glLight{f,i}v: `params` holds the values (as many as `light_param_count` names;
     /// integer colours already mapped to [-1, 1]).
     pub fn light(&mut self, light: GLenum, pname: GLenum, params: &[f32]) {
+        record!(self, Command::Light(light, pname, params.to_vec()));
         let r = (|| {
             self.outside_begin_end()?;
             let i = light_index(light)?;
@@ -105,6 +107,7 @@ impl Context {
 
     /// glLightModel{f,i}v.
     pub fn light_model(&mut self, pname: GLenum, params: &[f32]) {
+        record!(self, Command::LightModel(pname, params.to_vec()));
         let r = (|| {
             self.outside_begin_end()?;
             let n = light_model_param_count(pname);
@@ -138,6 +141,7 @@ impl Context {
     /// glMaterial{f,i}v. Allowed between glBegin and glEnd, where it applies from the next
     /// vertex on. GL_INVALID_VALUE for a shininess outside [0, 128].
     pub fn material(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
+        record!(self, Command::Material(face, pname, params.to_vec()));
         let r = (|| {
             let face = MaterialFace::from_raw(face)?;
             let param = MaterialParam::from_raw(pname)?;
@@ -216,6 +220,7 @@ impl Context {
 
     /// glColorMaterial: GL_INVALID_ENUM for a bad face or for GL_SHININESS.
     pub fn color_material(&mut self, face: GLenum, mode: GLenum) {
+        record!(self, Command::ColorMaterial(face, mode));
         let r = (|| {
             let face = MaterialFace::from_raw(face)?;
             let mode = MaterialParam::from_raw(mode)?;
@@ -233,6 +238,7 @@ impl Context {
 
     /// glCullFace.
     pub fn cull_face(&mut self, mode: GLenum) {
+        record!(self, Command::CullFace(mode));
         let r = (|| {
             let mode = CullFaceMode::try_from(mode)?;
             self.outside_begin_end()?;
@@ -247,6 +253,7 @@ impl Context {
 
     /// glFrontFace.
     pub fn front_face(&mut self, mode: GLenum) {
+        record!(self, Command::FrontFace(mode));
         let r = (|| {
             let mode = FrontFace::try_from(mode)?;
             self.outside_begin_end()?;
@@ -261,6 +268,7 @@ impl Context {
 
     /// glPolygonMode: `face` is GL_FRONT, GL_BACK or GL_FRONT_AND_BACK.
     pub fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        record!(self, Command::PolygonMode(face, mode));
         let r = (|| {
             let face = MaterialFace::from_raw(face)?;
             let mode = PolygonMode::try_from(mode)?;
@@ -282,6 +290,7 @@ impl Context {
 
     /// glPolygonOffset.
     pub fn polygon_offset(&mut self, factor: f32, units: f32) {
+        record!(self, Command::PolygonOffset(factor, units));
         let r = (|| {
             self.outside_begin_end()?;
             self.flush_vertices();

@@ -9,7 +9,11 @@
 //! (Mesa's FLUSH_VERTICES).
 
 mod lighting;
+mod lists;
 mod raster;
+
+pub use lists::MAX_LIST_NESTING;
+use lists::{Command, IndexedDraw, record};
 
 pub use raster::{MAX_CLIENT_ATTRIB_STACK_DEPTH, RasterPosition};
 
@@ -103,6 +107,7 @@ pub struct Context {
     pixel_store: PixelStore,
     client_stack: Vec<raster::ClientAttribs>,
     bitmap_cache: Option<Box<raster::BitmapCache>>,
+    lists: lists::DisplayLists,
     /// The state as of the last draw or glBitmap (Mesa's last state validation).
     validated: Option<raster::Validated>,
     ever_bound: bool,
@@ -136,6 +141,7 @@ impl Context {
             pixel_store: PixelStore::default(),
             client_stack: Vec::new(),
             bitmap_cache: None,
+            lists: lists::DisplayLists::default(),
             validated: None,
             ever_bound: false,
             dirty: false,
@@ -249,6 +255,7 @@ impl Context {
 
     /// glBegin.
     pub fn begin(&mut self, mode: GLenum) {
+        record!(self, Command::Begin(mode));
         let r = (|| {
             let mode = PrimitiveMode::try_from(mode)?;
             self.outside_begin_end()?;
@@ -260,9 +267,13 @@ impl Context {
 
     /// glEnd.
     pub fn end(&mut self) {
+        record!(self, Command::End);
         if self.batch.open_mode().is_none() {
             self.error(GlError::InvalidOperation);
             return;
+        }
+        if self.lists.list_semantics() {
+            self.batch.split_quads_as_list();
         }
         self.batch.end();
     }
@@ -271,6 +282,7 @@ impl Context {
     /// Outside glBegin/glEnd it is ignored.
     #[inline]
     pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        record!(self, Command::Vertex([x, y, z, w]));
         if self.batch.open_mode().is_none() {
             return;
         }
@@ -284,6 +296,7 @@ impl Context {
     /// glColor4f (integer forms are converted by `color_from_*` first).
     #[inline]
     pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        record!(self, Command::Color([r, g, b, a]));
         let c = Vec4::new(r, g, b, a);
         if self.batch.open_mode().is_some() {
             self.batch.mark_color_varying();
@@ -301,6 +314,7 @@ impl Context {
     /// glNormal3f.
     #[inline]
     pub fn normal(&mut self, x: f32, y: f32, z: f32) {
+        record!(self, Command::Normal([x, y, z]));
         self.state.current.normal = Vec3::new(x, y, z);
     }
 
@@ -316,6 +330,15 @@ impl Context {
         normals: &[f32],
         indices: &[u32],
     ) {
+        record!(
+            self,
+            Command::DrawIndexed(Box::new(IndexedDraw {
+                mode,
+                positions: positions.to_vec(),
+                normals: normals.to_vec(),
+                indices: indices.to_vec()
+            }))
+        );
         if let Err(e) = self.outside_begin_end() {
             self.error(e);
             return;
@@ -351,6 +374,7 @@ impl Context {
 
     /// glMatrixMode.
     pub fn matrix_mode(&mut self, mode: GLenum) {
+        record!(self, Command::MatrixMode(mode));
         let r = (|| {
             let mode = MatrixMode::try_from(mode)?;
             self.outside_begin_end()?;
@@ -362,38 +386,45 @@ impl Context {
 
     /// glLoadIdentity.
     pub fn load_identity(&mut self) {
+        record!(self, Command::LoadIdentity);
         self.matrix_op(|_| Some(Mat4::IDENTITY));
     }
 
     /// glLoadMatrixf: `m` in GL's column-major order.
     pub fn load_matrix(&mut self, m: &[f32; 16]) {
+        record!(self, Command::LoadMatrix(*m));
         let m = Mat4::from_cols_array(m);
         self.matrix_op(|_| Some(m));
     }
 
     /// glMultMatrixf: the current matrix becomes current × m.
     pub fn mult_matrix(&mut self, m: &[f32; 16]) {
+        record!(self, Command::MultMatrix(*m));
         let m = Mat4::from_cols_array(m);
         self.matrix_op(|top| Some(matrix::mul(top, &m)));
     }
 
     /// glTranslatef.
     pub fn translate(&mut self, x: f32, y: f32, z: f32) {
+        record!(self, Command::Translate([x, y, z]));
         self.matrix_op(|top| Some(matrix::translate(top, x, y, z)));
     }
 
     /// glScalef.
     pub fn scale(&mut self, x: f32, y: f32, z: f32) {
+        record!(self, Command::Scale([x, y, z]));
         self.matrix_op(|top| Some(matrix::scale(top, x, y, z)));
     }
 
     /// glRotatef: `angle` degrees about (x, y, z).
     pub fn rotate(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        record!(self, Command::Rotate([angle, x, y, z]));
         self.matrix_op(|top| matrix::rotation(angle, x, y, z).map(|r| matrix::mul(top, &r)));
     }
 
     /// glOrtho. GL_INVALID_VALUE when left = right, bottom = top or near = far.
     pub fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        record!(self, Command::Ortho([l, r, b, t, n, f]));
         if l == r || b == t || n == f {
             self.outside_or(GlError::InvalidValue);
             return;
@@ -405,6 +436,7 @@ impl Context {
     /// glFrustum. GL_INVALID_VALUE when near or far ≤ 0, left = right, bottom = top or
     /// near = far.
     pub fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
+        record!(self, Command::Frustum([l, r, b, t, n, f]));
         if n <= 0.0 || f <= 0.0 || l == r || b == t || n == f {
             self.outside_or(GlError::InvalidValue);
             return;
@@ -423,6 +455,7 @@ impl Context {
 
     /// glPushMatrix.
     pub fn push_matrix(&mut self) {
+        record!(self, Command::PushMatrix);
         let r = (|| {
             self.outside_begin_end()?;
             self.state.transform.current_stack_mut().push()
@@ -432,6 +465,7 @@ impl Context {
 
     /// glPopMatrix.
     pub fn pop_matrix(&mut self) {
+        record!(self, Command::PopMatrix);
         let r = (|| {
             self.outside_begin_end()?;
             if self.state.transform.current_stack().depth() > 1 {
@@ -445,6 +479,7 @@ impl Context {
     /// glViewport. Sizes are clamped to GL_MAX_VIEWPORT_DIMS; negative ones are
     /// GL_INVALID_VALUE.
     pub fn viewport(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        record!(self, Command::Viewport([x, y, width, height]));
         let r = (|| {
             self.outside_begin_end()?;
             if width < 0 || height < 0 {
@@ -463,6 +498,7 @@ impl Context {
 
     /// glDepthRange: both values clamped to [0, 1].
     pub fn depth_range(&mut self, near: f64, far: f64) {
+        record!(self, Command::DepthRange(near, far));
         let r = (|| {
             self.outside_begin_end()?;
             self.flush_vertices();
@@ -477,6 +513,7 @@ impl Context {
 
     /// glEnable / glDisable.
     pub fn set_enabled(&mut self, cap: GLenum, on: bool) {
+        record!(self, Command::Enable(cap, on));
         let r = (|| {
             let cap = Capability::try_from(cap)?;
             self.outside_begin_end()?;
@@ -520,6 +557,7 @@ impl Context {
 
     /// glShadeModel.
     pub fn shade_model(&mut self, mode: GLenum) {
+        record!(self, Command::ShadeModel(mode));
         let r = (|| {
             let mode = ShadeModel::try_from(mode)?;
             self.outside_begin_end()?;
@@ -534,6 +572,7 @@ impl Context {
 
     /// glPointSize: GL_INVALID_VALUE unless size > 0.
     pub fn point_size(&mut self, size: f32) {
+        record!(self, Command::PointSize(size));
         let r = (|| {
             self.outside_begin_end()?;
             if size.is_nan() || size <= 0.0 {
@@ -550,6 +589,7 @@ impl Context {
 
     /// glLineWidth: GL_INVALID_VALUE unless width > 0.
     pub fn line_width(&mut self, width: f32) {
+        record!(self, Command::LineWidth(width));
         let r = (|| {
             self.outside_begin_end()?;
             if width.is_nan() || width <= 0.0 {
@@ -568,6 +608,7 @@ impl Context {
 
     /// glDepthFunc.
     pub fn depth_func(&mut self, func: GLenum) {
+        record!(self, Command::DepthFunc(func));
         let r = (|| {
             let func = DepthFunc::try_from(func)?;
             self.outside_begin_end()?;
@@ -582,6 +623,7 @@ impl Context {
 
     /// glDepthMask.
     pub fn depth_mask(&mut self, on: bool) {
+        record!(self, Command::DepthMask(on));
         let r = (|| {
             self.outside_begin_end()?;
             if self.state.depth.write_mask != on {
@@ -595,6 +637,7 @@ impl Context {
 
     /// glClearDepth: clamped to [0, 1].
     pub fn clear_depth(&mut self, depth: f64) {
+        record!(self, Command::ClearDepth(depth));
         let r = (|| {
             self.outside_begin_end()?;
             self.state.depth.clear = clamp01(depth);
@@ -605,6 +648,7 @@ impl Context {
 
     /// glClearColor: each channel clamped to [0, 1].
     pub fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        record!(self, Command::ClearColor([r, g, b, a]));
         let res = (|| {
             self.outside_begin_end()?;
             self.state.color.clear_color = Vec4::new(r, g, b, a).map(|c| clamp01(c as f64) as f32);
@@ -615,6 +659,7 @@ impl Context {
 
     /// glColorMask.
     pub fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        record!(self, Command::ColorMask([r, g, b, a]));
         let res = (|| {
             self.outside_begin_end()?;
             let mask = [r, g, b, a];
@@ -629,6 +674,7 @@ impl Context {
 
     /// glScissor: GL_INVALID_VALUE for a negative size.
     pub fn scissor(&mut self, x: i32, y: i32, width: i32, height: i32) {
+        record!(self, Command::Scissor([x, y, width, height]));
         let r = (|| {
             self.outside_begin_end()?;
             if width < 0 || height < 0 {
@@ -646,6 +692,7 @@ impl Context {
 
     /// glClear: GL_INVALID_VALUE for bits other than the four buffer bits.
     pub fn clear(&mut self, mask: GLbitfield) {
+        record!(self, Command::Clear(mask));
         let r = (|| {
             self.outside_begin_end()?;
             let known = GL_COLOR_BUFFER_BIT
@@ -679,6 +726,7 @@ impl Context {
 
     /// glHint.
     pub fn hint(&mut self, target: GLenum, mode: GLenum) {
+        record!(self, Command::Hint(target, mode));
         let r = (|| {
             let target = HintTarget::try_from(target)?;
             let mode = HintMode::try_from(mode)?;

@@ -30,6 +30,7 @@
 use glam::Vec4;
 
 use super::Context;
+use super::lists::{Command, record};
 use crate::consts::*;
 use crate::error::{GlError, GlResult};
 use crate::pipeline::fragment::{Target, unorm8x4};
@@ -143,6 +144,7 @@ fn transform(m: &glam::Mat4, v: Vec4) -> Vec4 {
 impl Context {
     /// glRasterPos4f (the other forms fill in z = 0, w = 1).
     pub fn raster_pos(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        record!(self, Command::RasterPos([x, y, z, w]));
         if let Err(e) = self.outside_begin_end() {
             self.error(e);
             return;
@@ -224,6 +226,14 @@ impl Context {
         ymove: f32,
         data: &[u8],
     ) {
+        record!(
+            self,
+            Command::Bitmap {
+                size: [width, height],
+                moves: [xorig, yorig, xmove, ymove],
+                bits: self.pack_bitmap(width, height, data)
+            }
+        );
         let r = (|| -> GlResult {
             self.outside_begin_end()?;
             if width < 0 || height < 0 {
@@ -385,6 +395,22 @@ impl Context {
             }
         }
         self.dirty = true;
+    }
+
+    /// Bit (`i`, `j`) of a `width` × `height` bitmap in `data` under the current unpack
+    /// state (row 0 at the bottom).
+    pub(crate) fn bitmap_bit(
+        &self,
+        data: &[u8],
+        width: i32,
+        height: i32,
+        i: usize,
+        j: usize,
+    ) -> bool {
+        BitmapLayout::new(&self.pixel_store, width, height).is_some_and(|layout| {
+            let (byte, bit) = layout.offset(j, i);
+            data.get(byte).is_some_and(|b| b & (1 << bit) != 0)
+        })
     }
 
     /// The current raster position.

@@ -1300,6 +1300,68 @@ pub extern "C" fn glPopClientAttrib() {
     with_current("glPopClientAttrib", |c| c.pop_client_attrib())
 }
 
+// ---- Display lists (GL 1.5 §5.4) -----------------------------------------------------
+
+/// Reserves `range` consecutive unused display-list names and returns the first.
+#[unsafe(no_mangle)]
+pub extern "C" fn glGenLists(range: GLsizei) -> GLuint {
+    with_current("glGenLists", |c| c.gen_lists(range))
+}
+
+/// Starts compiling display list `list` (GL_COMPILE or GL_COMPILE_AND_EXECUTE).
+#[unsafe(no_mangle)]
+pub extern "C" fn glNewList(list: GLuint, mode: GLenum) {
+    with_current("glNewList", |c| c.new_list(list, mode))
+}
+
+/// Ends the display list being compiled.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEndList() {
+    with_current("glEndList", |c| c.end_list())
+}
+
+/// Executes a display list.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCallList(list: GLuint) {
+    with_current("glCallList", |c| c.call_list(list))
+}
+
+/// Executes the display lists named by `n` values of `type_` (offsets from the list
+/// base). A NULL array does nothing beyond the argument checks.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glCallLists(n: GLsizei, type_: GLenum, lists: *const c_void) {
+    with_current("glCallLists", |c| {
+        let size = crate::Context::call_lists_size(type_).unwrap_or(0);
+        let len = (n.max(0) as usize).saturating_mul(size);
+        let bytes: &[u8] = if lists.is_null() || len == 0 || len > isize::MAX as usize {
+            &[]
+        } else {
+            // SAFETY: the caller passes `n` names of type `type_`, which is `len` bytes
+            // (GL 1.5 §5.4).
+            unsafe { std::slice::from_raw_parts(lists.cast::<u8>(), len) }
+        };
+        c.call_lists_raw(n, type_, bytes)
+    })
+}
+
+/// Sets the offset glCallLists adds to its names.
+#[unsafe(no_mangle)]
+pub extern "C" fn glListBase(base: GLuint) {
+    with_current("glListBase", |c| c.list_base(base))
+}
+
+/// Deletes `range` display lists starting at `list`.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
+    with_current("glDeleteLists", |c| c.delete_lists(list, range))
+}
+
+/// Whether `list` names a display list.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
+    with_current("glIsList", |c| c.is_list(list)) as GLboolean
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

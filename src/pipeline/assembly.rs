@@ -132,6 +132,23 @@ impl Batch {
         self.vertices.push(v);
     }
 
+    /// Before glEnd of a GL_QUADS primitive drawn from a display list: rewrites its quads
+    /// (a, b, c, d) as the triangles (a, b, d), (b, c, d), as Mesa's display-list vertex
+    /// buffers draw them. Left as it is when a glMaterial call falls inside it.
+    pub fn split_quads_as_list(&mut self) {
+        let Some((PrimitiveMode::Quads, start)) = self.open else {
+            return;
+        };
+        if self.material_changes.iter().any(|c| c.vertex > start) {
+            return;
+        }
+        let quads: Vec<BatchVertex> = self.vertices.drain(start..).collect();
+        for q in quads.chunks_exact(4) {
+            self.vertices.extend([q[0], q[1], q[3], q[1], q[2], q[3]]);
+        }
+        self.open = Some((PrimitiveMode::Triangles, start));
+    }
+
     /// glEnd: closes the open primitive and records (or merges) its draw.
     pub fn end(&mut self) {
         let Some((mut mode, start)) = self.open.take() else {
