@@ -24,7 +24,7 @@ pub mod viewport;
 
 use glam::{DVec3, DVec4, Mat4, Vec4};
 
-use crate::enums::{FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
+use crate::enums::{CullFaceMode, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
 use crate::framebuffer::{Framebuffer, PixelRect};
 use crate::state::State;
 use crate::state::lighting::Material;
@@ -451,15 +451,17 @@ fn depth_offset(offset: Option<PolygonOffset>, v: [&WinVertex; 3]) -> f32 {
     let (ex, ey, ez) = (v[0].x - v[2].x, v[0].y - v[2].y, v[0].z - v[2].z);
     let (fx, fy, fz) = (v[1].x - v[2].x, v[1].y - v[2].y, v[1].z - v[2].z);
     let det = ex * fy - ey * fx;
-    if det == 0.0 || !det.is_finite() {
-        return o.units;
-    }
+    // Following Mesa: a zero determinant is not special-cased, so a degenerate triangle
+    // gets an infinite or NaN slope, and its offset pushes it to a depth-range limit (or
+    // makes its depth NaN, which the depth test then takes as 0).
     let inv_det = 1.0 / det;
     let a = ey * fz - ez * fy;
     let b = ez * fx - ex * fz;
     let dzdx = (a * inv_det).abs();
     let dzdy = (b * inv_det).abs();
-    o.units + dzdx.max(dzdy) * o.factor
+    // Mesa's MAX2: a NaN slope wins whichever side it is on.
+    let max = if dzdx > dzdy { dzdx } else { dzdy };
+    o.units + max * o.factor
 }
 
 /// Draws one triangle after clipping: filled, or as its flagged edges or vertices.
@@ -477,7 +479,16 @@ fn draw_fan_triangle(
     }
     // The draw module's stages, in its order: cull, then offset, then unfilled.
     let det = float_det(v);
-    let (front, visible) = ds.faces.classify(det < 0.0);
+    let (front, mut visible) = ds.faces.classify(det < 0.0);
+    if det == 0.0 {
+        // Mesa's cull stage takes a zero-area triangle as back-facing whatever the
+        // front-face winding (`draw_pipe_cull.c`), while the unfilled stage below picks
+        // its mode as for a clockwise one.
+        visible = !matches!(
+            ds.faces.cull,
+            Some(CullFaceMode::Back | CullFaceMode::FrontAndBack)
+        );
+    }
     if !visible {
         return;
     }
@@ -499,8 +510,10 @@ fn draw_fan_triangle(
         PolygonMode::Fill => 2,
     };
     let zoffset = depth_offset(ds.offset[offset_index], v);
+    // As Mesa's CLAMP macro, NaN stays NaN (f32::clamp lets it through too).
+    let clamp = |z: f32| z.clamp(0.0, 1.0);
     let moved = v.map(|w| WinVertex {
-        z: (w.z + zoffset).clamp(0.0, 1.0),
+        z: clamp(w.z + zoffset),
         ..*w
     });
     let v = [&moved[0], &moved[1], &moved[2]];

@@ -32,9 +32,11 @@ pub const MAX_ATTRS: usize = 16;
 pub type Attributes = [f32; MAX_ATTRS];
 
 impl WinVertex {
-    /// Whether the position can be rasterized (no NaN or infinity).
+    /// Whether the position can be rasterized (no NaN or infinity in x, y and 1/w). The
+    /// depth may be anything: a NaN depth (from the polygon offset of a degenerate
+    /// triangle, say) is rasterized, and tested as depth 0, as llvmpipe does.
     pub fn is_finite(&self) -> bool {
-        self.x.is_finite() && self.y.is_finite() && self.z.is_finite() && self.inv_w.is_finite()
+        self.x.is_finite() && self.y.is_finite() && self.inv_w.is_finite()
     }
 }
 
