@@ -26,6 +26,9 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
     if let Some(v) = ctx.query_lighting(pname) {
         return v;
     }
+    if let Some(v) = ctx.query_arrays(pname) {
+        return Ok(v);
+    }
     if let Some(v) = ctx.query_lists(pname) {
         return Ok(v);
     }

@@ -2338,6 +2338,72 @@ void glDeleteLists(GLuint list, GLsizei range);
 GLboolean glIsList(GLuint list);
 
 /*
+ Defines the vertex array.
+ */
+void glVertexPointer(GLint size, GLenum type_, GLsizei stride, const void *pointer);
+
+/*
+ Defines the normal array.
+ */
+void glNormalPointer(GLenum type_, GLsizei stride, const void *pointer);
+
+/*
+ Defines the colour array.
+ */
+void glColorPointer(GLint size, GLenum type_, GLsizei stride, const void *pointer);
+
+/*
+ Defines the texture-coordinate array (accepted; litgl has no texturing).
+ */
+void glTexCoordPointer(GLint size, GLenum type_, GLsizei stride, const void *pointer);
+
+/*
+ Sets up the arrays of an interleaved format at once.
+ */
+void glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer);
+
+/*
+ Enables a client array.
+ */
+void glEnableClientState(GLenum array);
+
+/*
+ Disables a client array.
+ */
+void glDisableClientState(GLenum array);
+
+/*
+ Returns the address of an array.
+ */
+void glGetPointerv(GLenum pname, void **params);
+
+/*
+ Specifies a vertex from element `i` of the enabled arrays (colour, normal, then
+ the vertex, as the calls glColor, glNormal and glVertex would).
+ */
+void glArrayElement(GLint i);
+
+/*
+ Draws `count` consecutive array elements from `first`.
+ */
+void glDrawArrays(GLenum mode, GLint first, GLsizei count);
+
+/*
+ Draws the array elements named by `count` indices.
+ */
+void glDrawElements(GLenum mode, GLsizei count, GLenum type_, const void *indices);
+
+/*
+ glDrawElements with the promise that every index is in start..=end.
+ */
+void glDrawRangeElements(GLenum mode,
+                         GLuint start,
+                         GLuint end,
+                         GLsizei count,
+                         GLenum type_,
+                         const void *indices);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

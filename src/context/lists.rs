@@ -126,6 +126,8 @@ pub enum Command {
     ListBase(u32),
     /// A client-array draw (how GLUT draws its shapes), with the arrays as they were.
     DrawIndexed(Box<IndexedDraw>),
+    /// glDrawArrays / glDrawElements: the array elements as they were when compiled.
+    ArrayDraw(GLenum, Vec<super::ArrayVertex>),
 }
 
 /// The arrays of a recorded client-array draw.
@@ -463,6 +465,7 @@ impl Context {
             C::CallLists(v) => self.call_lists(v),
             C::ListBase(b) => self.list_base(*b),
             C::DrawIndexed(d) => self.draw_indexed(d.mode, &d.positions, &d.normals, &d.indices),
+            C::ArrayDraw(mode, v) => self.draw_array_vertices(*mode, v, false),
         }
     }
 

@@ -8,10 +8,12 @@
 //! waiting in the batch, so that they are drawn with the state they were specified under
 //! (Mesa's FLUSH_VERTICES).
 
+mod arrays;
 mod lighting;
 mod lists;
 mod raster;
 
+pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays};
 pub use lists::MAX_LIST_NESTING;
 use lists::{Command, IndexedDraw, record};
 
@@ -108,6 +110,7 @@ pub struct Context {
     client_stack: Vec<raster::ClientAttribs>,
     bitmap_cache: Option<Box<raster::BitmapCache>>,
     lists: lists::DisplayLists,
+    arrays: arrays::ClientArrays,
     /// The state as of the last draw or glBitmap (Mesa's last state validation).
     validated: Option<raster::Validated>,
     ever_bound: bool,
@@ -142,6 +145,7 @@ impl Context {
             client_stack: Vec::new(),
             bitmap_cache: None,
             lists: lists::DisplayLists::default(),
+            arrays: arrays::ClientArrays::default(),
             validated: None,
             ever_bound: false,
             dirty: false,
@@ -534,6 +538,9 @@ impl Context {
 
     /// glIsEnabled.
     pub fn is_enabled(&mut self, cap: GLenum) -> bool {
+        if let Some(on) = self.client_state_enabled(cap) {
+            return on;
+        }
         let r = (|| {
             let cap = Capability::try_from(cap)?;
             self.outside_begin_end()?;

@@ -132,6 +132,7 @@ impl Bits<'_> {
 pub struct ClientAttribs {
     mask: GLbitfield,
     pixel_store: PixelStore,
+    arrays: super::ClientArrays,
 }
 
 /// `m · v` in float as Mesa's TRANSFORM_POINT: each row summed left to right.
@@ -427,6 +428,7 @@ impl Context {
         self.client_stack.push(ClientAttribs {
             mask,
             pixel_store: self.pixel_store,
+            arrays: *self.client_arrays(),
         });
     }
 
@@ -438,6 +440,9 @@ impl Context {
         };
         if saved.mask & GL_CLIENT_PIXEL_STORE_BIT != 0 {
             self.pixel_store = saved.pixel_store;
+        }
+        if saved.mask & GL_CLIENT_VERTEX_ARRAY_BIT != 0 {
+            self.set_client_arrays(saved.arrays);
         }
     }
 

@@ -11,6 +11,8 @@
 use std::os::raw::{c_char, c_void};
 
 use super::{read_array, with_current, write_array};
+use crate::consts::*;
+use crate::context::ArrayVertex;
 use crate::context::color_conv as cc;
 use crate::types::*;
 
@@ -1360,6 +1362,327 @@ pub extern "C" fn glDeleteLists(list: GLuint, range: GLsizei) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glIsList(list: GLuint) -> GLboolean {
     with_current("glIsList", |c| c.is_list(list)) as GLboolean
+}
+
+// ---- Vertex arrays (GL 1.5 §2.8) -----------------------------------------------------
+
+/// Reads component `k` of the element at `addr` as a float, with `normalized` integer
+/// types converted as glColor / glNormal convert them and the others as glVertex does.
+///
+/// # Safety
+/// `addr` points to an element of the array's type with at least `k + 1` components.
+unsafe fn component(addr: usize, ty: GLenum, k: usize, normalized: bool) -> f32 {
+    // SAFETY: the caller's array holds this component (GL 1.5 §2.8).
+    unsafe {
+        match ty {
+            GL_BYTE => {
+                let v = (addr as *const i8).add(k).read_unaligned();
+                if normalized { cc::from_i8(v) } else { v as f32 }
+            }
+            GL_UNSIGNED_BYTE => {
+                let v = (addr as *const u8).add(k).read_unaligned();
+                if normalized { cc::from_u8(v) } else { v as f32 }
+            }
+            GL_SHORT => {
+                let v = (addr as *const i16).add(k).read_unaligned();
+                if normalized {
+                    cc::from_i16(v)
+                } else {
+                    v as f32
+                }
+            }
+            GL_UNSIGNED_SHORT => {
+                let v = (addr as *const u16).add(k).read_unaligned();
+                if normalized {
+                    cc::from_u16(v)
+                } else {
+                    v as f32
+                }
+            }
+            GL_INT => {
+                let v = (addr as *const i32).add(k).read_unaligned();
+                if normalized {
+                    cc::from_i32(v)
+                } else {
+                    v as f32
+                }
+            }
+            GL_UNSIGNED_INT => {
+                let v = (addr as *const u32).add(k).read_unaligned();
+                if normalized {
+                    cc::from_u32(v)
+                } else {
+                    v as f32
+                }
+            }
+            GL_DOUBLE => (addr as *const f64).add(k).read_unaligned() as f32,
+            _ => (addr as *const f32).add(k).read_unaligned(),
+        }
+    }
+}
+
+/// Element `i` of an array, `n` components (missing ones from `fill`).
+///
+/// # Safety
+/// The array's memory holds element `i`.
+unsafe fn element<const N: usize>(
+    a: &crate::context::ArrayPointer,
+    i: u32,
+    normalized: bool,
+    fill: [f32; N],
+) -> [f32; N] {
+    let addr = a.address.wrapping_add((i as usize).wrapping_mul(a.step()));
+    let mut out = fill;
+    for (k, o) in out.iter_mut().enumerate().take(a.size.max(0) as usize) {
+        // SAFETY: as the caller promises.
+        *o = unsafe { component(addr, a.ty, k, normalized) };
+    }
+    out
+}
+
+/// The array element `i` as a draw uses it; None without a usable vertex array.
+///
+/// # Safety
+/// Every enabled, non-NULL array holds element `i`.
+unsafe fn array_vertex(a: &crate::context::ClientArrays, i: u32) -> Option<ArrayVertex> {
+    if !a.vertex.used() {
+        return None;
+    }
+    // SAFETY: as the caller promises.
+    unsafe {
+        let p = element(&a.vertex, i, false, [0.0, 0.0, 0.0, 1.0]);
+        let normal = a
+            .normal
+            .used()
+            .then(|| element(&a.normal, i, true, [0.0; 3]))
+            .map(glam::Vec3::from_array);
+        let color = a
+            .color
+            .used()
+            .then(|| element(&a.color, i, true, [0.0, 0.0, 0.0, 1.0]))
+            .map(glam::Vec4::from_array);
+        Some(ArrayVertex {
+            position: glam::Vec4::from_array(p),
+            normal,
+            color,
+        })
+    }
+}
+
+/// The most elements one array draw reads (a bound on the work a single call can ask for).
+const MAX_ARRAY_DRAW: usize = 1 << 26;
+
+/// Draws the array elements `indices` (shared by glDrawArrays and glDrawElements).
+///
+/// # Safety
+/// Every enabled, non-NULL array holds every element in `indices`.
+unsafe fn draw_elements_of(
+    c: &mut crate::Context,
+    mode: GLenum,
+    indices: impl Iterator<Item = u32>,
+    indexed: bool,
+) {
+    let arrays = *c.client_arrays();
+    if !arrays.vertex.used() {
+        // No vertex array: nothing is drawn (GL 1.5 §2.8), but the call is still a draw.
+        c.draw_array_vertices(mode, &[], indexed);
+        return;
+    }
+    // SAFETY: as the caller promises.
+    let v: Vec<ArrayVertex> = indices
+        .take(MAX_ARRAY_DRAW)
+        .filter_map(|i| unsafe { array_vertex(&arrays, i) })
+        .collect();
+    c.draw_array_vertices(mode, &v, indexed);
+}
+
+/// Defines the vertex array.
+#[unsafe(no_mangle)]
+pub extern "C" fn glVertexPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer: *const c_void,
+) {
+    with_current("glVertexPointer", |c| {
+        c.vertex_pointer(size, type_, stride, pointer as usize)
+    })
+}
+
+/// Defines the normal array.
+#[unsafe(no_mangle)]
+pub extern "C" fn glNormalPointer(type_: GLenum, stride: GLsizei, pointer: *const c_void) {
+    with_current("glNormalPointer", |c| {
+        c.normal_pointer(type_, stride, pointer as usize)
+    })
+}
+
+/// Defines the colour array.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer: *const c_void,
+) {
+    with_current("glColorPointer", |c| {
+        c.color_pointer(size, type_, stride, pointer as usize)
+    })
+}
+
+/// Defines the texture-coordinate array (accepted; litgl has no texturing).
+#[unsafe(no_mangle)]
+pub extern "C" fn glTexCoordPointer(
+    size: GLint,
+    type_: GLenum,
+    stride: GLsizei,
+    pointer: *const c_void,
+) {
+    with_current("glTexCoordPointer", |c| {
+        c.tex_coord_pointer(size, type_, stride, pointer as usize)
+    })
+}
+
+/// Sets up the arrays of an interleaved format at once.
+#[unsafe(no_mangle)]
+pub extern "C" fn glInterleavedArrays(format: GLenum, stride: GLsizei, pointer: *const c_void) {
+    with_current("glInterleavedArrays", |c| {
+        c.interleaved_arrays(format, stride, pointer as usize)
+    })
+}
+
+/// Enables a client array.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnableClientState(array: GLenum) {
+    with_current("glEnableClientState", |c| c.client_state(array, true))
+}
+
+/// Disables a client array.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisableClientState(array: GLenum) {
+    with_current("glDisableClientState", |c| c.client_state(array, false))
+}
+
+/// Returns the address of an array.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPointerv(pname: GLenum, params: *mut *mut c_void) {
+    if let Some(p) = with_current("glGetPointerv", |c| c.get_pointer(pname)) {
+        // SAFETY: the caller passes NULL or room for one pointer.
+        unsafe { write_array(params, [p as *mut c_void]) }
+    }
+}
+
+/// Specifies a vertex from element `i` of the enabled arrays (colour, normal, then
+/// the vertex, as the calls glColor, glNormal and glVertex would).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glArrayElement(i: GLint) {
+    with_current("glArrayElement", |c| {
+        let arrays = *c.client_arrays();
+        if i < 0 {
+            return;
+        }
+        // SAFETY: the caller's enabled arrays hold element `i` (GL 1.5 §2.8).
+        unsafe {
+            if arrays.color.used() {
+                let [r, g, b, a] = element(&arrays.color, i as u32, true, [0.0, 0.0, 0.0, 1.0]);
+                c.color(r, g, b, a);
+            }
+            if arrays.normal.used() {
+                let [x, y, z] = element(&arrays.normal, i as u32, true, [0.0; 3]);
+                c.normal(x, y, z);
+            }
+            if arrays.vertex.used() {
+                let [x, y, z, w] = element(&arrays.vertex, i as u32, false, [0.0, 0.0, 0.0, 1.0]);
+                c.vertex(x, y, z, w);
+            }
+        }
+    })
+}
+
+/// Draws `count` consecutive array elements from `first`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei) {
+    with_current("glDrawArrays", |c| {
+        if !c.check_array_draw(mode, count) {
+            return;
+        }
+        if first < 0 {
+            return;
+        }
+        let end = (first as u64 + count as u64).min(u32::MAX as u64) as u32;
+        // SAFETY: the caller's arrays hold elements first..first + count.
+        unsafe { draw_elements_of(c, mode, first as u32..end, false) }
+    })
+}
+
+/// Reads `count` indices of `type_` (GL_UNSIGNED_BYTE, _SHORT or _INT) from `indices`;
+/// None for another type (GL_INVALID_ENUM).
+///
+/// # Safety
+/// `indices` is NULL or holds `count` indices of `type_`.
+unsafe fn read_indices(count: GLsizei, type_: GLenum, indices: *const c_void) -> Option<Vec<u32>> {
+    let n = (count.max(0) as usize).min(MAX_ARRAY_DRAW);
+    if indices.is_null() {
+        return matches!(
+            type_,
+            GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT
+        )
+        .then(Vec::new);
+    }
+    // SAFETY: as the caller promises.
+    unsafe {
+        Some(match type_ {
+            GL_UNSIGNED_BYTE => (0..n)
+                .map(|k| indices.cast::<u8>().add(k).read_unaligned() as u32)
+                .collect(),
+            GL_UNSIGNED_SHORT => (0..n)
+                .map(|k| indices.cast::<u16>().add(k).read_unaligned() as u32)
+                .collect(),
+            GL_UNSIGNED_INT => (0..n)
+                .map(|k| indices.cast::<u32>().add(k).read_unaligned())
+                .collect(),
+            _ => return None,
+        })
+    }
+}
+
+/// Draws the array elements named by `count` indices.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawElements(
+    mode: GLenum,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const c_void,
+) {
+    with_current("glDrawElements", |c| {
+        if !c.check_array_draw(mode, count) {
+            return;
+        }
+        // SAFETY: the caller passes `count` indices of `type_`.
+        match unsafe { read_indices(count, type_, indices) } {
+            // SAFETY: the caller's arrays hold every element the indices name.
+            Some(ix) => unsafe { draw_elements_of(c, mode, ix.into_iter(), true) },
+            None => c.report_invalid_enum(),
+        }
+    })
+}
+
+/// glDrawElements with the promise that every index is in start..=end.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawRangeElements(
+    mode: GLenum,
+    start: GLuint,
+    end: GLuint,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const c_void,
+) {
+    if end < start {
+        with_current("glDrawRangeElements", |c| c.report_invalid_value());
+        return;
+    }
+    // SAFETY: the caller passes what glDrawElements takes.
+    unsafe { glDrawElements(mode, count, type_, indices) }
 }
 
 // ---- litgl extensions ---------------------------------------------------------------

@@ -1,0 +1,445 @@
+//! Vertex arrays (GL 1.5 §2.8): the client array state (glVertexPointer,
+//! glNormalPointer, glColorPointer, glTexCoordPointer, glEnableClientState,
+//! glInterleavedArrays, glGetPointerv) and the draws (glArrayElement, glDrawArrays,
+//! glDrawElements, glDrawRangeElements).
+//!
+//! The arrays live in the caller's memory, which only the `ffi` layer reads: it gathers
+//! the elements a draw uses into [`ArrayVertex`] values (with the spec's conversions) and
+//! hands them to [`Context::draw_array_vertices`]. Here the pointers are plain
+//! addresses.
+//!
+//! Following Mesa: an array draw is a draw of its own (what is pending is drawn first,
+//! and it is not merged with the next glBegin/glEnd); attributes whose array is disabled
+//! take the current values, and the draw leaves the current colour and normal as they
+//! were. A disabled colour array makes the colour a constant of the draw, as in
+//! immediate mode (see `Batch::color_varying`).
+
+use glam::{Vec3, Vec4};
+
+use super::Context;
+use super::lists::{Command, record};
+use crate::consts::*;
+use crate::enums::PrimitiveMode;
+use crate::error::{GlError, GlResult};
+use crate::pipeline::BatchVertex;
+use crate::query::QueryValue;
+use crate::types::GLenum;
+
+/// One client array: where it is and how its elements are laid out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArrayPointer {
+    /// Whether glEnableClientState enabled it.
+    pub enabled: bool,
+    /// Components per element.
+    pub size: i32,
+    /// The component type.
+    pub ty: GLenum,
+    /// Bytes between elements as given (0: tightly packed).
+    pub stride: i32,
+    /// The address of element 0 (0 for NULL).
+    pub address: usize,
+}
+
+impl ArrayPointer {
+    fn new(size: i32) -> ArrayPointer {
+        ArrayPointer {
+            enabled: false,
+            size,
+            ty: GL_FLOAT,
+            stride: 0,
+            address: 0,
+        }
+    }
+
+    /// The size in bytes of one component.
+    pub fn component_bytes(&self) -> usize {
+        match self.ty {
+            GL_BYTE | GL_UNSIGNED_BYTE => 1,
+            GL_SHORT | GL_UNSIGNED_SHORT => 2,
+            GL_DOUBLE => 8,
+            _ => 4,
+        }
+    }
+
+    /// The distance in bytes from one element to the next.
+    pub fn step(&self) -> usize {
+        if self.stride > 0 {
+            self.stride as usize
+        } else {
+            self.size.max(0) as usize * self.component_bytes()
+        }
+    }
+
+    /// Whether a draw reads this array (enabled, and not NULL).
+    pub fn used(&self) -> bool {
+        self.enabled && self.address != 0
+    }
+}
+
+/// The client vertex-array state (GL 1.5 table 6.6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ClientArrays {
+    /// GL_VERTEX_ARRAY.
+    pub vertex: ArrayPointer,
+    /// GL_NORMAL_ARRAY.
+    pub normal: ArrayPointer,
+    /// GL_COLOR_ARRAY.
+    pub color: ArrayPointer,
+    /// GL_TEXTURE_COORD_ARRAY (accepted; litgl has no texturing).
+    pub tex_coord: ArrayPointer,
+    /// GL_INDEX_ARRAY and GL_EDGE_FLAG_ARRAY enables (accepted, not drawn from).
+    pub other_enabled: [bool; 2],
+}
+
+impl Default for ClientArrays {
+    fn default() -> Self {
+        ClientArrays {
+            vertex: ArrayPointer::new(4),
+            normal: ArrayPointer::new(3),
+            color: ArrayPointer::new(4),
+            tex_coord: ArrayPointer::new(4),
+            other_enabled: [false; 2],
+        }
+    }
+}
+
+/// One element of the arrays as a draw uses it: the attributes of the enabled arrays,
+/// converted to float as glVertex, glNormal and glColor convert them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArrayVertex {
+    /// The position (from the vertex array; (0, 0, 0, 1) filled in).
+    pub position: Vec4,
+    /// The normal, when the normal array is used.
+    pub normal: Option<Vec3>,
+    /// The colour, when the colour array is used.
+    pub color: Option<Vec4>,
+}
+
+/// The offsets, in bytes from the start of an interleaved element, of glInterleavedArrays'
+/// formats (GL 1.5 table 2.5): (colour size and type, colour offset), normal offset,
+/// vertex size, vertex offset, texture size, element size.
+struct Interleaved {
+    color: Option<(i32, GLenum, usize)>,
+    normal: Option<usize>,
+    vertex: (i32, usize),
+    tex: Option<i32>,
+    size: usize,
+}
+
+fn interleaved(format: GLenum) -> Option<Interleaved> {
+    const F: usize = 4;
+    let c4ub = (4, GL_UNSIGNED_BYTE);
+    let i = |color: Option<(i32, GLenum, usize)>, normal, vertex, tex, size| Interleaved {
+        color,
+        normal,
+        vertex,
+        tex,
+        size,
+    };
+    Some(match format {
+        GL_V2F => i(None, None, (2, 0), None, 2 * F),
+        GL_V3F => i(None, None, (3, 0), None, 3 * F),
+        GL_C4UB_V2F => i(Some((c4ub.0, c4ub.1, 0)), None, (2, F), None, 3 * F),
+        GL_C4UB_V3F => i(Some((c4ub.0, c4ub.1, 0)), None, (3, F), None, 4 * F),
+        GL_C3F_V3F => i(Some((3, GL_FLOAT, 0)), None, (3, 3 * F), None, 6 * F),
+        GL_N3F_V3F => i(None, Some(0), (3, 3 * F), None, 6 * F),
+        GL_C4F_N3F_V3F => i(
+            Some((4, GL_FLOAT, 0)),
+            Some(4 * F),
+            (3, 7 * F),
+            None,
+            10 * F,
+        ),
+        GL_T2F_V3F => i(None, None, (3, 2 * F), Some(2), 5 * F),
+        GL_T4F_V4F => i(None, None, (4, 4 * F), Some(4), 8 * F),
+        GL_T2F_C4UB_V3F => i(
+            Some((c4ub.0, c4ub.1, 2 * F)),
+            None,
+            (3, 3 * F),
+            Some(2),
+            6 * F,
+        ),
+        GL_T2F_C3F_V3F => i(Some((3, GL_FLOAT, 2 * F)), None, (3, 5 * F), Some(2), 8 * F),
+        GL_T2F_N3F_V3F => i(None, Some(2 * F), (3, 5 * F), Some(2), 8 * F),
+        GL_T2F_C4F_N3F_V3F => i(
+            Some((4, GL_FLOAT, 2 * F)),
+            Some(6 * F),
+            (3, 9 * F),
+            Some(2),
+            12 * F,
+        ),
+        GL_T4F_C4F_N3F_V4F => i(
+            Some((4, GL_FLOAT, 4 * F)),
+            Some(8 * F),
+            (4, 11 * F),
+            Some(4),
+            15 * F,
+        ),
+        _ => return None,
+    })
+}
+
+impl Context {
+    /// The client vertex-array state.
+    pub fn client_arrays(&self) -> &ClientArrays {
+        &self.arrays
+    }
+
+    pub(crate) fn set_client_arrays(&mut self, arrays: ClientArrays) {
+        self.arrays = arrays;
+    }
+
+    /// glEnableClientState / glDisableClientState.
+    pub fn client_state(&mut self, array: GLenum, on: bool) {
+        let a = &mut self.arrays;
+        match array {
+            GL_VERTEX_ARRAY => a.vertex.enabled = on,
+            GL_NORMAL_ARRAY => a.normal.enabled = on,
+            GL_COLOR_ARRAY => a.color.enabled = on,
+            GL_TEXTURE_COORD_ARRAY => a.tex_coord.enabled = on,
+            GL_INDEX_ARRAY => a.other_enabled[0] = on,
+            GL_EDGE_FLAG_ARRAY => a.other_enabled[1] = on,
+            _ => self.error(GlError::InvalidEnum),
+        }
+    }
+
+    /// Whether a client array is enabled (glIsEnabled), or None for another name.
+    pub(crate) fn client_state_enabled(&self, array: GLenum) -> Option<bool> {
+        let a = &self.arrays;
+        Some(match array {
+            GL_VERTEX_ARRAY => a.vertex.enabled,
+            GL_NORMAL_ARRAY => a.normal.enabled,
+            GL_COLOR_ARRAY => a.color.enabled,
+            GL_TEXTURE_COORD_ARRAY => a.tex_coord.enabled,
+            GL_INDEX_ARRAY => a.other_enabled[0],
+            GL_EDGE_FLAG_ARRAY => a.other_enabled[1],
+            _ => return None,
+        })
+    }
+
+    fn set_pointer(
+        &mut self,
+        which: GLenum,
+        size: i32,
+        ty: GLenum,
+        stride: i32,
+        address: usize,
+    ) -> GlResult {
+        let (sizes, types): (&[i32], &[GLenum]) = match which {
+            GL_VERTEX_ARRAY => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+            GL_NORMAL_ARRAY => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+            GL_COLOR_ARRAY => (
+                &[3, 4],
+                &[
+                    GL_BYTE,
+                    GL_UNSIGNED_BYTE,
+                    GL_SHORT,
+                    GL_UNSIGNED_SHORT,
+                    GL_INT,
+                    GL_UNSIGNED_INT,
+                    GL_FLOAT,
+                    GL_DOUBLE,
+                ],
+            ),
+            _ => (&[1, 2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
+        };
+        if !sizes.contains(&size) || stride < 0 {
+            return Err(GlError::InvalidValue);
+        }
+        if !types.contains(&ty) {
+            return Err(GlError::InvalidEnum);
+        }
+        let a = match which {
+            GL_VERTEX_ARRAY => &mut self.arrays.vertex,
+            GL_NORMAL_ARRAY => &mut self.arrays.normal,
+            GL_COLOR_ARRAY => &mut self.arrays.color,
+            _ => &mut self.arrays.tex_coord,
+        };
+        a.size = size;
+        a.ty = ty;
+        a.stride = stride;
+        a.address = address;
+        Ok(())
+    }
+
+    /// glVertexPointer.
+    pub fn vertex_pointer(&mut self, size: i32, ty: GLenum, stride: i32, address: usize) {
+        let r = self.set_pointer(GL_VERTEX_ARRAY, size, ty, stride, address);
+        self.check(r);
+    }
+
+    /// glNormalPointer.
+    pub fn normal_pointer(&mut self, ty: GLenum, stride: i32, address: usize) {
+        let r = self.set_pointer(GL_NORMAL_ARRAY, 3, ty, stride, address);
+        self.check(r);
+    }
+
+    /// glColorPointer.
+    pub fn color_pointer(&mut self, size: i32, ty: GLenum, stride: i32, address: usize) {
+        let r = self.set_pointer(GL_COLOR_ARRAY, size, ty, stride, address);
+        self.check(r);
+    }
+
+    /// glTexCoordPointer (accepted; texture coordinates are not used).
+    pub fn tex_coord_pointer(&mut self, size: i32, ty: GLenum, stride: i32, address: usize) {
+        let r = self.set_pointer(GL_TEXTURE_COORD_ARRAY, size, ty, stride, address);
+        self.check(r);
+    }
+
+    /// glInterleavedArrays: sets up and enables the arrays of `format` at `address`
+    /// (stride 0: the format's own element size), and disables the others.
+    pub fn interleaved_arrays(&mut self, format: GLenum, stride: i32, address: usize) {
+        let Some(f) = interleaved(format) else {
+            self.error(GlError::InvalidEnum);
+            return;
+        };
+        if stride < 0 {
+            self.error(GlError::InvalidValue);
+            return;
+        }
+        let stride = if stride == 0 { f.size as i32 } else { stride };
+        let at = |offset: usize| address.wrapping_add(offset);
+        let a = &mut self.arrays;
+        a.other_enabled = [false; 2];
+        let set = |p: &mut ArrayPointer, on: bool, size: i32, ty: GLenum, addr: usize| {
+            p.enabled = on;
+            if on {
+                *p = ArrayPointer {
+                    enabled: true,
+                    size,
+                    ty,
+                    stride,
+                    address: addr,
+                };
+            }
+        };
+        match f.tex {
+            Some(n) => set(&mut a.tex_coord, true, n, GL_FLOAT, at(0)),
+            None => a.tex_coord.enabled = false,
+        }
+        match f.color {
+            Some((n, ty, off)) => set(&mut a.color, true, n, ty, at(off)),
+            None => a.color.enabled = false,
+        }
+        match f.normal {
+            Some(off) => set(&mut a.normal, true, 3, GL_FLOAT, at(off)),
+            None => a.normal.enabled = false,
+        }
+        set(&mut a.vertex, true, f.vertex.0, GL_FLOAT, at(f.vertex.1));
+    }
+
+    /// The checks of glDrawArrays / glDrawElements before any array is read: the mode,
+    /// a non-negative count, and not between glBegin and glEnd.
+    pub fn check_array_draw(&mut self, mode: GLenum, count: i32) -> bool {
+        let r = (|| {
+            PrimitiveMode::try_from(mode)?;
+            if count < 0 {
+                return Err(GlError::InvalidValue);
+            }
+            self.outside_begin_end()
+        })();
+        match r {
+            Ok(()) => true,
+            Err(e) => {
+                // Inside a list being compiled the error is the list's, at execution.
+                if !self.lists.recording() {
+                    self.error(e);
+                }
+                false
+            }
+        }
+    }
+
+    /// The draw of glDrawArrays (`indexed` false) or glDrawElements (true): `vertices`
+    /// are the array elements in the order the draw uses them.
+    ///
+    /// Following Mesa: an indexed GL_QUADS draw splits each quad (a, b, c, d) into
+    /// (a, b, d) and (b, c, d), as display lists do, where glDrawArrays splits it as
+    /// immediate mode does.
+    pub fn draw_array_vertices(&mut self, mode: GLenum, vertices: &[ArrayVertex], indexed: bool) {
+        record!(self, Command::ArrayDraw(mode, vertices.to_vec()));
+        let r = (|| {
+            let m = PrimitiveMode::try_from(mode)?;
+            self.outside_begin_end()?;
+            Ok(m)
+        })();
+        let mode = match r {
+            Ok(m) => m,
+            Err(e) => {
+                self.error(e);
+                return;
+            }
+        };
+        if vertices.is_empty() {
+            return;
+        }
+        self.flush_vertices();
+        let (color, normal) = (self.state.current.color, self.state.current.normal);
+        if vertices[0].color.is_some() {
+            self.batch.mark_color_varying();
+        }
+        self.batch.begin(mode);
+        for v in vertices {
+            self.batch.push(BatchVertex {
+                position: v.position,
+                color: v.color.unwrap_or(color),
+                normal: v.normal.unwrap_or(normal),
+            });
+        }
+        if indexed || self.lists.list_semantics() {
+            self.batch.split_quads_as_list();
+        }
+        self.batch.end();
+        self.flush_vertices();
+    }
+
+    /// Records GL_INVALID_ENUM (for checks the `ffi` layer makes, such as an index type).
+    pub fn report_invalid_enum(&mut self) {
+        self.error(GlError::InvalidEnum);
+    }
+
+    /// Records GL_INVALID_VALUE (for checks the `ffi` layer makes).
+    pub fn report_invalid_value(&mut self) {
+        self.error(GlError::InvalidValue);
+    }
+
+    /// The vertex-array queries, or None for another name.
+    pub(crate) fn query_arrays(&self, pname: GLenum) -> Option<QueryValue> {
+        let a = &self.arrays;
+        let int = |v: i64| QueryValue::ints(&[v]);
+        if let Some(on) = self.client_state_enabled(pname) {
+            return Some(QueryValue::bools(&[on]));
+        }
+        Some(match pname {
+            GL_VERTEX_ARRAY_SIZE => int(a.vertex.size as i64),
+            GL_VERTEX_ARRAY_TYPE => int(a.vertex.ty as i64),
+            GL_VERTEX_ARRAY_STRIDE => int(a.vertex.stride as i64),
+            GL_NORMAL_ARRAY_TYPE => int(a.normal.ty as i64),
+            GL_NORMAL_ARRAY_STRIDE => int(a.normal.stride as i64),
+            GL_COLOR_ARRAY_SIZE => int(a.color.size as i64),
+            GL_COLOR_ARRAY_TYPE => int(a.color.ty as i64),
+            GL_COLOR_ARRAY_STRIDE => int(a.color.stride as i64),
+            GL_TEXTURE_COORD_ARRAY_SIZE => int(a.tex_coord.size as i64),
+            GL_TEXTURE_COORD_ARRAY_TYPE => int(a.tex_coord.ty as i64),
+            GL_TEXTURE_COORD_ARRAY_STRIDE => int(a.tex_coord.stride as i64),
+            _ => return None,
+        })
+    }
+
+    /// glGetPointerv: the address of an array, or None (GL_INVALID_ENUM) for another name.
+    pub fn get_pointer(&mut self, pname: GLenum) -> Option<usize> {
+        let a = &self.arrays;
+        let v = match pname {
+            GL_VERTEX_ARRAY_POINTER => a.vertex.address,
+            GL_NORMAL_ARRAY_POINTER => a.normal.address,
+            GL_COLOR_ARRAY_POINTER => a.color.address,
+            GL_TEXTURE_COORD_ARRAY_POINTER => a.tex_coord.address,
+            GL_INDEX_ARRAY_POINTER | GL_EDGE_FLAG_ARRAY_POINTER => 0,
+            _ => {
+                self.error(GlError::InvalidEnum);
+                return None;
+            }
+        };
+        Some(v)
+    }
+}

@@ -1,0 +1,169 @@
+//! Vertex arrays through the C API: pointer state and its queries, glGetPointerv, the
+//! argument errors of the pointer and draw calls, NULL arrays and indices, draws
+//! between glBegin and glEnd, glInterleavedArrays' enables, and
+//! glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT). Pixels are compared with Mesa by the
+//! array_draws scene.
+
+use std::ffi::c_void;
+use std::ptr;
+
+use litgl::consts::*;
+use litgl::ffi::gl::*;
+use litgl::ffi::osmesa::*;
+use litgl::types::*;
+
+struct Current {
+    ctx: OSMesaContext,
+    buf: Vec<u8>,
+}
+
+impl Current {
+    fn new() -> Current {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
+        let mut buf = vec![0u8; 16 * 16 * 4];
+        let ok =
+            unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16) };
+        assert_eq!(ok, GL_TRUE);
+        Current { ctx, buf }
+    }
+
+    fn drawn(&self) -> bool {
+        glFinish();
+        self.buf.chunks_exact(4).any(|p| p[..3] != [0, 0, 0])
+    }
+}
+
+impl Drop for Current {
+    fn drop(&mut self) {
+        OSMesaDestroyContext(self.ctx);
+        assert_eq!(litgl::ffi::caught_panics(), 0);
+    }
+}
+
+fn int(pname: GLenum) -> i32 {
+    let mut v = -1;
+    unsafe { glGetIntegerv(pname, &mut v) };
+    v
+}
+
+static QUAD: [f32; 8] = [-1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0];
+
+#[test]
+fn pointer_state_is_kept_and_queried() {
+    let _c = Current::new();
+    glVertexPointer(2, GL_FLOAT, 8, QUAD.as_ptr().cast());
+    assert_eq!(int(GL_VERTEX_ARRAY_SIZE), 2);
+    assert_eq!(int(GL_VERTEX_ARRAY_TYPE), GL_FLOAT as i32);
+    assert_eq!(int(GL_VERTEX_ARRAY_STRIDE), 8);
+    let mut p: *mut c_void = ptr::null_mut();
+    unsafe { glGetPointerv(GL_VERTEX_ARRAY_POINTER, &mut p) };
+    assert_eq!(p as *const f32, QUAD.as_ptr());
+    unsafe { glGetPointerv(0x1234, &mut p) };
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    assert_eq!(glIsEnabled(GL_VERTEX_ARRAY), GL_FALSE);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    assert_eq!(glIsEnabled(GL_VERTEX_ARRAY), GL_TRUE);
+    glEnableClientState(GL_LIGHTING);
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // Errors leave the pointer as it was.
+    glVertexPointer(5, GL_FLOAT, 0, ptr::null());
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glVertexPointer(2, GL_UNSIGNED_BYTE, 0, ptr::null());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    glColorPointer(4, GL_FLOAT, -4, ptr::null());
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    glNormalPointer(GL_UNSIGNED_BYTE, 0, ptr::null());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    assert_eq!(int(GL_VERTEX_ARRAY_SIZE), 2);
+    assert_eq!(int(GL_VERTEX_ARRAY_STRIDE), 8);
+    // Interleaved arrays enable what the format has and disable the rest.
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glInterleavedArrays(GL_C4UB_V3F, 0, ptr::null());
+    assert_eq!(glIsEnabled(GL_COLOR_ARRAY), GL_TRUE);
+    assert_eq!(glIsEnabled(GL_NORMAL_ARRAY), GL_FALSE);
+    assert_eq!(int(GL_COLOR_ARRAY_TYPE), GL_UNSIGNED_BYTE as i32);
+    assert_eq!(int(GL_VERTEX_ARRAY_STRIDE), 16);
+    glInterleavedArrays(0x1234, 0, ptr::null());
+    assert_eq!(glGetError(), GL_INVALID_ENUM);
+    // The client attribute stack saves the arrays.
+    glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(4, GL_DOUBLE, 0, ptr::null());
+    glPopClientAttrib();
+    assert_eq!(glIsEnabled(GL_COLOR_ARRAY), GL_TRUE);
+    assert_eq!(int(GL_VERTEX_ARRAY_SIZE), 3);
+}
+
+#[test]
+fn draws_check_their_arguments_and_survive_null() {
+    let c = Current::new();
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, QUAD.as_ptr().cast());
+    unsafe {
+        glDrawArrays(0x1234, 0, 4);
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+        glDrawArrays(GL_QUADS, 0, -1);
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        glDrawElements(GL_QUADS, 4, GL_FLOAT, [0u8; 16].as_ptr().cast());
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+        glDrawRangeElements(
+            GL_QUADS,
+            3,
+            1,
+            4,
+            GL_UNSIGNED_BYTE,
+            [0u8, 1, 2, 3].as_ptr().cast(),
+        );
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+        // NULL indices draw nothing.
+        glDrawElements(GL_QUADS, 4, GL_UNSIGNED_INT, ptr::null());
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert!(!c.drawn());
+        // Inside glBegin/glEnd a draw is GL_INVALID_OPERATION.
+        glBegin(GL_POINTS);
+        glDrawArrays(GL_QUADS, 0, 4);
+        glEnd();
+        assert_eq!(glGetError(), GL_INVALID_OPERATION);
+        assert!(!c.drawn());
+        // An enabled NULL colour array is skipped, not read.
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(4, GL_FLOAT, 0, ptr::null());
+        glDrawArrays(GL_QUADS, 0, 4);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert!(c.drawn(), "the quad was not drawn");
+    }
+}
+
+#[test]
+fn array_draws_leave_the_current_colour_and_normal() {
+    let _c = Current::new();
+    let colors = [0.5f32; 16];
+    let normals = [0.25f32; 12];
+    glColor4f(0.1, 0.2, 0.3, 0.4);
+    glNormal3f(0.0, 1.0, 0.0);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, QUAD.as_ptr().cast());
+    glColorPointer(4, GL_FLOAT, 0, colors.as_ptr().cast());
+    glNormalPointer(GL_FLOAT, 0, normals.as_ptr().cast());
+    unsafe { glDrawArrays(GL_QUADS, 0, 4) };
+    let mut c = [0.0f32; 4];
+    let mut n = [0.0f32; 3];
+    unsafe {
+        glGetFloatv(GL_CURRENT_COLOR, c.as_mut_ptr());
+        glGetFloatv(GL_CURRENT_NORMAL, n.as_mut_ptr());
+    }
+    assert_eq!(c, [0.1, 0.2, 0.3, 0.4]);
+    assert_eq!(n, [0.0, 1.0, 0.0]);
+    // glArrayElement sets them, like the calls it stands for.
+    glBegin(GL_POINTS);
+    unsafe { glArrayElement(2) };
+    glEnd();
+    unsafe {
+        glGetFloatv(GL_CURRENT_COLOR, c.as_mut_ptr());
+        glGetFloatv(GL_CURRENT_NORMAL, n.as_mut_ptr());
+    }
+    assert_eq!(c, [0.5; 4]);
+    assert_eq!(n, [0.25; 3]);
+}
