@@ -85,7 +85,12 @@ const HEADERS: &[Header] = &[
     Header {
         name: "gl.h",
         guard: "__gl_h_",
-        sources: &["src/types.rs", "src/consts.rs", "src/ffi/gl.rs"],
+        sources: &[
+            "src/types.rs",
+            "src/consts.rs",
+            "src/ffi/gl.rs",
+            "src/ffi/eval.rs",
+        ],
         preamble: GL_PREAMBLE,
         doc: "litgl: OpenGL 1.x types, enums and entry points.",
     },
@@ -155,7 +160,7 @@ fn generate(h: &Header, out: &Path) -> String {
 /// Lists every `#[unsafe(no_mangle)]` function of the ffi modules.
 fn procs_table(out: &Path) {
     let mut entries = String::new();
-    for module in ["gl", "glu", "glut", "osmesa"] {
+    for module in ["eval", "gl", "glu", "glut", "osmesa"] {
         let src = fs::read_to_string(format!("src/ffi/{module}.rs")).expect("read ffi source");
         let mut exported = false;
         for line in src.lines() {

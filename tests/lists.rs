@@ -191,3 +191,32 @@ fn nesting_stops_at_the_limit() {
     unsafe { glGetFloatv(GL_MODELVIEW_MATRIX, m.as_mut_ptr()) };
     assert_eq!(m[12], 64.0);
 }
+
+#[test]
+fn attribute_stack_errors_and_depth() {
+    let _c = Current::new();
+    glPopAttrib();
+    assert_eq!(glGetError(), GL_STACK_UNDERFLOW);
+    for _ in 0..16 {
+        glPushAttrib(GL_ALL_ATTRIB_BITS);
+    }
+    assert_eq!(int(GL_ATTRIB_STACK_DEPTH), 16);
+    glPushAttrib(GL_CURRENT_BIT);
+    assert_eq!(glGetError(), GL_STACK_OVERFLOW);
+    assert_eq!(int(GL_ATTRIB_STACK_DEPTH), 16);
+    glBegin(GL_POINTS);
+    glPopAttrib();
+    glEnd();
+    assert_eq!(glGetError(), GL_INVALID_OPERATION);
+    assert_eq!(int(GL_ATTRIB_STACK_DEPTH), 16);
+    // A push and pop in a display list run when the list does.
+    glMatrixMode(GL_MODELVIEW);
+    let l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    glPopAttrib();
+    glEndList();
+    assert_eq!(int(GL_ATTRIB_STACK_DEPTH), 16);
+    glCallList(l);
+    assert_eq!(int(GL_ATTRIB_STACK_DEPTH), 15);
+    assert_eq!(int(GL_MAX_ATTRIB_STACK_DEPTH), 16);
+}

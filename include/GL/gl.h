@@ -2404,6 +2404,56 @@ void glDrawRangeElements(GLenum mode,
                          const void *indices);
 
 /*
+ Draws a rectangle.
+ */
+void glRects(GLshort x1, GLshort y1, GLshort x2, GLshort y2);
+
+/*
+ Draws a rectangle from two corner arrays of 2 values.
+ */
+void glRectsv(const GLshort *v1, const GLshort *v2);
+
+/*
+ Draws a rectangle.
+ */
+void glRecti(GLint x1, GLint y1, GLint x2, GLint y2);
+
+/*
+ Draws a rectangle from two corner arrays of 2 values.
+ */
+void glRectiv(const GLint *v1, const GLint *v2);
+
+/*
+ Draws a rectangle.
+ */
+void glRectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2);
+
+/*
+ Draws a rectangle from two corner arrays of 2 values.
+ */
+void glRectfv(const GLfloat *v1, const GLfloat *v2);
+
+/*
+ Draws a rectangle.
+ */
+void glRectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2);
+
+/*
+ Draws a rectangle from two corner arrays of 2 values.
+ */
+void glRectdv(const GLdouble *v1, const GLdouble *v2);
+
+/*
+ Saves the attribute groups in `mask`.
+ */
+void glPushAttrib(GLbitfield mask);
+
+/*
+ Restores the attribute groups saved by the matching glPushAttrib.
+ */
+void glPopAttrib(void);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

@@ -128,6 +128,12 @@ pub enum Command {
     DrawIndexed(Box<IndexedDraw>),
     /// glDrawArrays / glDrawElements: the array elements as they were when compiled.
     ArrayDraw(GLenum, Vec<super::ArrayVertex>),
+    /// glPushAttrib.
+    PushAttrib(GLbitfield),
+    /// glPopAttrib.
+    PopAttrib,
+    /// An evaluator command (glMap, glMapGrid, glEvalCoord, glEvalPoint, glEvalMesh).
+    Eval(Box<super::eval::EvalCommand>),
 }
 
 /// The arrays of a recorded client-array draw.
@@ -167,6 +173,16 @@ impl DisplayLists {
     #[inline]
     pub fn recording(&self) -> bool {
         self.compiling.is_some() && self.depth == 0
+    }
+
+    /// GL_LIST_BASE.
+    pub fn base(&self) -> u32 {
+        self.base
+    }
+
+    /// Sets GL_LIST_BASE (glPopAttrib).
+    pub fn set_base(&mut self, base: u32) {
+        self.base = base;
     }
 
     /// Whether vertices are drawn with display-list semantics (see the module doc).
@@ -466,6 +482,9 @@ impl Context {
             C::ListBase(b) => self.list_base(*b),
             C::DrawIndexed(d) => self.draw_indexed(d.mode, &d.positions, &d.normals, &d.indices),
             C::ArrayDraw(mode, v) => self.draw_array_vertices(*mode, v, false),
+            C::Eval(e) => self.execute_eval(e),
+            C::PushAttrib(m) => self.push_attrib(*m),
+            C::PopAttrib => self.pop_attrib(),
         }
     }
 

@@ -9,11 +9,14 @@
 //! (Mesa's FLUSH_VERTICES).
 
 mod arrays;
+mod attrib;
+mod eval;
 mod lighting;
 mod lists;
 mod raster;
 
 pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays};
+pub use attrib::MAX_ATTRIB_STACK_DEPTH;
 pub use lists::MAX_LIST_NESTING;
 use lists::{Command, IndexedDraw, record};
 
@@ -108,6 +111,7 @@ pub struct Context {
     scratch: Scratch,
     pixel_store: PixelStore,
     client_stack: Vec<raster::ClientAttribs>,
+    attrib_stack: Vec<attrib::SavedAttribs>,
     bitmap_cache: Option<Box<raster::BitmapCache>>,
     lists: lists::DisplayLists,
     arrays: arrays::ClientArrays,
@@ -143,6 +147,7 @@ impl Context {
             scratch: Scratch::default(),
             pixel_store: PixelStore::default(),
             client_stack: Vec::new(),
+            attrib_stack: Vec::new(),
             bitmap_cache: None,
             lists: lists::DisplayLists::default(),
             arrays: arrays::ClientArrays::default(),
@@ -360,6 +365,24 @@ impl Context {
         }
         self.end();
         self.state.current.normal = saved;
+    }
+
+    /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0. Following
+    /// Mesa (`vbo_exec_Rectf`), drawn as one GL_QUADS quad (the spec's polygon looks the
+    /// same, every vertex having the current attributes).
+    pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        if let Err(e) = self.outside_begin_end() {
+            if !self.lists.recording() {
+                self.error(e);
+                return;
+            }
+        }
+        self.begin(GL_QUADS);
+        self.vertex(x1, y1, 0.0, 1.0);
+        self.vertex(x2, y1, 0.0, 1.0);
+        self.vertex(x2, y2, 0.0, 1.0);
+        self.vertex(x1, y2, 0.0, 1.0);
+        self.end();
     }
 
     // ---- Matrices (GL 1.5 §2.11.2) ---------------------------------------------------

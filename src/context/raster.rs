@@ -462,6 +462,8 @@ impl Context {
             GL_CURRENT_RASTER_POSITION_VALID => QueryValue::bools(&[rp.valid]),
             GL_CURRENT_RASTER_TEXTURE_COORDS => QueryValue::floats(&[0.0, 0.0, 0.0, 1.0]),
             GL_CLIENT_ATTRIB_STACK_DEPTH => QueryValue::ints(&[self.client_stack.len() as i64]),
+            GL_ATTRIB_STACK_DEPTH => QueryValue::ints(&[self.attrib_depth() as i64]),
+            GL_MAX_ATTRIB_STACK_DEPTH => QueryValue::ints(&[super::MAX_ATTRIB_STACK_DEPTH as i64]),
             GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {
                 QueryValue::ints(&[MAX_CLIENT_ATTRIB_STACK_DEPTH as i64])
             }

@@ -1685,6 +1685,94 @@ pub unsafe extern "C" fn glDrawRangeElements(
     unsafe { glDrawElements(mode, count, type_, indices) }
 }
 
+// ---- Rectangles (GL 1.5 §2.9) --------------------------------------------------------
+/// Draws a rectangle.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
+    with_current("glRects", |c| {
+        c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32)
+    })
+}
+
+/// Draws a rectangle from two corner arrays of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectsv(v1: *const GLshort, v2: *const GLshort) {
+    // SAFETY: the caller passes NULL or 2 readable values for each corner.
+    let (a, b) = unsafe { (read_array::<GLshort, 2>(v1), read_array::<GLshort, 2>(v2)) };
+    if let (Some(a), Some(b)) = (a, b) {
+        with_current("glRectsv", |c| {
+            c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32)
+        })
+    }
+}
+/// Draws a rectangle.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRecti(x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
+    with_current("glRecti", |c| {
+        c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32)
+    })
+}
+
+/// Draws a rectangle from two corner arrays of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectiv(v1: *const GLint, v2: *const GLint) {
+    // SAFETY: the caller passes NULL or 2 readable values for each corner.
+    let (a, b) = unsafe { (read_array::<GLint, 2>(v1), read_array::<GLint, 2>(v2)) };
+    if let (Some(a), Some(b)) = (a, b) {
+        with_current("glRectiv", |c| {
+            c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32)
+        })
+    }
+}
+/// Draws a rectangle.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRectf(x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
+    with_current("glRectf", |c| c.rect(x1, y1, x2, y2))
+}
+
+/// Draws a rectangle from two corner arrays of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectfv(v1: *const GLfloat, v2: *const GLfloat) {
+    // SAFETY: the caller passes NULL or 2 readable values for each corner.
+    let (a, b) = unsafe { (read_array::<GLfloat, 2>(v1), read_array::<GLfloat, 2>(v2)) };
+    if let (Some(a), Some(b)) = (a, b) {
+        with_current("glRectfv", |c| c.rect(a[0], a[1], b[0], b[1]))
+    }
+}
+/// Draws a rectangle.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRectd(x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) {
+    with_current("glRectd", |c| {
+        c.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32)
+    })
+}
+
+/// Draws a rectangle from two corner arrays of 2 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glRectdv(v1: *const GLdouble, v2: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 2 readable values for each corner.
+    let (a, b) = unsafe { (read_array::<GLdouble, 2>(v1), read_array::<GLdouble, 2>(v2)) };
+    if let (Some(a), Some(b)) = (a, b) {
+        with_current("glRectdv", |c| {
+            c.rect(a[0] as f32, a[1] as f32, b[0] as f32, b[1] as f32)
+        })
+    }
+}
+
+// ---- The attribute stack (GL 1.5 §6.1.14) --------------------------------------------
+
+/// Saves the attribute groups in `mask`.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushAttrib(mask: GLbitfield) {
+    with_current("glPushAttrib", |c| c.push_attrib(mask))
+}
+
+/// Restores the attribute groups saved by the matching glPushAttrib.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopAttrib() {
+    with_current("glPopAttrib", |c| c.pop_attrib())
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

@@ -10,6 +10,7 @@
 //! context current elsewhere), so the `&mut` handed to the core is never shared. The core
 //! never calls back into C while it holds that borrow.
 
+pub mod eval;
 pub mod gl;
 pub mod glu;
 pub mod glut;

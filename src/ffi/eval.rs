@@ -1,0 +1,1 @@
+//! The evaluator entry points (see `context::eval`). (Being written.)
