@@ -184,6 +184,8 @@ gl_enum! {
         PolygonOffsetLine = GL_POLYGON_OFFSET_LINE,
         /// GL_POLYGON_OFFSET_FILL
         PolygonOffsetFill = GL_POLYGON_OFFSET_FILL,
+        /// GL_LINE_STIPPLE
+        LineStipple = GL_LINE_STIPPLE,
     }
 }
 

@@ -44,6 +44,8 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
     let config = ctx.config();
     match pname {
         GL_MATRIX_MODE => enum_(t.matrix_mode.raw()),
+        GL_LINE_STIPPLE_PATTERN => ints(&[s.raster.stipple_pattern as i64]),
+        GL_LINE_STIPPLE_REPEAT => ints(&[s.raster.stipple_repeat as i64]),
         GL_MODELVIEW_MATRIX => matrix(t.modelview.top()),
         GL_PROJECTION_MATRIX => matrix(t.projection.top()),
         GL_TEXTURE_MATRIX => matrix(t.texture.top()),

@@ -2454,6 +2454,11 @@ void glPushAttrib(GLbitfield mask);
 void glPopAttrib(void);
 
 /*
+ Sets the line stipple pattern and its repeat factor.
+ */
+void glLineStipple(GLint factor, GLushort pattern);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

@@ -15,7 +15,7 @@ use crate::types::GLbitfield;
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, for GL_ENABLE_BIT.
-const CAPABILITIES: [Capability; 22] = [
+const CAPABILITIES: [Capability; 23] = [
     Capability::DepthTest,
     Capability::ScissorTest,
     Capability::Dither,
@@ -38,6 +38,7 @@ const CAPABILITIES: [Capability; 22] = [
     Capability::PolygonOffsetPoint,
     Capability::PolygonOffsetLine,
     Capability::PolygonOffsetFill,
+    Capability::LineStipple,
 ];
 
 /// One entry of the attribute stack: the groups saved and the state they were saved from.
@@ -92,6 +93,9 @@ impl Context {
         if has(GL_LINE_BIT) {
             s.raster.line_width = old.raster.line_width;
             s.raster.line_smooth = old.raster.line_smooth;
+            s.raster.line_stipple = old.raster.line_stipple;
+            s.raster.stipple_repeat = old.raster.stipple_repeat;
+            s.raster.stipple_pattern = old.raster.stipple_pattern;
         }
         if has(GL_POLYGON_BIT) {
             let (r, o) = (&mut s.raster, &old.raster);

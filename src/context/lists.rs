@@ -128,6 +128,8 @@ pub enum Command {
     DrawIndexed(Box<IndexedDraw>),
     /// glDrawArrays / glDrawElements: the array elements as they were when compiled.
     ArrayDraw(GLenum, Vec<super::ArrayVertex>),
+    /// glLineStipple.
+    LineStipple(i32, u16),
     /// glPushAttrib.
     PushAttrib(GLbitfield),
     /// glPopAttrib.
@@ -484,6 +486,7 @@ impl Context {
             C::ArrayDraw(mode, v) => self.draw_array_vertices(*mode, v, false),
             C::Eval(e) => self.execute_eval(e),
             C::PushAttrib(m) => self.push_attrib(*m),
+            C::LineStipple(f, p) => self.line_stipple(*f, *p),
             C::PopAttrib => self.pop_attrib(),
         }
     }

@@ -367,6 +367,18 @@ impl Context {
         self.state.current.normal = saved;
     }
 
+    /// glLineStipple: the repeat factor is clamped to [1, 256].
+    pub fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        record!(self, Command::LineStipple(factor, pattern));
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
+        self.flush_vertices();
+        self.state.raster.stipple_repeat = factor.clamp(1, 256);
+        self.state.raster.stipple_pattern = pattern;
+    }
+
     /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0. Following
     /// Mesa (`vbo_exec_Rectf`), drawn as one GL_QUADS quad (the spec's polygon looks the
     /// same, every vertex having the current attributes).

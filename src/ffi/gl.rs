@@ -1773,6 +1773,12 @@ pub extern "C" fn glPopAttrib() {
     with_current("glPopAttrib", |c| c.pop_attrib())
 }
 
+/// Sets the line stipple pattern and its repeat factor.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
+    with_current("glLineStipple", |c| c.line_stipple(factor, pattern))
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

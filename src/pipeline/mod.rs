@@ -117,6 +117,8 @@ pub struct DrawState {
     /// Unlit batches whose colour is not a per-vertex attribute: that colour, for every
     /// fragment (see `Batch::color_varying`).
     pub constant_color: Option<[u8; 4]>,
+    /// GL_LINE_STIPPLE: the pattern and its repeat factor.
+    pub stipple: Option<(u16, i32)>,
 }
 
 impl DrawState {
@@ -177,6 +179,9 @@ impl DrawState {
             point_size: r.point_size.clamp(range_min, range_max),
             line_width: r.line_width.clamp(range_min, range_max),
             constant_color: None,
+            stipple: r
+                .line_stipple
+                .then_some((r.stipple_pattern, r.stipple_repeat)),
         }
     }
 
@@ -374,9 +379,17 @@ fn draw_shaded(
             }
         }
         PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
+            // The stipple counter starts again at every independent segment, and once per
+            // strip (Mesa's DRAW_PIPE_RESET_STIPPLE).
+            let mut counter = 0.0f32;
+            let mut first = true;
             assembly::for_each_line(mode, v.len(), |a, b| {
+                if mode == PrimitiveMode::Lines || first {
+                    counter = 0.0;
+                }
+                first = false;
                 with_shadings(ds, &v[b].win, |sh| {
-                    draw_line(ds, target, &v[a], &v[b], sh[0])
+                    draw_line(ds, target, &v[a], &v[b], sh[0], &mut counter)
                 });
             });
         }
@@ -389,10 +402,24 @@ fn draw_shaded(
             } else {
                 assembly::Path::Direct
             };
+            // The line stipple of polygon edges starts again at every triangle but the
+            // second of a quad and all but the first of a polygon (Mesa's decomposition
+            // flags, `draw_decompose_tmp.h`).
+            let mut stipple = 0.0f32;
+            let mut index = 0usize;
             assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
+                let reset = match mode {
+                    PrimitiveMode::Quads | PrimitiveMode::QuadStrip => index % 2 == 0,
+                    PrimitiveMode::Polygon => index == 0,
+                    _ => true,
+                };
+                index += 1;
+                if reset {
+                    stipple = 0.0;
+                }
                 let t = [&v[tri[0]], &v[tri[1]], &v[tri[2]]];
                 with_shadings(ds, &v[provoking].win, |sh| {
-                    draw_polygon(ds, target, t, edges, sh)
+                    draw_polygon(ds, target, t, edges, sh, &mut stipple)
                 });
             });
         }
@@ -406,11 +433,12 @@ fn draw_polygon(
     tri: [&ShadedVertex; 3],
     edges: assembly::EdgeFlags,
     shading: [&Shading; 2],
+    stipple: &mut f32,
 ) {
     let or = tri[0].clip_mask | tri[1].clip_mask | tri[2].clip_mask;
     if or == 0 {
         let w = [&tri[0].win, &tri[1].win, &tri[2].win];
-        draw_fan_triangle(ds, target, w, edges, shading);
+        draw_fan_triangle(ds, target, w, edges, shading, stipple);
         return;
     }
     if tri[0].clip_mask & tri[1].clip_mask & tri[2].clip_mask != 0 {
@@ -430,7 +458,14 @@ fn draw_polygon(
         let flags = e[i - 1] as u8
             | if i == n - 1 { (e[i] as u8) << 1 } else { 0 }
             | if i == 2 { (e[0] as u8) << 2 } else { 0 };
-        draw_fan_triangle(ds, target, [&p[i - 1], &p[i], &p[0]], flags, shading);
+        draw_fan_triangle(
+            ds,
+            target,
+            [&p[i - 1], &p[i], &p[0]],
+            flags,
+            shading,
+            stipple,
+        );
     }
 }
 
@@ -471,6 +506,7 @@ fn draw_fan_triangle(
     v: [&WinVertex; 3],
     edges: assembly::EdgeFlags,
     shading: [&Shading; 2],
+    stipple: &mut f32,
 ) {
     if ds.polygon_mode == [PolygonMode::Fill; 2] {
         let offset = ds.offset[2].as_ref();
@@ -530,10 +566,11 @@ fn draw_fan_triangle(
         PolygonMode::Line => {
             // Mesa's unfilled stage draws the edges in the order v2→v0, v0→v1, v1→v2
             // (`draw_pipe_unfilled.c`); where they overlap, the last one drawn wins.
+            // The stipple counter runs on from edge to edge.
             for k in [2, 0, 1] {
                 if edges & (1 << k) != 0 {
                     let (a, b) = (v[k], v[(k + 1) % 3]);
-                    raster::line::draw_line(target, a, b, ds.line_width, sh);
+                    stippled_line(ds, target, a, b, sh, stipple);
                 }
             }
         }
@@ -553,17 +590,81 @@ fn draw_line(
     a: &ShadedVertex,
     b: &ShadedVertex,
     shading: &Shading,
+    counter: &mut f32,
 ) {
     if a.clip_mask | b.clip_mask == 0 {
-        raster::line::draw_line(target, &a.win, &b.win, ds.line_width, shading);
+        stippled_line(ds, target, &a.win, &b.win, shading, counter);
         return;
     }
     if a.clip_mask & b.clip_mask != 0 {
         return;
     }
     if let Some((wa, wb)) = clip::clip_line(a, b, &ds.viewport, ds.attrs) {
-        raster::line::draw_line(target, &wa, &wb, ds.line_width, shading);
+        stippled_line(ds, target, &wa, &wb, shading, counter);
     }
+}
+
+/// Draws a line in window coordinates, cut into the dashes of the line stipple when it is
+/// enabled, as Mesa's draw module cuts it (`draw_pipe_stipple.c`): one pattern bit per
+/// pixel along the major axis, starting at `counter`, each dash a line of its own between
+/// points interpolated linearly in window space.
+fn stippled_line(
+    ds: &DrawState,
+    target: &mut fragment::Target,
+    a: &WinVertex,
+    b: &WinVertex,
+    shading: &Shading,
+    counter: &mut f32,
+) {
+    let Some((pattern, factor)) = ds.stipple else {
+        raster::line::draw_line(target, a, b, ds.line_width, shading);
+        return;
+    };
+    let dx = if a.x > b.x { a.x - b.x } else { b.x - a.x };
+    let dy = if a.y > b.y { a.y - b.y } else { b.y - a.y };
+    let length = if dx > dy { dx } else { dy };
+    let at = |t: f32| -> WinVertex {
+        let lerp = |p: f32, q: f32| p + t * (q - p);
+        let mut v = WinVertex {
+            x: lerp(a.x, b.x),
+            y: lerp(a.y, b.y),
+            z: lerp(a.z, b.z),
+            inv_w: lerp(a.inv_w, b.inv_w),
+            attr: a.attr,
+        };
+        for k in 0..ds.attrs.min(MAX_ATTRS) {
+            v.attr[k] = lerp(a.attr[k], b.attr[k]);
+        }
+        v
+    };
+    let mut segment = |t0: f32, t1: f32| {
+        let p = if t0 > 0.0 { at(t0) } else { *a };
+        let q = if t1 < 1.0 { at(t1) } else { *b };
+        raster::line::draw_line(target, &p, &q, ds.line_width, shading);
+    };
+    let base = *counter as i32;
+    let on = |i: i32| pattern & (1 << ((base.wrapping_add(i) / factor) & 0xf)) != 0;
+    let (mut start, mut state) = (0.0f32, false);
+    // The window bounds the length of a drawn line; the cap only guards the loop.
+    let mut i = 0i32;
+    while (i as f32) < length && i < 1 << 20 {
+        let result = on(i);
+        if result != state {
+            if state {
+                if start != i as f32 {
+                    segment(start / length, i as f32 / length);
+                }
+            } else {
+                start = i as f32;
+            }
+            state = result;
+        }
+        i += 1;
+    }
+    if state && start < length {
+        segment(start / length, 1.0);
+    }
+    *counter += length;
 }
 
 /// The pixels a batch may touch: the framebuffer, cut by the scissor box when enabled.

@@ -66,6 +66,12 @@ pub struct RasterState {
     pub offset_units: f32,
     /// GL_POLYGON_OFFSET_POINT, _LINE, _FILL. Default: all off.
     pub offset_enabled: [bool; 3],
+    /// GL_LINE_STIPPLE. Default: off.
+    pub line_stipple: bool,
+    /// GL_LINE_STIPPLE_REPEAT (1..=256). Default: 1.
+    pub stipple_repeat: i32,
+    /// GL_LINE_STIPPLE_PATTERN. Default: all ones.
+    pub stipple_pattern: u16,
 }
 
 impl Default for RasterState {
@@ -84,6 +90,9 @@ impl Default for RasterState {
             offset_factor: 0.0,
             offset_units: 0.0,
             offset_enabled: [false; 3],
+            line_stipple: false,
+            stipple_repeat: 1,
+            stipple_pattern: 0xffff,
         }
     }
 }
@@ -233,4 +242,5 @@ capability_flags! {
     PolygonOffsetPoint => raster.offset_enabled[0],
     PolygonOffsetLine => raster.offset_enabled[1],
     PolygonOffsetFill => raster.offset_enabled[2],
+    LineStipple => raster.line_stipple,
 }
