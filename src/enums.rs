@@ -186,6 +186,8 @@ gl_enum! {
         PolygonOffsetFill = GL_POLYGON_OFFSET_FILL,
         /// GL_LINE_STIPPLE
         LineStipple = GL_LINE_STIPPLE,
+        /// GL_POLYGON_STIPPLE
+        PolygonStipple = GL_POLYGON_STIPPLE,
     }
 }
 

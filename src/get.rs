@@ -29,6 +29,9 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
     if let Some(v) = ctx.query_arrays(pname) {
         return Ok(v);
     }
+    if let Some(v) = ctx.query_eval(pname) {
+        return Ok(v);
+    }
     if let Some(v) = ctx.query_lists(pname) {
         return Ok(v);
     }

@@ -2459,6 +2459,16 @@ void glPopAttrib(void);
 void glLineStipple(GLint factor, GLushort pattern);
 
 /*
+ Sets the polygon stipple pattern from a 32 x 32 bitmap (read with the unpack state).
+ */
+void glPolygonStipple(const GLubyte *mask);
+
+/*
+ Returns the polygon stipple pattern as 128 bytes (four per row, bottom row first).
+ */
+void glGetPolygonStipple(GLubyte *mask);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.
@@ -2571,6 +2581,156 @@ void glPolygonMode(GLenum face, GLenum mode);
  Sets the depth offset of polygons.
  */
 void glPolygonOffset(GLfloat factor, GLfloat units);
+
+/*
+ Defines a one-dimensional evaluator map: `order` control points, `stride` floats
+ apart, over the domain [u1, u2]. The points are copied before the call returns.
+ */
+void glMap1f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint stride,
+             GLint order,
+             const GLfloat *points);
+
+/*
+ glMap1f with double-precision arguments (converted to float).
+ */
+void glMap1d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint stride,
+             GLint order,
+             const GLdouble *points);
+
+/*
+ Defines a two-dimensional evaluator map: `uorder` × `vorder` control points, point
+ (i, j) at i × `ustride` + j × `vstride` floats, over [u1, u2] × [v1, v2]. The points
+ are copied before the call returns.
+ */
+void glMap2f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint ustride,
+             GLint uorder,
+             GLfloat v1,
+             GLfloat v2,
+             GLint vstride,
+             GLint vorder,
+             const GLfloat *points);
+
+/*
+ glMap2f with double-precision arguments (converted to float).
+ */
+void glMap2d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint ustride,
+             GLint uorder,
+             GLdouble v1,
+             GLdouble v2,
+             GLint vstride,
+             GLint vorder,
+             const GLdouble *points);
+
+/*
+ Writes a map's control points (GL_COEFF), orders (GL_ORDER) or domain (GL_DOMAIN).
+ NULL `v` writes nothing.
+ */
+void glGetMapfv(GLenum target, GLenum query, GLfloat *v);
+
+/*
+ glGetMapfv, as doubles.
+ */
+void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
+
+/*
+ glGetMapfv, rounded to the nearest integers.
+ */
+void glGetMapiv(GLenum target, GLenum query, GLint *v);
+
+/*
+ Defines the grid of glEvalMesh1 and glEvalPoint1: `un` steps from u1 to u2.
+ */
+void glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
+
+/*
+ glMapGrid1f with double-precision bounds (converted to float).
+ */
+void glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
+
+/*
+ Defines the grid of glEvalMesh2 and glEvalPoint2: `un` × `vn` steps over
+ [u1, u2] × [v1, v2].
+ */
+void glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+
+/*
+ glMapGrid2f with double-precision bounds (converted to float).
+ */
+void glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+
+/*
+ Evaluates the enabled one-dimensional maps at u (a vertex, between glBegin and glEnd,
+ when a vertex map is enabled).
+ */
+void glEvalCoord1f(GLfloat u);
+
+/*
+ glEvalCoord1f with a double (converted to float).
+ */
+void glEvalCoord1d(GLdouble u);
+
+/*
+ glEvalCoord1f from an array of 1 value.
+ */
+void glEvalCoord1fv(const GLfloat *u);
+
+/*
+ glEvalCoord1d from an array of 1 value.
+ */
+void glEvalCoord1dv(const GLdouble *u);
+
+/*
+ Evaluates the enabled two-dimensional maps at (u, v).
+ */
+void glEvalCoord2f(GLfloat u, GLfloat v);
+
+/*
+ glEvalCoord2f with doubles (converted to float).
+ */
+void glEvalCoord2d(GLdouble u, GLdouble v);
+
+/*
+ glEvalCoord2f from an array of 2 values.
+ */
+void glEvalCoord2fv(const GLfloat *u);
+
+/*
+ glEvalCoord2d from an array of 2 values.
+ */
+void glEvalCoord2dv(const GLdouble *u);
+
+/*
+ Evaluates the one-dimensional maps at grid point i of glMapGrid1.
+ */
+void glEvalPoint1(GLint i);
+
+/*
+ Evaluates the two-dimensional maps at grid point (i, j) of glMapGrid2.
+ */
+void glEvalPoint2(GLint i, GLint j);
+
+/*
+ Evaluates the one-dimensional maps over grid points i1..=i2 as GL_POINT or GL_LINE.
+ */
+void glEvalMesh1(GLenum mode, GLint i1, GLint i2);
+
+/*
+ Evaluates the two-dimensional maps over grid points (i1..=i2) × (j1..=j2) as
+ GL_POINT, GL_LINE or GL_FILL.
+ */
+void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
 
 #ifdef __cplusplus
 }  // extern "C"

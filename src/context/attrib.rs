@@ -15,7 +15,7 @@ use crate::types::GLbitfield;
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, for GL_ENABLE_BIT.
-const CAPABILITIES: [Capability; 23] = [
+const CAPABILITIES: [Capability; 24] = [
     Capability::DepthTest,
     Capability::ScissorTest,
     Capability::Dither,
@@ -39,6 +39,7 @@ const CAPABILITIES: [Capability; 23] = [
     Capability::PolygonOffsetLine,
     Capability::PolygonOffsetFill,
     Capability::LineStipple,
+    Capability::PolygonStipple,
 ];
 
 /// One entry of the attribute stack: the groups saved and the state they were saved from.
@@ -107,6 +108,10 @@ impl Context {
             r.offset_units = o.offset_units;
             r.offset_enabled = o.offset_enabled;
             r.polygon_smooth = o.polygon_smooth;
+            r.polygon_stipple = o.polygon_stipple;
+        }
+        if has(GL_POLYGON_STIPPLE_BIT) {
+            s.raster.stipple = old.raster.stipple;
         }
         if has(GL_LIGHTING_BIT) {
             // GL_NORMALIZE and GL_RESCALE_NORMAL belong to the transform group.

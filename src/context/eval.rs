@@ -303,6 +303,31 @@ struct Evaluated {
     normal: Option<Vec3>,
 }
 
+/// An evaluator capability of glEnable: one map's enable or GL_AUTO_NORMAL.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum EvalFlag {
+    Map(Dim, MapTarget),
+    AutoNormal,
+}
+
+impl EvalFlag {
+    fn from_raw(cap: GLenum) -> Option<EvalFlag> {
+        if cap == GL_AUTO_NORMAL {
+            return Some(EvalFlag::AutoNormal);
+        }
+        MapTarget::from_raw(cap).map(|(dim, t)| EvalFlag::Map(dim, t))
+    }
+
+    /// The flag in `a`.
+    fn of(self, a: &mut EvalAttribs) -> &mut bool {
+        match self {
+            EvalFlag::Map(Dim::One, t) => &mut a.map1_enabled[t.index()],
+            EvalFlag::Map(Dim::Two, t) => &mut a.map2_enabled[t.index()],
+            EvalFlag::AutoNormal => &mut a.auto_normal,
+        }
+    }
+}
+
 impl Context {
     // ---- Maps (GL 1.5 §5.1) ----------------------------------------------------------
 
@@ -447,7 +472,10 @@ impl Context {
 
     /// glMapGrid1f/d: GL_INVALID_VALUE unless n ≥ 1.
     pub fn map_grid1(&mut self, n: i32, u1: f32, u2: f32) {
-        record!(self, Command::Eval(Box::new(EvalCommand::MapGrid1(n, u1, u2))));
+        record!(
+            self,
+            Command::Eval(Box::new(EvalCommand::MapGrid1(n, u1, u2)))
+        );
         let r = (|| {
             self.outside_begin_end()?;
             if n < 1 {
@@ -528,17 +556,16 @@ impl Context {
     /// glEnable/glDisable of GL_MAP1_*, GL_MAP2_* and GL_AUTO_NORMAL: true when `cap` is
     /// one of them (and has been handled), false for any other capability.
     pub(crate) fn eval_capability(&mut self, cap: GLenum, on: bool) -> bool {
-        let flag = match self.eval_flag(cap) {
-            Some(f) => f,
-            None => return false,
+        let Some(flag) = EvalFlag::from_raw(cap) else {
+            return false;
         };
         if let Err(e) = self.outside_begin_end() {
             self.error(e);
             return true;
         }
-        if *flag(&mut self.eval.attribs) != on {
+        if *flag.of(&mut self.eval.attribs) != on {
             self.flush_vertices();
-            *flag(&mut self.eval.attribs) = on;
+            *flag.of(&mut self.eval.attribs) = on;
         }
         true
     }
@@ -547,60 +574,21 @@ impl Context {
     /// capability. Between glBegin and glEnd it records GL_INVALID_OPERATION and gives
     /// false.
     pub(crate) fn eval_enabled(&mut self, cap: GLenum) -> Option<bool> {
-        let flag = self.eval_flag(cap)?;
+        let flag = EvalFlag::from_raw(cap)?;
         if let Err(e) = self.outside_begin_end() {
             self.error(e);
             return Some(false);
         }
-        Some(*flag(&mut self.eval.attribs))
-    }
-
-    /// The accessor of the enable flag of `cap`, if it is an evaluator capability.
-    #[allow(clippy::type_complexity)]
-    fn eval_flag(&self, cap: GLenum) -> Option<fn(&mut EvalAttribs) -> &mut bool> {
-        fn auto_normal(a: &mut EvalAttribs) -> &mut bool {
-            &mut a.auto_normal
-        }
-        if cap == GL_AUTO_NORMAL {
-            return Some(auto_normal);
-        }
-        let (dim, t) = MapTarget::from_raw(cap)?;
-        // One accessor per map: a table of plain functions keeps the type simple.
-        macro_rules! table {
-            ($field:ident) => {{
-                const T: [fn(&mut EvalAttribs) -> &mut bool; 9] = [
-                    |a| &mut a.$field[0],
-                    |a| &mut a.$field[1],
-                    |a| &mut a.$field[2],
-                    |a| &mut a.$field[3],
-                    |a| &mut a.$field[4],
-                    |a| &mut a.$field[5],
-                    |a| &mut a.$field[6],
-                    |a| &mut a.$field[7],
-                    |a| &mut a.$field[8],
-                ];
-                T
-            }};
-        }
-        Some(match dim {
-            Dim::One => table!(map1_enabled)[t.index()],
-            Dim::Two => table!(map2_enabled)[t.index()],
-        })
+        Some(*flag.of(&mut self.eval.attribs))
     }
 
     /// The evaluator queries of glGet, or None for another name.
     pub(crate) fn query_eval(&self, pname: GLenum) -> Option<QueryValue> {
+        if let Some(flag) = EvalFlag::from_raw(pname) {
+            let mut a = self.eval.attribs;
+            return Some(QueryValue::bools(&[*flag.of(&mut a)]));
+        }
         let a = &self.eval.attribs;
-        if pname == GL_AUTO_NORMAL {
-            return Some(QueryValue::bools(&[a.auto_normal]));
-        }
-        if let Some((dim, t)) = MapTarget::from_raw(pname) {
-            let on = match dim {
-                Dim::One => a.map1_enabled[t.index()],
-                Dim::Two => a.map2_enabled[t.index()],
-            };
-            return Some(QueryValue::bools(&[on]));
-        }
         Some(match pname {
             GL_MAP1_GRID_DOMAIN => QueryValue::floats(&a.grid1.domain),
             GL_MAP1_GRID_SEGMENTS => QueryValue::ints(&[a.grid1.n as i64]),
@@ -609,28 +597,6 @@ impl Context {
             GL_MAX_EVAL_ORDER => QueryValue::ints(&[MAX_EVAL_ORDER as i64]),
             _ => return None,
         })
-    }
-
-    /// The enables and grids, for glPushAttrib (GL_EVAL_BIT, GL_ENABLE_BIT).
-    pub(crate) fn eval_attribs(&self) -> EvalAttribs {
-        self.eval.attribs
-    }
-
-    /// glPopAttrib: restores the enables of `saved`, and its grids too when `grids`
-    /// (GL_EVAL_BIT; GL_ENABLE_BIT restores the enables only).
-    pub(crate) fn restore_eval_attribs(&mut self, saved: EvalAttribs, grids: bool) {
-        let mut next = self.eval.attribs;
-        next.map1_enabled = saved.map1_enabled;
-        next.map2_enabled = saved.map2_enabled;
-        next.auto_normal = saved.auto_normal;
-        if grids {
-            next.grid1 = saved.grid1;
-            next.grid2 = saved.grid2;
-        }
-        if next != self.eval.attribs {
-            self.flush_vertices();
-            self.eval.attribs = next;
-        }
     }
 
     // ---- Evaluation (GL 1.5 §5.1) ----------------------------------------------------
@@ -671,7 +637,10 @@ impl Context {
     /// glEvalMesh1: GL_POINT or GL_LINE over grid points i1..=i2; nothing without an
     /// enabled vertex map.
     pub fn eval_mesh1(&mut self, mode: GLenum, i1: i32, i2: i32) {
-        record!(self, Command::Eval(Box::new(EvalCommand::Mesh1(mode, i1, i2))));
+        record!(
+            self,
+            Command::Eval(Box::new(EvalCommand::Mesh1(mode, i1, i2)))
+        );
         let r = (|| {
             self.outside_begin_end()?;
             match mode {
@@ -682,7 +651,10 @@ impl Context {
         })();
         let prim = match r {
             Ok(p) => p,
-            Err(e) => return self.error(e),
+            Err(e) => {
+                self.error(e);
+                return;
+            }
         };
         if self.vertex_map(Dim::One).is_none() {
             return;
@@ -714,9 +686,14 @@ impl Context {
             }
         })();
         if let Err(e) = r {
-            return self.error(e);
+            self.error(e);
+            return;
         }
-        if self.vertex_map(Dim::Two).is_none() {
+        // Without control points (glMap2 given NULL) the vertex map yields nothing.
+        let drawable = self
+            .vertex_map(Dim::Two)
+            .is_some_and(|t| self.eval.map2[t.index()].points.is_some());
+        if !drawable {
             return;
         }
         let g = self.eval.attribs.grid2;
@@ -817,9 +794,7 @@ impl Context {
                 points.as_deref(),
             ),
             E::MapGrid1(n, u1, u2) => self.map_grid1(*n, *u1, *u2),
-            E::MapGrid2(un, u1, u2, vn, v1, v2) => {
-                self.map_grid2(*un, *u1, *u2, *vn, *v1, *v2)
-            }
+            E::MapGrid2(un, u1, u2, vn, v1, v2) => self.map_grid2(*un, *u1, *u2, *vn, *v1, *v2),
             E::Coord1(u) => self.eval_coord1(*u),
             E::Coord2(u, v) => self.eval_coord2(*u, *v),
             E::Point1(i) => self.eval_point1(*i),
@@ -849,15 +824,20 @@ impl Context {
         let eval = |t: MapTarget| {
             let m = &e.map1[t.index()];
             let mut out = [0.0, 0.0, 0.0, 1.0];
-            horner_curve(&m.points, &mut out, (u - m.domain[0]) * m.du, t.components(), m.order);
+            horner_curve(
+                &m.points,
+                &mut out,
+                (u - m.domain[0]) * m.du,
+                t.components(),
+                m.order,
+            );
             out
         };
         let vertex = Evaluated {
             color: on(MapTarget::Color4).then(|| Vec4::from_array(eval(MapTarget::Color4))),
-            normal: on(MapTarget::Normal).then(|| Vec4::from_array(eval(MapTarget::Normal)).truncate()),
-            position: self
-                .vertex_map(Dim::One)
-                .map(|t| Vec4::from_array(eval(t))),
+            normal: on(MapTarget::Normal)
+                .then(|| Vec4::from_array(eval(MapTarget::Normal)).truncate()),
+            position: self.vertex_map(Dim::One).map(|t| Vec4::from_array(eval(t))),
         };
         self.emit(vertex);
     }
@@ -877,7 +857,9 @@ impl Context {
             Some(Vec4::from_array(out))
         };
         let mut vertex = Evaluated {
-            color: on(MapTarget::Color4).then(|| eval(MapTarget::Color4)).flatten(),
+            color: on(MapTarget::Color4)
+                .then(|| eval(MapTarget::Color4))
+                .flatten(),
             normal: on(MapTarget::Normal)
                 .then(|| eval(MapTarget::Normal))
                 .flatten()
@@ -1021,7 +1003,8 @@ fn horner_surf(
                     bincoeff *= (uorder - i) as f32;
                     bincoeff *= inv(i);
                     for k in 0..dim {
-                        cp[j * dim + k] = s * cp[j * dim + k] + bincoeff * poweru * ucp[i * uinc + k];
+                        cp[j * dim + k] =
+                            s * cp[j * dim + k] + bincoeff * poweru * ucp[i * uinc + k];
                     }
                     poweru *= u;
                 }
@@ -1069,8 +1052,10 @@ fn de_casteljau_surf(
     if minorder < 3 {
         if uorder == vorder {
             for k in 0..dim {
-                du[k] = vs * (cn_at(1, 0, k) - cn_at(0, 0, k)) + v * (cn_at(1, 1, k) - cn_at(0, 1, k));
-                dv[k] = us * (cn_at(0, 1, k) - cn_at(0, 0, k)) + u * (cn_at(1, 1, k) - cn_at(1, 0, k));
+                du[k] =
+                    vs * (cn_at(1, 0, k) - cn_at(0, 0, k)) + v * (cn_at(1, 1, k) - cn_at(0, 1, k));
+                dv[k] =
+                    us * (cn_at(0, 1, k) - cn_at(0, 0, k)) + u * (cn_at(1, 1, k) - cn_at(1, 0, k));
                 out[k] = us * (vs * cn_at(0, 0, k) + v * cn_at(0, 1, k))
                     + u * (vs * cn_at(1, 0, k) + v * cn_at(1, 1, k));
             }
@@ -1290,7 +1275,10 @@ mod tests {
                 assert!((p[c] - h[c]).abs() < 1e-5, "{order:?} {p:?}");
             }
             // The plane z = 0 spanned by +x and +y has the normal +z.
-            assert!((n[2] - 1.0).abs() < 1e-6 && n[0].abs() < 1e-6, "{order:?} {n:?}");
+            assert!(
+                (n[2] - 1.0).abs() < 1e-6 && n[0].abs() < 1e-6,
+                "{order:?} {n:?}"
+            );
         }
     }
 

@@ -130,6 +130,8 @@ pub enum Command {
     ArrayDraw(GLenum, Vec<super::ArrayVertex>),
     /// glLineStipple.
     LineStipple(i32, u16),
+    /// glPolygonStipple, unpacked when compiled.
+    PolygonStipple(Box<[u32; 32]>),
     /// glPushAttrib.
     PushAttrib(GLbitfield),
     /// glPopAttrib.
@@ -487,6 +489,7 @@ impl Context {
             C::Eval(e) => self.execute_eval(e),
             C::PushAttrib(m) => self.push_attrib(*m),
             C::LineStipple(f, p) => self.line_stipple(*f, *p),
+            C::PolygonStipple(p) => self.set_polygon_stipple(p),
             C::PopAttrib => self.pop_attrib(),
         }
     }

@@ -115,6 +115,7 @@ pub struct Context {
     bitmap_cache: Option<Box<raster::BitmapCache>>,
     lists: lists::DisplayLists,
     arrays: arrays::ClientArrays,
+    eval: eval::EvalState,
     /// The state as of the last draw or glBitmap (Mesa's last state validation).
     validated: Option<raster::Validated>,
     ever_bound: bool,
@@ -151,6 +152,7 @@ impl Context {
             bitmap_cache: None,
             lists: lists::DisplayLists::default(),
             arrays: arrays::ClientArrays::default(),
+            eval: eval::EvalState::default(),
             validated: None,
             ever_bound: false,
             dirty: false,
@@ -553,6 +555,9 @@ impl Context {
     /// glEnable / glDisable.
     pub fn set_enabled(&mut self, cap: GLenum, on: bool) {
         record!(self, Command::Enable(cap, on));
+        if self.eval_capability(cap, on) {
+            return;
+        }
         let r = (|| {
             let cap = Capability::try_from(cap)?;
             self.outside_begin_end()?;
@@ -574,6 +579,9 @@ impl Context {
     /// glIsEnabled.
     pub fn is_enabled(&mut self, cap: GLenum) -> bool {
         if let Some(on) = self.client_state_enabled(cap) {
+            return on;
+        }
+        if let Some(on) = self.eval_enabled(cap) {
             return on;
         }
         let r = (|| {

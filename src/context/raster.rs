@@ -414,6 +414,44 @@ impl Context {
         })
     }
 
+    /// glPolygonStipple: the 32 × 32 pattern in `data`, read as a 32 × 32 bitmap under the
+    /// unpack state (`bitmap_len(32, 32)` bytes).
+    pub fn polygon_stipple(&mut self, data: &[u8]) {
+        if data.len() < self.bitmap_len(32, 32) {
+            return;
+        }
+        let mut rows = [0u32; 32];
+        for (j, row) in rows.iter_mut().enumerate() {
+            for i in 0..32 {
+                if self.bitmap_bit(data, 32, 32, i, j) {
+                    *row |= 0x8000_0000 >> i;
+                }
+            }
+        }
+        self.set_polygon_stipple(&rows);
+    }
+
+    /// Sets the unpacked polygon stipple pattern (rows from the bottom, bit 31 leftmost).
+    pub fn set_polygon_stipple(&mut self, rows: &[u32; 32]) {
+        record!(self, Command::PolygonStipple(Box::new(*rows)));
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
+        self.flush_vertices();
+        self.state.raster.stipple = *rows;
+    }
+
+    /// glGetPolygonStipple: the pattern as 128 bytes, four per row from the bottom, the
+    /// most significant bit first (the default pack state's layout).
+    pub fn get_polygon_stipple(&self) -> [u8; 128] {
+        let mut out = [0u8; 128];
+        for (j, row) in self.state.raster.stipple.iter().enumerate() {
+            out[j * 4..j * 4 + 4].copy_from_slice(&row.to_be_bytes());
+        }
+        out
+    }
+
     /// The current raster position.
     pub fn raster_position(&self) -> RasterPosition {
         self.state.current.raster_pos

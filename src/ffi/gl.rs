@@ -1779,6 +1779,30 @@ pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
     with_current("glLineStipple", |c| c.line_stipple(factor, pattern))
 }
 
+/// Sets the polygon stipple pattern from a 32 x 32 bitmap (read with the unpack state).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
+    if mask.is_null() {
+        return;
+    }
+    with_current("glPolygonStipple", |c| {
+        let len = c.bitmap_len(32, 32);
+        // SAFETY: the caller passes a 32 x 32 bitmap laid out as the unpack state says,
+        // which is `len` bytes (GL 1.5 §3.5.6).
+        let data = unsafe { std::slice::from_raw_parts(mask, len) };
+        c.polygon_stipple(data)
+    })
+}
+
+/// Returns the polygon stipple pattern as 128 bytes (four per row, bottom row first).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
+    if let Some(p) = with_current("glGetPolygonStipple", |c| Some(c.get_polygon_stipple())) {
+        // SAFETY: the caller passes NULL or room for 128 bytes.
+        unsafe { write_array(mask, p) }
+    }
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

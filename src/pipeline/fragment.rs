@@ -23,6 +23,9 @@ pub struct FragmentState {
     pub depth_max: f32,
     /// GL_COLOR_WRITEMASK.
     pub color_mask: [bool; 4],
+    /// GL_POLYGON_STIPPLE: the pattern's rows for storage rows y ≡ 0..32 (mod 32), bit 31
+    /// for column x ≡ 0 (mod 32). Only polygons test it.
+    pub polygon_stipple: Option<[u32; 32]>,
 }
 
 impl FragmentState {
@@ -35,6 +38,14 @@ impl FragmentState {
             depth_write: state.depth.write_mask,
             depth_max: fb.depth_max() as f32,
             color_mask: state.color.color_mask,
+            polygon_stipple: state.raster.polygon_stipple.then(|| {
+                // GL counts the pattern's rows from the bottom of the window; storage row
+                // y is window row H - 1 - y (as st/mesa flips it, `st_atom_stipple.c`).
+                let h = fb.height() as i64;
+                std::array::from_fn(|y| {
+                    state.raster.stipple[((h - 1 - y as i64).rem_euclid(32)) as usize]
+                })
+            }),
         }
     }
 }
@@ -147,10 +158,12 @@ impl<'a> Target<'a> {
     pub fn row(&mut self, y: i64) -> Option<RowMut<'_>> {
         let state = &self.state;
         let (color, depth) = self.rows.get_mut(y as usize)?.as_mut()?;
+        let stipple = state.polygon_stipple.map(|p| p[(y & 31) as usize]);
         Some(RowMut {
             color,
             depth,
             state,
+            stipple,
         })
     }
 }
@@ -160,9 +173,18 @@ pub struct RowMut<'r> {
     color: &'r mut [[u8; 4]],
     depth: &'r mut [u32],
     state: &'r FragmentState,
+    /// This row of the polygon stipple, when it is enabled.
+    stipple: Option<u32>,
 }
 
 impl RowMut<'_> {
+    /// Whether a polygon's fragment at column `x` passes the polygon stipple.
+    #[inline]
+    pub fn stipple_passes(&self, x: usize) -> bool {
+        self.stipple
+            .is_none_or(|row| row & (0x8000_0000 >> (x & 31)) != 0)
+    }
+
     /// The depth test at column `x` for window depth `z`: returns whether the fragment
     /// survives, and writes its depth when it does and the mask allows.
     #[inline]
@@ -199,9 +221,9 @@ impl RowMut<'_> {
     /// Columns `x0..=x1` of one depth and one colour: the common case of flat or
     /// constant-colour polygons at constant depth, in a loop the compiler can vectorize.
     pub fn fill_constant(&mut self, x0: usize, x1: usize, z: f32, c: [u8; 4]) {
-        if self.state.color_mask != [true; 4] {
+        if self.state.color_mask != [true; 4] || self.stipple.is_some() {
             for x in x0..=x1 {
-                if self.depth_test(x, z) {
+                if self.stipple_passes(x) && self.depth_test(x, z) {
                     self.write_color(x, c);
                 }
             }

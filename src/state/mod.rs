@@ -72,6 +72,11 @@ pub struct RasterState {
     pub stipple_repeat: i32,
     /// GL_LINE_STIPPLE_PATTERN. Default: all ones.
     pub stipple_pattern: u16,
+    /// GL_POLYGON_STIPPLE. Default: off.
+    pub polygon_stipple: bool,
+    /// The polygon stipple pattern: 32 rows from the bottom, bit 31 the leftmost pixel.
+    /// Default: all ones.
+    pub stipple: [u32; 32],
 }
 
 impl Default for RasterState {
@@ -93,6 +98,8 @@ impl Default for RasterState {
             line_stipple: false,
             stipple_repeat: 1,
             stipple_pattern: 0xffff,
+            polygon_stipple: false,
+            stipple: [u32::MAX; 32],
         }
     }
 }
@@ -243,4 +250,5 @@ capability_flags! {
     PolygonOffsetLine => raster.offset_enabled[1],
     PolygonOffsetFill => raster.offset_enabled[2],
     LineStipple => raster.line_stipple,
+    PolygonStipple => raster.polygon_stipple,
 }

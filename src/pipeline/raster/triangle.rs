@@ -255,7 +255,9 @@ pub fn draw_triangle(
                     let fy = py as f32;
                     for px in x0..=x1 {
                         let fx = px as f32;
-                        if row.depth_test(px as usize, z.at(fx, fy)) {
+                        if row.stipple_passes(px as usize)
+                            && row.depth_test(px as usize, z.at(fx, fy))
+                        {
                             row.write_color(px as usize, color_at(fx, fy));
                         }
                     }
@@ -276,7 +278,9 @@ pub fn draw_triangle(
                 let fy = py as f32;
                 for px in x0..=x1 {
                     let fx = px as f32;
-                    if !row.depth_test(px as usize, z.at(fx, fy)) {
+                    if !row.stipple_passes(px as usize)
+                        || !row.depth_test(px as usize, z.at(fx, fy))
+                    {
                         continue;
                     }
                     let oow = 1.0 / q.at(fx, fy);
@@ -299,7 +303,9 @@ pub fn draw_triangle(
                 None => {
                     let fy = py as f32;
                     for px in x0..=x1 {
-                        if row.depth_test(px as usize, z.at(px as f32, fy)) {
+                        if row.stipple_passes(px as usize)
+                            && row.depth_test(px as usize, z.at(px as f32, fy))
+                        {
                             row.write_color(px as usize, c);
                         }
                     }
