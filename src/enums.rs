@@ -188,6 +188,8 @@ gl_enum! {
         LineStipple = GL_LINE_STIPPLE,
         /// GL_POLYGON_STIPPLE
         PolygonStipple = GL_POLYGON_STIPPLE,
+        /// GL_BLEND
+        Blend = GL_BLEND,
     }
 }
 

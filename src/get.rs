@@ -48,6 +48,10 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
     match pname {
         GL_MATRIX_MODE => enum_(t.matrix_mode.raw()),
         GL_LINE_STIPPLE_PATTERN => ints(&[s.raster.stipple_pattern as i64]),
+        GL_BLEND_SRC => enum_(s.color.blend_func[0]),
+        GL_BLEND_DST => enum_(s.color.blend_func[1]),
+        GL_BLEND_EQUATION => enum_(s.color.blend_equation),
+        GL_BLEND_COLOR => Ok(QueryValue::normalized(&s.color.blend_color.to_array())),
         GL_LINE_STIPPLE_REPEAT => ints(&[s.raster.stipple_repeat as i64]),
         GL_MODELVIEW_MATRIX => matrix(t.modelview.top()),
         GL_PROJECTION_MATRIX => matrix(t.projection.top()),

@@ -2469,6 +2469,21 @@ void glPolygonStipple(const GLubyte *mask);
 void glGetPolygonStipple(GLubyte *mask);
 
 /*
+ Sets the source and destination blend factors.
+ */
+void glBlendFunc(GLenum sfactor, GLenum dfactor);
+
+/*
+ Sets the blend equation.
+ */
+void glBlendEquation(GLenum mode);
+
+/*
+ Sets the constant blend colour.
+ */
+void glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

@@ -15,7 +15,7 @@ use crate::types::GLbitfield;
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, for GL_ENABLE_BIT.
-const CAPABILITIES: [Capability; 24] = [
+const CAPABILITIES: [Capability; 25] = [
     Capability::DepthTest,
     Capability::ScissorTest,
     Capability::Dither,
@@ -40,6 +40,7 @@ const CAPABILITIES: [Capability; 24] = [
     Capability::PolygonOffsetFill,
     Capability::LineStipple,
     Capability::PolygonStipple,
+    Capability::Blend,
 ];
 
 /// One entry of the attribute stack: the groups saved and the state they were saved from.
@@ -136,6 +137,10 @@ impl Context {
             s.color.clear_color = old.color.clear_color;
             s.color.color_mask = old.color.color_mask;
             s.color.dither = old.color.dither;
+            s.color.blend = old.color.blend;
+            s.color.blend_func = old.color.blend_func;
+            s.color.blend_equation = old.color.blend_equation;
+            s.color.blend_color = old.color.blend_color;
         }
         if has(GL_HINT_BIT) {
             s.hints = old.hints;

@@ -130,6 +130,12 @@ pub enum Command {
     ArrayDraw(GLenum, Vec<super::ArrayVertex>),
     /// glLineStipple.
     LineStipple(i32, u16),
+    /// glBlendFunc.
+    BlendFunc(GLenum, GLenum),
+    /// glBlendEquation.
+    BlendEquation(GLenum),
+    /// glBlendColor.
+    BlendColor([f32; 4]),
     /// glPolygonStipple, unpacked when compiled.
     PolygonStipple(Box<[u32; 32]>),
     /// glPushAttrib.
@@ -489,6 +495,9 @@ impl Context {
             C::Eval(e) => self.execute_eval(e),
             C::PushAttrib(m) => self.push_attrib(*m),
             C::LineStipple(f, p) => self.line_stipple(*f, *p),
+            C::BlendFunc(s, d) => self.blend_func(*s, *d),
+            C::BlendEquation(m) => self.blend_equation(*m),
+            C::BlendColor([r, g, b, a]) => self.blend_color(*r, *g, *b, *a),
             C::PolygonStipple(p) => self.set_polygon_stipple(p),
             C::PopAttrib => self.pop_attrib(),
         }

@@ -381,6 +381,54 @@ impl Context {
         self.state.raster.stipple_pattern = pattern;
     }
 
+    /// glBlendFunc (GL_SRC_ALPHA_SATURATE is a source factor only).
+    pub fn blend_func(&mut self, src: GLenum, dst: GLenum) {
+        record!(self, Command::BlendFunc(src, dst));
+        let r = (|| {
+            self.outside_begin_end()?;
+            use crate::pipeline::blend::Factor;
+            if Factor::from_gl(src).is_none()
+                || Factor::from_gl(dst).is_none()
+                || dst == GL_SRC_ALPHA_SATURATE
+            {
+                return Err(GlError::InvalidEnum);
+            }
+            self.flush_vertices();
+            self.state.color.blend_func = [src, dst];
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glBlendEquation.
+    pub fn blend_equation(&mut self, mode: GLenum) {
+        record!(self, Command::BlendEquation(mode));
+        let r = (|| {
+            self.outside_begin_end()?;
+            crate::pipeline::blend::Equation::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+            self.flush_vertices();
+            self.state.color.blend_equation = mode;
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glBlendColor (clamped to [0, 1], as GL 1.5 stores it).
+    pub fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        record!(self, Command::BlendColor([r, g, b, a]));
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
+        self.flush_vertices();
+        let c = Vec4::new(r, g, b, a);
+        self.state.color.blend_color = if c.is_nan() {
+            Vec4::ZERO
+        } else {
+            c.clamp(Vec4::ZERO, Vec4::ONE)
+        };
+    }
+
     /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0. Following
     /// Mesa (`vbo_exec_Rectf`), drawn as one GL_QUADS quad (the spec's polygon looks the
     /// same, every vertex having the current attributes).

@@ -1803,6 +1803,26 @@ pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
     }
 }
 
+// ---- Blending (GL 1.5 §4.1.8) --------------------------------------------------------
+
+/// Sets the source and destination blend factors.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
+    with_current("glBlendFunc", |c| c.blend_func(sfactor, dfactor))
+}
+
+/// Sets the blend equation.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendEquation(mode: GLenum) {
+    with_current("glBlendEquation", |c| c.blend_equation(mode))
+}
+
+/// Sets the constant blend colour.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    with_current("glBlendColor", |c| c.blend_color(red, green, blue, alpha))
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

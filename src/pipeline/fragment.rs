@@ -26,6 +26,8 @@ pub struct FragmentState {
     /// GL_POLYGON_STIPPLE: the pattern's rows for storage rows y ≡ 0..32 (mod 32), bit 31
     /// for column x ≡ 0 (mod 32). Only polygons test it.
     pub polygon_stipple: Option<[u32; 32]>,
+    /// GL_BLEND: how fragments combine with the colour buffer.
+    pub blend: Option<super::blend::Blend>,
 }
 
 impl FragmentState {
@@ -38,6 +40,7 @@ impl FragmentState {
             depth_write: state.depth.write_mask,
             depth_max: fb.depth_max() as f32,
             color_mask: state.color.color_mask,
+            blend: blend_state(state),
             polygon_stipple: state.raster.polygon_stipple.then(|| {
                 // GL counts the pattern's rows from the bottom of the window; storage row
                 // y is window row H - 1 - y (as st/mesa flips it, `st_atom_stipple.c`).
@@ -48,6 +51,21 @@ impl FragmentState {
             }),
         }
     }
+}
+
+/// The blending of `state`, when GL_BLEND is on.
+fn blend_state(state: &State) -> Option<super::blend::Blend> {
+    use super::blend::{Blend, Equation, Factor};
+    let c = &state.color;
+    if !c.blend {
+        return None;
+    }
+    Some(Blend {
+        src: Factor::from_gl(c.blend_func[0])?,
+        dst: Factor::from_gl(c.blend_func[1])?,
+        equation: Equation::from_gl(c.blend_equation)?,
+        constant: unorm8x4(c.blend_color.to_array()),
+    })
 }
 
 /// A colour channel in [0, 1] as 8 bits: clamp, then round to nearest-even in float
@@ -205,6 +223,10 @@ impl RowMut<'_> {
     /// Writes a fragment's colour at column `x`, honouring the colour mask.
     #[inline]
     pub fn write_color(&mut self, x: usize, c: [u8; 4]) {
+        let c = match &self.state.blend {
+            Some(b) => b.apply(c, self.color[x]),
+            None => c,
+        };
         let m = self.state.color_mask;
         if m == [true; 4] {
             self.color[x] = c;
@@ -221,7 +243,10 @@ impl RowMut<'_> {
     /// Columns `x0..=x1` of one depth and one colour: the common case of flat or
     /// constant-colour polygons at constant depth, in a loop the compiler can vectorize.
     pub fn fill_constant(&mut self, x0: usize, x1: usize, z: f32, c: [u8; 4]) {
-        if self.state.color_mask != [true; 4] || self.stipple.is_some() {
+        if self.state.color_mask != [true; 4]
+            || self.stipple.is_some()
+            || self.state.blend.is_some()
+        {
             for x in x0..=x1 {
                 if self.stipple_passes(x) && self.depth_test(x, z) {
                     self.write_color(x, c);

@@ -15,6 +15,7 @@
 //! once per batch into a `DrawState`.
 
 pub mod assembly;
+pub mod blend;
 pub mod clip;
 pub mod fragment;
 pub mod lighting;

@@ -9,6 +9,8 @@ pub mod transform;
 
 use glam::{Vec3, Vec4};
 
+use crate::types::GLenum;
+
 use crate::enums::{
     Capability, CullFaceMode, DepthFunc, FrontFace, HintMode, PolygonMode, ShadeModel,
 };
@@ -141,6 +143,14 @@ pub struct ColorBufferState {
     pub scissor_test: bool,
     /// GL_SCISSOR_BOX (x, y, width, height). Default: the window, set at first make-current.
     pub scissor: [i32; 4],
+    /// GL_BLEND. Default: off.
+    pub blend: bool,
+    /// GL_BLEND_SRC and GL_BLEND_DST. Default: GL_ONE, GL_ZERO.
+    pub blend_func: [GLenum; 2],
+    /// GL_BLEND_EQUATION. Default: GL_FUNC_ADD.
+    pub blend_equation: GLenum,
+    /// GL_BLEND_COLOR, clamped to [0, 1]. Default: (0, 0, 0, 0).
+    pub blend_color: Vec4,
 }
 
 impl Default for ColorBufferState {
@@ -151,6 +161,10 @@ impl Default for ColorBufferState {
             dither: true,
             scissor_test: false,
             scissor: [0, 0, 0, 0],
+            blend: false,
+            blend_func: [crate::consts::GL_ONE, crate::consts::GL_ZERO],
+            blend_equation: crate::consts::GL_FUNC_ADD,
+            blend_color: Vec4::ZERO,
         }
     }
 }
@@ -251,4 +265,5 @@ capability_flags! {
     PolygonOffsetFill => raster.offset_enabled[2],
     LineStipple => raster.line_stipple,
     PolygonStipple => raster.polygon_stipple,
+    Blend => color.blend,
 }

@@ -334,6 +334,8 @@ mod tests {
             depth_write: true,
             depth_max: 16777215.0,
             color_mask: [true; 4],
+            polygon_stipple: None,
+            blend: None,
         }
     }
 
