@@ -190,6 +190,8 @@ gl_enum! {
         PolygonStipple = GL_POLYGON_STIPPLE,
         /// GL_BLEND
         Blend = GL_BLEND,
+        /// GL_STENCIL_TEST
+        StencilTest = GL_STENCIL_TEST,
     }
 }
 

@@ -87,6 +87,8 @@ pub struct Framebuffer {
     color: Vec<[u8; 4]>,
     /// Depth values in the low `depth_bits` bits; empty without a depth buffer.
     depth: Vec<u32>,
+    /// Stencil values; empty without a stencil buffer.
+    stencil: Vec<u8>,
 }
 
 fn try_filled<T: Copy>(len: usize, value: T) -> GlResult<Vec<T>> {
@@ -101,6 +103,16 @@ impl Framebuffer {
     /// `depth_bits` (0, 16 or 24) bits. GL_OUT_OF_MEMORY if the memory cannot be had;
     /// GL_INVALID_VALUE for sizes outside 1..=MAX_DIMENSION.
     pub fn new(width: i32, height: i32, depth_bits: u32) -> GlResult<Framebuffer> {
+        Framebuffer::with_stencil(width, height, depth_bits, false)
+    }
+
+    /// A framebuffer like `new`'s, with an 8-bit stencil buffer when `stencil`.
+    pub fn with_stencil(
+        width: i32,
+        height: i32,
+        depth_bits: u32,
+        stencil: bool,
+    ) -> GlResult<Framebuffer> {
         if !(1..=MAX_DIMENSION).contains(&width) || !(1..=MAX_DIMENSION).contains(&height) {
             return Err(GlError::InvalidValue);
         }
@@ -111,12 +123,18 @@ impl Framebuffer {
         } else {
             Vec::new()
         };
+        let stencil = if stencil {
+            try_filled(n, 0u8)?
+        } else {
+            Vec::new()
+        };
         Ok(Framebuffer {
             width,
             height,
             depth_bits,
             color,
             depth,
+            stencil,
         })
     }
 
@@ -165,8 +183,35 @@ impl Framebuffer {
     }
 
     /// Colour and depth storage for the rasterizer, borrowed together.
-    pub fn planes_mut(&mut self) -> (&mut [[u8; 4]], &mut [u32]) {
-        (&mut self.color, &mut self.depth)
+    pub fn planes_mut(&mut self) -> (&mut [[u8; 4]], &mut [u32], &mut [u8]) {
+        (&mut self.color, &mut self.depth, &mut self.stencil)
+    }
+
+    /// Whether there is a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        !self.stencil.is_empty()
+    }
+
+    /// Sets the stencil value of every pixel of `rect`, keeping the bits `mask` excludes.
+    pub fn clear_stencil(&mut self, rect: PixelRect, value: u8, mask: u8) {
+        let rect = rect.intersect(&self.bounds());
+        if rect.is_empty() || self.stencil.is_empty() {
+            return;
+        }
+        let w = self.width as usize;
+        for y in rect.y0..rect.y1 {
+            for s in &mut self.stencil[y as usize * w..][rect.x0 as usize..rect.x1 as usize] {
+                *s = (*s & !mask) | (value & mask);
+            }
+        }
+    }
+
+    /// The stencil value at GL window position (x, y), row 0 at the bottom.
+    pub fn stencil_at(&self, x: i32, y: i32) -> Option<u8> {
+        if self.stencil.is_empty() {
+            return None;
+        }
+        self.index_gl(x, y).map(|i| self.stencil[i])
     }
 
     /// Sets the colour of every pixel of `rect`, keeping the channels `mask` excludes.

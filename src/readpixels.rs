@@ -114,7 +114,7 @@ enum Source {
     Color([u8; 4], usize),
     /// The depth value.
     Depth,
-    /// The stencil value (always 0: nothing writes stencil yet).
+    /// The stencil value (0 without a stencil buffer).
     Stencil,
 }
 
@@ -260,7 +260,7 @@ impl Request {
                         if fb.pixel(gx, gy).is_none() {
                             continue;
                         }
-                        write_index(out, self.ty, 0);
+                        write_index(out, self.ty, fb.stencil_at(gx, gy).unwrap_or(0) as u32);
                     }
                 }
             }

@@ -592,6 +592,10 @@ typedef unsigned int GLbitfield;
 
 #define GL_DECR 7683
 
+#define GL_INCR_WRAP 34055
+
+#define GL_DECR_WRAP 34056
+
 #define GL_NONE 0
 
 #define GL_LEFT 1030
@@ -2482,6 +2486,26 @@ void glBlendEquation(GLenum mode);
  Sets the constant blend colour.
  */
 void glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+/*
+ Sets the stencil comparison, reference value and mask.
+ */
+void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
+
+/*
+ Sets what stencil fail, depth fail and depth pass do to the stencil buffer.
+ */
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+
+/*
+ Sets which stencil bits are written.
+ */
+void glStencilMask(GLuint mask);
+
+/*
+ Sets the value glClear writes into the stencil buffer.
+ */
+void glClearStencil(GLint s);
 
 /*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.

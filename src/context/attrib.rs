@@ -15,7 +15,7 @@ use crate::types::GLbitfield;
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, for GL_ENABLE_BIT.
-const CAPABILITIES: [Capability; 25] = [
+const CAPABILITIES: [Capability; 26] = [
     Capability::DepthTest,
     Capability::ScissorTest,
     Capability::Dither,
@@ -41,6 +41,7 @@ const CAPABILITIES: [Capability; 25] = [
     Capability::LineStipple,
     Capability::PolygonStipple,
     Capability::Blend,
+    Capability::StencilTest,
 ];
 
 /// One entry of the attribute stack: the groups saved and the state they were saved from.
@@ -123,6 +124,9 @@ impl Context {
         }
         if has(GL_DEPTH_BUFFER_BIT) {
             s.depth = old.depth;
+        }
+        if has(GL_STENCIL_BUFFER_BIT) {
+            s.stencil = old.stencil;
         }
         if has(GL_VIEWPORT_BIT) {
             s.transform.viewport = old.transform.viewport;

@@ -656,7 +656,7 @@ impl Context {
                 return;
             }
         };
-        if self.vertex_map(Dim::One).is_none() {
+        if self.vertex_map(Dim::One).is_none() || i2 < i1 {
             return;
         }
         let g = self.eval.attribs.grid1;
@@ -693,7 +693,9 @@ impl Context {
         let drawable = self
             .vertex_map(Dim::Two)
             .is_some_and(|t| self.eval.map2[t.index()].points.is_some());
-        if !drawable {
+        // An empty range in either direction draws nothing (only empty glBegin/glEnd
+        // pairs, which could be billions).
+        if !drawable || i2 < i1 || j2 < j1 {
             return;
         }
         let g = self.eval.attribs.grid2;

@@ -132,6 +132,14 @@ pub enum Command {
     LineStipple(i32, u16),
     /// glBlendFunc.
     BlendFunc(GLenum, GLenum),
+    /// glStencilFunc.
+    StencilFunc(GLenum, i32, u32),
+    /// glStencilOp.
+    StencilOp([GLenum; 3]),
+    /// glStencilMask.
+    StencilMask(u32),
+    /// glClearStencil.
+    ClearStencil(i32),
     /// glBlendEquation.
     BlendEquation(GLenum),
     /// glBlendColor.
@@ -496,6 +504,10 @@ impl Context {
             C::PushAttrib(m) => self.push_attrib(*m),
             C::LineStipple(f, p) => self.line_stipple(*f, *p),
             C::BlendFunc(s, d) => self.blend_func(*s, *d),
+            C::StencilFunc(f, r, m) => self.stencil_func(*f, *r, *m),
+            C::StencilOp([a, b, c]) => self.stencil_op(*a, *b, *c),
+            C::StencilMask(m) => self.stencil_mask(*m),
+            C::ClearStencil(s) => self.clear_stencil(*s),
             C::BlendEquation(m) => self.blend_equation(*m),
             C::BlendColor([r, g, b, a]) => self.blend_color(*r, *g, *b, *a),
             C::PolygonStipple(p) => self.set_polygon_stipple(p),

@@ -239,7 +239,8 @@ impl Context {
         self.flush_vertices();
         self.flush_bitmap_cache();
         if width != self.fb.width() || height != self.fb.height() {
-            self.fb = Framebuffer::new(width, height, self.config.depth_bits)?;
+            let stencil = self.config.stencil_bits > 0;
+            self.fb = Framebuffer::with_stencil(width, height, self.config.depth_bits, stencil)?;
         }
         if !self.ever_bound {
             self.ever_bound = true;
@@ -427,6 +428,70 @@ impl Context {
         } else {
             c.clamp(Vec4::ZERO, Vec4::ONE)
         };
+    }
+
+    /// glStencilFunc.
+    pub fn stencil_func(&mut self, func: GLenum, reference: i32, mask: u32) {
+        record!(self, Command::StencilFunc(func, reference, mask));
+        let r = (|| {
+            self.outside_begin_end()?;
+            let f = DepthFunc::try_from(func)?;
+            self.flush_vertices();
+            let s = &mut self.state.stencil;
+            (s.func, s.reference, s.value_mask) = (f, reference, mask);
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glStencilOp: GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT,
+    /// GL_INCR_WRAP, GL_DECR_WRAP.
+    pub fn stencil_op(&mut self, fail: GLenum, zfail: GLenum, zpass: GLenum) {
+        record!(self, Command::StencilOp([fail, zfail, zpass]));
+        let r = (|| {
+            self.outside_begin_end()?;
+            let ok = |op: GLenum| {
+                matches!(
+                    op,
+                    GL_KEEP
+                        | GL_ZERO
+                        | GL_REPLACE
+                        | GL_INCR
+                        | GL_DECR
+                        | GL_INVERT
+                        | GL_INCR_WRAP
+                        | GL_DECR_WRAP
+                )
+            };
+            if !(ok(fail) && ok(zfail) && ok(zpass)) {
+                return Err(GlError::InvalidEnum);
+            }
+            self.flush_vertices();
+            self.state.stencil.ops = [fail, zfail, zpass];
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glStencilMask.
+    pub fn stencil_mask(&mut self, mask: u32) {
+        record!(self, Command::StencilMask(mask));
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
+        self.flush_vertices();
+        self.state.stencil.write_mask = mask;
+    }
+
+    /// glClearStencil.
+    pub fn clear_stencil(&mut self, s: i32) {
+        record!(self, Command::ClearStencil(s));
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
+        self.state.stencil.clear = s;
     }
 
     /// glRect: the rectangle with corners (x1, y1) and (x2, y2) at z = 0. Following
@@ -808,6 +873,11 @@ impl Context {
                 let value = pipeline::fragment::unorm8x4(c);
                 self.fb
                     .clear_color(rect, value, self.state.color.color_mask);
+            }
+            if mask & GL_STENCIL_BUFFER_BIT != 0 {
+                let s = &self.state.stencil;
+                self.fb
+                    .clear_stencil(rect, s.clear as u8, s.write_mask as u8);
             }
             if mask & GL_DEPTH_BUFFER_BIT != 0 && self.state.depth.write_mask {
                 let max = self.fb.depth_max() as f32;

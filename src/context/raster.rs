@@ -100,6 +100,7 @@ pub struct BitmapCache {
 pub struct Validated {
     depth: crate::state::DepthState,
     color: crate::state::ColorBufferState,
+    stencil: crate::state::StencilState,
 }
 
 impl Validated {
@@ -108,6 +109,7 @@ impl Validated {
         Validated {
             depth: state.depth,
             color: state.color,
+            stencil: state.stencil,
         }
     }
 }
@@ -364,6 +366,7 @@ impl Context {
         let mut state = crate::state::State {
             depth: v.depth,
             color: v.color,
+            stencil: v.stencil,
             ..Default::default()
         };
         state.color.scissor_test = spot.scissor;

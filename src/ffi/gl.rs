@@ -1823,6 +1823,32 @@ pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, a
     with_current("glBlendColor", |c| c.blend_color(red, green, blue, alpha))
 }
 
+// ---- The stencil test (GL 1.5 §4.1.5) ------------------------------------------------
+
+/// Sets the stencil comparison, reference value and mask.
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
+    with_current("glStencilFunc", |c| c.stencil_func(func, ref_, mask))
+}
+
+/// Sets what stencil fail, depth fail and depth pass do to the stencil buffer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
+    with_current("glStencilOp", |c| c.stencil_op(fail, zfail, zpass))
+}
+
+/// Sets which stencil bits are written.
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    with_current("glStencilMask", |c| c.stencil_mask(mask))
+}
+
+/// Sets the value glClear writes into the stencil buffer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearStencil(s: GLint) {
+    with_current("glClearStencil", |c| c.clear_stencil(s))
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

@@ -8,6 +8,7 @@
 use crate::enums::DepthFunc;
 use crate::framebuffer::{Framebuffer, PixelRect};
 use crate::state::State;
+use crate::types::GLenum;
 
 /// The fragment operations a batch is drawn with.
 #[derive(Clone, Copy, Debug)]
@@ -28,6 +29,53 @@ pub struct FragmentState {
     pub polygon_stipple: Option<[u32; 32]>,
     /// GL_BLEND: how fragments combine with the colour buffer.
     pub blend: Option<super::blend::Blend>,
+    /// GL_STENCIL_TEST, when enabled and there is a stencil buffer.
+    pub stencil: Option<Stencil>,
+}
+
+/// The stencil test of a batch (GL 1.5 §4.1.5), on an 8-bit stencil buffer.
+#[derive(Clone, Copy, Debug)]
+pub struct Stencil {
+    func: DepthFunc,
+    /// The reference value clamped to [0, 255], masked with the value mask.
+    reference: u8,
+    /// The clamped reference, which GL_REPLACE writes.
+    replace: u8,
+    value_mask: u8,
+    write_mask: u8,
+    /// The operations on stencil fail, depth fail and depth pass.
+    ops: [GLenum; 3],
+}
+
+impl Stencil {
+    fn new(s: &crate::state::StencilState) -> Stencil {
+        let reference = s.reference.clamp(0, 255) as u8;
+        Stencil {
+            func: s.func,
+            reference: reference & s.value_mask as u8,
+            replace: reference,
+            value_mask: s.value_mask as u8,
+            write_mask: s.write_mask as u8,
+            ops: s.ops,
+        }
+    }
+
+    /// The stencil value after operation `k` (0: stencil fail, 1: depth fail, 2: pass).
+    #[inline]
+    fn update(&self, value: u8, k: usize) -> u8 {
+        use crate::consts::*;
+        let new = match self.ops[k] {
+            GL_ZERO => 0,
+            GL_REPLACE => self.replace,
+            GL_INCR => value.saturating_add(1),
+            GL_DECR => value.saturating_sub(1),
+            GL_INVERT => !value,
+            GL_INCR_WRAP => value.wrapping_add(1),
+            GL_DECR_WRAP => value.wrapping_sub(1),
+            _ => value,
+        };
+        (value & !self.write_mask) | (new & self.write_mask)
+    }
 }
 
 impl FragmentState {
@@ -41,6 +89,7 @@ impl FragmentState {
             depth_max: fb.depth_max() as f32,
             color_mask: state.color.color_mask,
             blend: blend_state(state),
+            stencil: (state.stencil.test && fb.has_stencil()).then(|| Stencil::new(&state.stencil)),
             polygon_stipple: state.raster.polygon_stipple.then(|| {
                 // GL counts the pattern's rows from the bottom of the window; storage row
                 // y is window row H - 1 - y (as st/mesa flips it, `st_atom_stipple.c`).
@@ -101,7 +150,7 @@ pub fn quantize_depth(z: f32, max: f32) -> u32 {
 }
 
 /// One row of a target's pixels.
-type RowSlices<'a> = (&'a mut [[u8; 4]], &'a mut [u32]);
+type RowSlices<'a> = (&'a mut [[u8; 4]], &'a mut [u32], &'a mut [u8]);
 
 /// Where fragments go: rows of the framebuffer's planes, and the operations applied on
 /// the way. A target may own only some rows (each drawing thread owns bands of rows);
@@ -128,7 +177,7 @@ pub fn split_targets<'a>(
 ) -> Vec<Target<'a>> {
     let width = fb.width() as usize;
     let height = fb.height();
-    let (color, depth) = fb.planes_mut();
+    let (color, depth, stencil) = fb.planes_mut();
     let mut targets: Vec<Target<'a>> = (0..count)
         .map(|_| Target {
             rows: Vec::with_capacity(height as usize),
@@ -140,10 +189,12 @@ pub fn split_targets<'a>(
         return targets;
     }
     let mut depth_rows = depth.chunks_mut(width);
+    let mut stencil_rows = stencil.chunks_mut(width);
     for (row, color_row) in color.chunks_mut(width).enumerate() {
         let depth_row: &mut [u32] = depth_rows.next().unwrap_or_default();
+        let stencil_row: &mut [u8] = stencil_rows.next().unwrap_or_default();
         let owner = (row / band) % count;
-        let mut slices = Some((color_row, depth_row));
+        let mut slices = Some((color_row, depth_row, stencil_row));
         for (t, target) in targets.iter_mut().enumerate() {
             target
                 .rows
@@ -175,11 +226,12 @@ impl<'a> Target<'a> {
     #[inline]
     pub fn row(&mut self, y: i64) -> Option<RowMut<'_>> {
         let state = &self.state;
-        let (color, depth) = self.rows.get_mut(y as usize)?.as_mut()?;
+        let (color, depth, stencil) = self.rows.get_mut(y as usize)?.as_mut()?;
         let stipple = state.polygon_stipple.map(|p| p[(y & 31) as usize]);
         Some(RowMut {
             color,
             depth,
+            stencil,
             state,
             stipple,
         })
@@ -190,6 +242,7 @@ impl<'a> Target<'a> {
 pub struct RowMut<'r> {
     color: &'r mut [[u8; 4]],
     depth: &'r mut [u32],
+    stencil: &'r mut [u8],
     state: &'r FragmentState,
     /// This row of the polygon stipple, when it is enabled.
     stipple: Option<u32>,
@@ -207,6 +260,9 @@ impl RowMut<'_> {
     /// survives, and writes its depth when it does and the mask allows.
     #[inline]
     pub fn depth_test(&mut self, x: usize, z: f32) -> bool {
+        if let Some(s) = self.state.stencil {
+            return self.stencil_and_depth_test(x, z, &s);
+        }
         let Some(func) = self.state.depth_func else {
             return true;
         };
@@ -217,6 +273,31 @@ impl RowMut<'_> {
         if self.state.depth_write {
             self.depth[x] = q;
         }
+        true
+    }
+
+    /// The stencil test then the depth test (GL 1.5 §4.1.5, §4.1.6), with the stencil
+    /// operation their outcome selects.
+    fn stencil_and_depth_test(&mut self, x: usize, z: f32, s: &Stencil) -> bool {
+        let value = self.stencil[x];
+        if !s
+            .func
+            .passes(s.reference as u32, (value & s.value_mask) as u32)
+        {
+            self.stencil[x] = s.update(value, 0);
+            return false;
+        }
+        if let Some(func) = self.state.depth_func {
+            let q = quantize_depth(z, self.state.depth_max);
+            if !func.passes(q, self.depth[x]) {
+                self.stencil[x] = s.update(value, 1);
+                return false;
+            }
+            if self.state.depth_write {
+                self.depth[x] = q;
+            }
+        }
+        self.stencil[x] = s.update(value, 2);
         true
     }
 
@@ -246,6 +327,7 @@ impl RowMut<'_> {
         if self.state.color_mask != [true; 4]
             || self.stipple.is_some()
             || self.state.blend.is_some()
+            || self.state.stencil.is_some()
         {
             for x in x0..=x1 {
                 if self.stipple_passes(x) && self.depth_test(x, z) {

@@ -130,6 +130,41 @@ impl Default for DepthState {
     }
 }
 
+/// The stencil test and buffer state (GL 1.5 tables 6.17, 6.18).
+#[derive(Clone, Copy, Debug)]
+pub struct StencilState {
+    /// GL_STENCIL_TEST. Default: off.
+    pub test: bool,
+    /// GL_STENCIL_FUNC. Default: GL_ALWAYS.
+    pub func: DepthFunc,
+    /// GL_STENCIL_REF. Default: 0.
+    pub reference: i32,
+    /// GL_STENCIL_VALUE_MASK. Default: all ones.
+    pub value_mask: u32,
+    /// GL_STENCIL_FAIL, GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS.
+    /// Default: GL_KEEP.
+    pub ops: [GLenum; 3],
+    /// GL_STENCIL_WRITEMASK. Default: all ones.
+    pub write_mask: u32,
+    /// GL_STENCIL_CLEAR_VALUE. Default: 0.
+    pub clear: i32,
+}
+
+impl Default for StencilState {
+    fn default() -> Self {
+        use crate::consts::GL_KEEP;
+        StencilState {
+            test: false,
+            func: DepthFunc::Always,
+            reference: 0,
+            value_mask: u32::MAX,
+            ops: [GL_KEEP; 3],
+            write_mask: u32::MAX,
+            clear: 0,
+        }
+    }
+}
+
 /// The colour buffer's state (GL 1.5 table 6.19) and the scissor (table 6.17).
 #[derive(Clone, Copy, Debug)]
 pub struct ColorBufferState {
@@ -216,6 +251,8 @@ pub struct State {
     pub hints: HintState,
     /// Lights, materials and the light model.
     pub lighting: LightingState,
+    /// The stencil test.
+    pub stencil: StencilState,
 }
 
 /// Maps each capability to the flag that holds it, once for shared and once for
@@ -266,4 +303,5 @@ capability_flags! {
     LineStipple => raster.line_stipple,
     PolygonStipple => raster.polygon_stipple,
     Blend => color.blend,
+    StencilTest => stencil.test,
 }

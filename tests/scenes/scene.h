@@ -40,12 +40,13 @@ static inline int scene_bytes_per_pixel(GLenum format)
 /* Creates a context of the given format with a 24-bit depth buffer and makes
  * it current on a zero-filled buffer of w x h pixels. Exits with status 2 on
  * failure. */
-static inline void scene_begin_ext(int w, int h, GLenum format, GLint depth_bits)
+static inline void scene_begin_buffers(int w, int h, GLenum format, GLint depth_bits,
+                                       GLint stencil_bits)
 {
     scene_w = w;
     scene_h = h;
     scene_format = format;
-    scene_ctx = OSMesaCreateContextExt(format, depth_bits, 0, 0, NULL);
+    scene_ctx = OSMesaCreateContextExt(format, depth_bits, stencil_bits, 0, NULL);
     if (!scene_ctx) {
         fprintf(stderr, "OSMesaCreateContextExt failed\n");
         exit(2);
@@ -55,6 +56,12 @@ static inline void scene_begin_ext(int w, int h, GLenum format, GLint depth_bits
         fprintf(stderr, "OSMesaMakeCurrent failed\n");
         exit(2);
     }
+}
+
+/* As scene_begin_buffers, without a stencil buffer. */
+static inline void scene_begin_ext(int w, int h, GLenum format, GLint depth_bits)
+{
+    scene_begin_buffers(w, h, format, depth_bits, 0);
 }
 
 static inline void scene_begin(int w, int h, GLenum format)

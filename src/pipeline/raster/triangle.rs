@@ -336,6 +336,7 @@ mod tests {
             color_mask: [true; 4],
             polygon_stipple: None,
             blend: None,
+            stencil: None,
         }
     }
 
