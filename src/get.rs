@@ -49,6 +49,8 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
         GL_MATRIX_MODE => enum_(t.matrix_mode.raw()),
         GL_LINE_STIPPLE_PATTERN => ints(&[s.raster.stipple_pattern as i64]),
         GL_BLEND_SRC => enum_(s.color.blend_func[0]),
+        GL_ZOOM_X => Ok(QueryValue::floats(&[ctx.zoom()[0]])),
+        GL_ZOOM_Y => Ok(QueryValue::floats(&[ctx.zoom()[1]])),
         GL_STENCIL_FUNC => enum_(s.stencil.func.raw()),
         GL_STENCIL_REF => ints(&[s.stencil.reference as i64]),
         GL_STENCIL_VALUE_MASK => ints(&[s.stencil.value_mask as i64]),

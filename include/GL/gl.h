@@ -2508,6 +2508,17 @@ void glStencilMask(GLuint mask);
 void glClearStencil(GLint s);
 
 /*
+ Draws an image at the raster position (GL_RGB, GL_RGBA, GL_LUMINANCE,
+ GL_LUMINANCE_ALPHA; GL_UNSIGNED_BYTE).
+ */
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const void *pixels);
+
+/*
+ Sets the zoom factors of glDrawPixels.
+ */
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

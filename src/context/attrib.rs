@@ -50,6 +50,8 @@ pub struct SavedAttribs {
     mask: GLbitfield,
     state: Box<State>,
     list_base: u32,
+    zoom: [f32; 2],
+    eval: super::eval::EvalAttribs,
 }
 
 impl Context {
@@ -68,6 +70,8 @@ impl Context {
             mask,
             state: Box::new(self.state.clone()),
             list_base: self.lists.base(),
+            zoom: self.zoom,
+            eval: self.eval.attribs,
         });
     }
 
@@ -157,6 +161,18 @@ impl Context {
             for cap in CAPABILITIES {
                 *s.enable_flag(cap) = old.enabled(cap);
             }
+        }
+        if has(GL_EVAL_BIT) {
+            self.eval.attribs = saved.eval;
+        }
+        if has(GL_ENABLE_BIT) {
+            let e = &mut self.eval.attribs;
+            e.map1_enabled = saved.eval.map1_enabled;
+            e.map2_enabled = saved.eval.map2_enabled;
+            e.auto_normal = saved.eval.auto_normal;
+        }
+        if has(GL_PIXEL_MODE_BIT) {
+            self.zoom = saved.zoom;
         }
         if has(GL_LIST_BIT) {
             self.lists.set_base(saved.list_base);

@@ -31,6 +31,16 @@
 //! Where Mesa's behaviour is undefined, litgl picks a safe one: GL_AUTO_NORMAL on a map
 //! of order 1 in u or v reads past Mesa's control points; here the derivative along
 //! that direction is zero, which makes the normal (0, 0, 0).
+//!
+//! Mesa 22.3 quirks not reproduced (measured with its OSMesa): under
+//! GL_COMPILE_AND_EXECUTE Mesa records an evaluator command twice, as itself and as the
+//! glBegin/glVertex/glEnd it expands to, so calling the list draws everything twice
+//! (the same pixels without blending); here it is recorded once. A glMap1/2 compiled
+//! with a stride below k is copied with that stride and runs without error when the
+//! list is called; here the error is reported then, as for any other compiled command.
+//! And a plain glVertex that follows a glEvalCoord with an enabled colour map in the
+//! same glBegin/glEnd gets a stale alpha in Mesa when the current colour came from
+//! glColor3; here it gets the current colour.
 
 use glam::{Vec3, Vec4};
 

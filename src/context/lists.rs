@@ -134,6 +134,10 @@ pub enum Command {
     BlendFunc(GLenum, GLenum),
     /// glStencilFunc.
     StencilFunc(GLenum, i32, u32),
+    /// glDrawPixels, the image unpacked when compiled.
+    DrawImage(Box<super::pixels::Image>),
+    /// glPixelZoom.
+    PixelZoom(f32, f32),
     /// glStencilOp.
     StencilOp([GLenum; 3]),
     /// glStencilMask.
@@ -505,6 +509,8 @@ impl Context {
             C::LineStipple(f, p) => self.line_stipple(*f, *p),
             C::BlendFunc(s, d) => self.blend_func(*s, *d),
             C::StencilFunc(f, r, m) => self.stencil_func(*f, *r, *m),
+            C::DrawImage(i) => self.draw_image((**i).clone()),
+            C::PixelZoom(x, y) => self.pixel_zoom(*x, *y),
             C::StencilOp([a, b, c]) => self.stencil_op(*a, *b, *c),
             C::StencilMask(m) => self.stencil_mask(*m),
             C::ClearStencil(s) => self.clear_stencil(*s),

@@ -13,6 +13,7 @@ mod attrib;
 mod eval;
 mod lighting;
 mod lists;
+mod pixels;
 mod raster;
 
 pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays};
@@ -115,6 +116,7 @@ pub struct Context {
     bitmap_cache: Option<Box<raster::BitmapCache>>,
     lists: lists::DisplayLists,
     arrays: arrays::ClientArrays,
+    zoom: [f32; 2],
     eval: eval::EvalState,
     /// The state as of the last draw or glBitmap (Mesa's last state validation).
     validated: Option<raster::Validated>,
@@ -152,6 +154,7 @@ impl Context {
             bitmap_cache: None,
             lists: lists::DisplayLists::default(),
             arrays: arrays::ClientArrays::default(),
+            zoom: [1.0, 1.0],
             eval: eval::EvalState::default(),
             validated: None,
             ever_bound: false,
@@ -498,11 +501,11 @@ impl Context {
     /// Mesa (`vbo_exec_Rectf`), drawn as one GL_QUADS quad (the spec's polygon looks the
     /// same, every vertex having the current attributes).
     pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
-        if let Err(e) = self.outside_begin_end() {
-            if !self.lists.recording() {
-                self.error(e);
-                return;
-            }
+        if let Err(e) = self.outside_begin_end()
+            && !self.lists.recording()
+        {
+            self.error(e);
+            return;
         }
         self.begin(GL_QUADS);
         self.vertex(x1, y1, 0.0, 1.0);

@@ -1849,6 +1849,37 @@ pub extern "C" fn glClearStencil(s: GLint) {
     with_current("glClearStencil", |c| c.clear_stencil(s))
 }
 
+// ---- Drawing pixels (GL 1.5 §3.6.4) --------------------------------------------------
+
+/// Draws an image at the raster position (GL_RGB, GL_RGBA, GL_LUMINANCE,
+/// GL_LUMINANCE_ALPHA; GL_UNSIGNED_BYTE).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glDrawPixels(
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *const c_void,
+) {
+    with_current("glDrawPixels", |c| {
+        let len = c.draw_pixels_len(width, height, format, type_);
+        let data: &[u8] = if pixels.is_null() || len == 0 || len > isize::MAX as usize {
+            &[]
+        } else {
+            // SAFETY: the caller passes an image of the size the arguments and the unpack
+            // parameters describe, which is `len` bytes (GL 1.5 §3.6.4).
+            unsafe { std::slice::from_raw_parts(pixels.cast::<u8>(), len) }
+        };
+        c.draw_pixels(width, height, format, type_, data)
+    })
+}
+
+/// Sets the zoom factors of glDrawPixels.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
+    with_current("glPixelZoom", |c| c.pixel_zoom(xfactor, yfactor))
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

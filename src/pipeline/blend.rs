@@ -2,8 +2,10 @@
 //! normalized 8-bit arithmetic after the fragment colour has been converted to 8 bits
 //! (`lp_bld_blend_aos.c`, `lp_bld_blend.c`, `lp_bld_arit.c`).
 //!
-//! - A product of two 8-bit values is (t + (t >> 8) + 128) >> 8 with t = a·b, the exact
-//!   rounding of a·b / 255 (`lp_build_mul_norm`); sums and differences saturate.
+//! - A product of two 8-bit values is (t + (t >> 8) + 128) >> 8 with t = a·b
+//!   (`lp_build_mul_norm`): a·b / 255 rounded, except that a few products just above a
+//!   half round down (152 · 229 gives 136, not 137), as in Mesa; sums and differences
+//!   saturate.
 //! - Both terms are always computed and summed, complementary factors included
 //!   (measured: 22.3.6 does not use the single-interpolation shortcut newer llvmpipe
 //!   applies to GL_SRC_ALPHA with GL_ONE_MINUS_SRC_ALPHA; its results would differ by one).
@@ -107,7 +109,7 @@ pub struct Blend {
     pub constant: [u8; 4],
 }
 
-/// a·b / 255 rounded, as llvmpipe's normalized 8-bit multiply computes it.
+/// a·b / 255 as llvmpipe's normalized 8-bit multiply computes it (see the module doc).
 #[inline]
 fn mul(a: u8, b: u8) -> u8 {
     let t = a as u32 * b as u32;
@@ -138,13 +140,18 @@ mod tests {
     use super::*;
 
     #[test]
-    fn normalized_multiply_is_exactly_rounded() {
+    fn normalized_multiply_is_off_by_at_most_half_a_level_and_exact_at_the_ends() {
         for a in 0..=255u32 {
+            assert_eq!(mul(a as u8, 0), 0);
+            assert_eq!(mul(a as u8, 255) as u32, a);
             for b in 0..=255u32 {
-                let want = ((a * b) as f64 / 255.0).round() as u32;
-                assert_eq!(mul(a as u8, b as u8) as u32, want, "{a} * {b}");
+                let exact = (a * b) as f64 / 255.0;
+                let got = mul(a as u8, b as u8) as f64;
+                assert!((got - exact).abs() <= 0.503, "{a} * {b} = {got}, {exact}");
             }
         }
+        // The rounding llvmpipe's formula gives where exact rounding would go up.
+        assert_eq!(mul(152, 229), 136);
     }
 
     #[test]

@@ -410,7 +410,7 @@ fn draw_shaded(
             let mut index = 0usize;
             assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
                 let reset = match mode {
-                    PrimitiveMode::Quads | PrimitiveMode::QuadStrip => index % 2 == 0,
+                    PrimitiveMode::Quads | PrimitiveMode::QuadStrip => index.is_multiple_of(2),
                     PrimitiveMode::Polygon => index == 0,
                     _ => true,
                 };
