@@ -192,6 +192,8 @@ gl_enum! {
         Blend = GL_BLEND,
         /// GL_STENCIL_TEST
         StencilTest = GL_STENCIL_TEST,
+        /// GL_ALPHA_TEST
+        AlphaTest = GL_ALPHA_TEST,
     }
 }
 

@@ -52,6 +52,8 @@ pub fn query(ctx: &Context, pname: GLenum) -> GlResult<QueryValue> {
         GL_ZOOM_X => Ok(QueryValue::floats(&[ctx.zoom()[0]])),
         GL_ZOOM_Y => Ok(QueryValue::floats(&[ctx.zoom()[1]])),
         GL_STENCIL_FUNC => enum_(s.stencil.func.raw()),
+        GL_ALPHA_TEST_FUNC => enum_(s.color.alpha_func.raw()),
+        GL_ALPHA_TEST_REF => Ok(QueryValue::normalized(&[s.color.alpha_ref])),
         GL_STENCIL_REF => ints(&[s.stencil.reference as i64]),
         GL_STENCIL_VALUE_MASK => ints(&[s.stencil.value_mask as i64]),
         GL_STENCIL_FAIL => enum_(s.stencil.ops[0]),

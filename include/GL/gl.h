@@ -2519,6 +2519,11 @@ void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, co
 void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 
 /*
+ Sets the alpha test's comparison and reference value.
+ */
+void glAlphaFunc(GLenum func, GLclampf ref_);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

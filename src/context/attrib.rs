@@ -15,7 +15,7 @@ use crate::types::GLbitfield;
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, for GL_ENABLE_BIT.
-const CAPABILITIES: [Capability; 26] = [
+const CAPABILITIES: [Capability; 27] = [
     Capability::DepthTest,
     Capability::ScissorTest,
     Capability::Dither,
@@ -42,6 +42,7 @@ const CAPABILITIES: [Capability; 26] = [
     Capability::PolygonStipple,
     Capability::Blend,
     Capability::StencilTest,
+    Capability::AlphaTest,
 ];
 
 /// One entry of the attribute stack: the groups saved and the state they were saved from.
@@ -149,6 +150,9 @@ impl Context {
             s.color.blend_func = old.color.blend_func;
             s.color.blend_equation = old.color.blend_equation;
             s.color.blend_color = old.color.blend_color;
+            s.color.alpha_test = old.color.alpha_test;
+            s.color.alpha_func = old.color.alpha_func;
+            s.color.alpha_ref = old.color.alpha_ref;
         }
         if has(GL_HINT_BIT) {
             s.hints = old.hints;

@@ -140,6 +140,8 @@ pub enum Command {
     PixelZoom(f32, f32),
     /// glStencilOp.
     StencilOp([GLenum; 3]),
+    /// glAlphaFunc.
+    AlphaFunc(GLenum, f32),
     /// glStencilMask.
     StencilMask(u32),
     /// glClearStencil.
@@ -512,6 +514,7 @@ impl Context {
             C::DrawImage(i) => self.draw_image((**i).clone()),
             C::PixelZoom(x, y) => self.pixel_zoom(*x, *y),
             C::StencilOp([a, b, c]) => self.stencil_op(*a, *b, *c),
+            C::AlphaFunc(f, r) => self.alpha_func(*f, *r),
             C::StencilMask(m) => self.stencil_mask(*m),
             C::ClearStencil(s) => self.clear_stencil(*s),
             C::BlendEquation(m) => self.blend_equation(*m),

@@ -226,7 +226,7 @@ impl Context {
                 .batch
                 .vertices()
                 .first()
-                .map(|v| pipeline::fragment::unorm8x4(v.color.to_array()));
+                .map(|v| (pipeline::fragment::unorm8x4(v.color.to_array()), v.color.w));
         }
         pipeline::draw_batch(&ds, &mut self.fb, &self.batch, &mut self.scratch);
         self.batch.clear();
@@ -431,6 +431,24 @@ impl Context {
         } else {
             c.clamp(Vec4::ZERO, Vec4::ONE)
         };
+    }
+
+    /// glAlphaFunc (the reference value is clamped to [0, 1]).
+    pub fn alpha_func(&mut self, func: GLenum, reference: f32) {
+        record!(self, Command::AlphaFunc(func, reference));
+        let r = (|| {
+            self.outside_begin_end()?;
+            let f = DepthFunc::try_from(func)?;
+            self.flush_vertices();
+            self.state.color.alpha_func = f;
+            self.state.color.alpha_ref = if reference > 0.0 {
+                reference.min(1.0)
+            } else {
+                0.0
+            };
+            Ok(())
+        })();
+        self.check(r);
     }
 
     /// glStencilFunc.

@@ -375,6 +375,9 @@ impl Context {
         // offset ½ (the vertex code's fused multiply-add).
         let z = fma(spot.z * 2.0 - 1.0, 0.5, 0.5);
         let fragment = FragmentState::new(&state, &self.fb);
+        if !fragment.alpha_passes(spot.color.w) {
+            return;
+        }
         let fb_height = self.fb.height() as i64;
         let mut target = Target::new(&mut self.fb, &fragment);
         let rect = target.clip_rect();

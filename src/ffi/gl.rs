@@ -1880,6 +1880,12 @@ pub extern "C" fn glPixelZoom(xfactor: GLfloat, yfactor: GLfloat) {
     with_current("glPixelZoom", |c| c.pixel_zoom(xfactor, yfactor))
 }
 
+/// Sets the alpha test's comparison and reference value.
+#[unsafe(no_mangle)]
+pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
+    with_current("glAlphaFunc", |c| c.alpha_func(func, ref_))
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

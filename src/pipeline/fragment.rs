@@ -31,6 +31,8 @@ pub struct FragmentState {
     pub blend: Option<super::blend::Blend>,
     /// GL_STENCIL_TEST, when enabled and there is a stencil buffer.
     pub stencil: Option<Stencil>,
+    /// GL_ALPHA_TEST: the comparison and the reference value in [0, 1].
+    pub alpha_test: Option<(DepthFunc, f32)>,
 }
 
 /// The stencil test of a batch (GL 1.5 §4.1.5), on an 8-bit stencil buffer.
@@ -79,6 +81,29 @@ impl Stencil {
 }
 
 impl FragmentState {
+    /// The alpha test of a fragment whose alpha (before conversion to 8 bits) is `a`.
+    /// Following Mesa (measured): llvmpipe tests the alpha after its conversion to the
+    /// colour buffer's 8 bits, against the reference converted the same way.
+    #[inline]
+    pub fn alpha_passes(&self, a: f32) -> bool {
+        match self.alpha_test {
+            None => true,
+            Some((func, r)) => {
+                let (a, r) = (unorm8(a), unorm8(r));
+                match func {
+                    DepthFunc::Never => false,
+                    DepthFunc::Less => a < r,
+                    DepthFunc::Equal => a == r,
+                    DepthFunc::Lequal => a <= r,
+                    DepthFunc::Greater => a > r,
+                    DepthFunc::Notequal => a != r,
+                    DepthFunc::Gequal => a >= r,
+                    DepthFunc::Always => true,
+                }
+            }
+        }
+    }
+
     /// Reads the fragment state from `state` for drawing into `fb`.
     pub fn new(state: &State, fb: &Framebuffer) -> FragmentState {
         let has_depth = fb.depth_bits() > 0;
@@ -89,6 +114,10 @@ impl FragmentState {
             depth_max: fb.depth_max() as f32,
             color_mask: state.color.color_mask,
             blend: blend_state(state),
+            alpha_test: state
+                .color
+                .alpha_test
+                .then_some((state.color.alpha_func, state.color.alpha_ref)),
             stencil: (state.stencil.test && fb.has_stencil()).then(|| Stencil::new(&state.stencil)),
             polygon_stipple: state.raster.polygon_stipple.then(|| {
                 // GL counts the pattern's rows from the bottom of the window; storage row
@@ -249,6 +278,12 @@ pub struct RowMut<'r> {
 }
 
 impl RowMut<'_> {
+    /// The alpha test of a fragment whose unconverted alpha is `a`.
+    #[inline]
+    pub fn alpha_passes(&self, a: f32) -> bool {
+        self.state.alpha_passes(a)
+    }
+
     /// Whether a polygon's fragment at column `x` passes the polygon stipple.
     #[inline]
     pub fn stipple_passes(&self, x: usize) -> bool {

@@ -117,7 +117,7 @@ pub struct DrawState {
     pub line_width: f32,
     /// Unlit batches whose colour is not a per-vertex attribute: that colour, for every
     /// fragment (see `Batch::color_varying`).
-    pub constant_color: Option<[u8; 4]>,
+    pub constant_color: Option<([u8; 4], f32)>,
     /// GL_LINE_STIPPLE: the pattern and its repeat factor.
     pub stipple: Option<(u16, i32)>,
 }
@@ -347,13 +347,12 @@ fn with_shadings<R>(
     }
     let make = |front: bool| {
         let (primary, secondary) = ds.color_slots(front);
-        if let Some(c) = ds.constant_color {
-            Shading::Flat(c)
+        if let Some((c, a)) = ds.constant_color {
+            Shading::Flat(c, a)
         } else if ds.flat {
-            Shading::Flat(raster::point::vertex_color(
-                provoking,
-                &Shading::Smooth { primary, secondary },
-            ))
+            let (c, a) =
+                raster::point::vertex_color(provoking, &Shading::Smooth { primary, secondary });
+            Shading::Flat(c, a)
         } else {
             Shading::Smooth { primary, secondary }
         }

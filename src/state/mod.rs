@@ -186,6 +186,12 @@ pub struct ColorBufferState {
     pub blend_equation: GLenum,
     /// GL_BLEND_COLOR, clamped to [0, 1]. Default: (0, 0, 0, 0).
     pub blend_color: Vec4,
+    /// GL_ALPHA_TEST. Default: off.
+    pub alpha_test: bool,
+    /// GL_ALPHA_TEST_FUNC. Default: GL_ALWAYS.
+    pub alpha_func: DepthFunc,
+    /// GL_ALPHA_TEST_REF, clamped to [0, 1]. Default: 0.
+    pub alpha_ref: f32,
 }
 
 impl Default for ColorBufferState {
@@ -200,6 +206,9 @@ impl Default for ColorBufferState {
             blend_func: [crate::consts::GL_ONE, crate::consts::GL_ZERO],
             blend_equation: crate::consts::GL_FUNC_ADD,
             blend_color: Vec4::ZERO,
+            alpha_test: false,
+            alpha_func: DepthFunc::Always,
+            alpha_ref: 0.0,
         }
     }
 }
@@ -304,4 +313,5 @@ capability_flags! {
     PolygonStipple => raster.polygon_stipple,
     Blend => color.blend,
     StencilTest => stencil.test,
+    AlphaTest => color.alpha_test,
 }

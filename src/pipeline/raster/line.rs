@@ -231,8 +231,13 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
     let z = setup.plane(a.z, b.z);
     let q = setup.plane(a.inv_w, b.inv_w);
     let channel = |slot: usize| setup.plane(a.attr[slot] * a.inv_w, b.attr[slot] * b.inv_w);
+    if let Shading::Flat(_, a) = *shading
+        && !target.state.alpha_passes(a)
+    {
+        return;
+    }
     let planes: Vec<FloatPlane> = match *shading {
-        Shading::Flat(_) => Vec::new(),
+        Shading::Flat(..) => Vec::new(),
         Shading::Smooth { primary, secondary } => {
             let mut v: Vec<FloatPlane> = (0..4).map(|k| channel(primary + k)).collect();
             if let Some(s) = secondary {
@@ -250,29 +255,31 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
         let fy = py as f32;
         for px in x0..=x1 {
             let fx = px as f32;
-            if !row.depth_test(px as usize, z.at(fx, fy) + 0.0) {
-                continue;
-            }
-            let c = match *shading {
-                Shading::Flat(c) => c,
+            let (c, a) = match *shading {
+                Shading::Flat(c, a) => (c, a),
                 Shading::Smooth { secondary, .. } => {
                     let oow = 1.0 / q.at(fx, fy);
-                    std::array::from_fn(|k| {
+                    let c: [f32; 4] = std::array::from_fn(|k| {
                         let mut c = planes[k].at(fx, fy) * oow;
                         if secondary.is_some() {
                             c += planes[4 + k].at(fx, fy) * oow;
                         }
-                        unorm8(c)
-                    })
+                        c
+                    });
+                    (c.map(unorm8), c[3])
                 }
                 Shading::PerFragment(shade, _) => {
                     let oow = 1.0 / q.at(fx, fy);
                     for (v, p) in attr.iter_mut().zip(&planes) {
                         *v = p.at(fx, fy) * oow;
                     }
-                    shade(&attr).map(unorm8)
+                    let c = shade(&attr);
+                    (c.map(unorm8), c[3])
                 }
             };
+            if !row.alpha_passes(a) || !row.depth_test(px as usize, z.at(fx, fy) + 0.0) {
+                continue;
+            }
             row.write_color(px as usize, c);
         }
     });

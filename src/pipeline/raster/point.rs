@@ -23,18 +23,19 @@ pub fn point_width(size: f32) -> i64 {
 /// The colour of a point from its shading: a smooth colour makes a round trip through
 /// 1/w, as llvmpipe's perspective interpolation of a point's constant plane does
 /// ((c·q)·(1/q)); a flat one is the colour itself.
-pub fn point_color(w: &WinVertex, shading: &Shading) -> [u8; 4] {
+pub fn point_color(w: &WinVertex, shading: &Shading) -> ([u8; 4], f32) {
     match *shading {
         Shading::Smooth { primary, secondary } => {
             let q = w.inv_w;
             let oow = 1.0 / q;
-            std::array::from_fn(|k| {
+            let c: [f32; 4] = std::array::from_fn(|k| {
                 let mut c = (w.attr[primary + k] * q) * oow;
                 if let Some(s) = secondary {
                     c += (w.attr[s + k] * q) * oow;
                 }
-                unorm8(c)
-            })
+                c
+            });
+            (c.map(unorm8), c[3])
         }
         _ => vertex_color(w, shading),
     }
@@ -42,15 +43,16 @@ pub fn point_color(w: &WinVertex, shading: &Shading) -> [u8; 4] {
 
 /// The colour of a flat-shaded primitive from its provoking vertex: the colour itself,
 /// converted directly (primary plus secondary when there is one).
-pub fn vertex_color(w: &WinVertex, shading: &Shading) -> [u8; 4] {
-    match *shading {
-        Shading::Flat(c) => c,
+pub fn vertex_color(w: &WinVertex, shading: &Shading) -> ([u8; 4], f32) {
+    let c: [f32; 4] = match *shading {
+        Shading::Flat(c, a) => return (c, a),
         Shading::Smooth { primary, secondary } => std::array::from_fn(|k| {
             let s = secondary.map_or(0.0, |s| w.attr[s + k]);
-            unorm8(w.attr[primary + k] + s)
+            w.attr[primary + k] + s
         }),
-        Shading::PerFragment(shade, _) => shade(&w.attr).map(unorm8),
-    }
+        Shading::PerFragment(shade, _) => shade(&w.attr),
+    };
+    (c.map(unorm8), c[3])
 }
 
 /// Rasterizes one point of `size` pixels at `w`.
@@ -72,7 +74,10 @@ pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shadi
     };
     let (x0, y0) = (first(xs), first(ys));
     let clip = target.clip_rect();
-    let c = point_color(w, shading);
+    let (c, a) = point_color(w, shading);
+    if !target.state.alpha_passes(a) {
+        return;
+    }
     for py in y0.max(clip.y0 as i64)..(y0 + width).min(clip.y1 as i64) {
         let Some(mut row) = target.row(py) else {
             continue;

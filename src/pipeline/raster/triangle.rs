@@ -115,8 +115,9 @@ impl PlaneSetup {
 
 /// How a triangle's fragments get their colour, for one facing.
 pub enum Shading<'a> {
-    /// One colour for every fragment (flat shading).
-    Flat([u8; 4]),
+    /// One colour for every fragment (flat shading), and its alpha before conversion (for
+    /// the alpha test).
+    Flat([u8; 4], f32),
     /// The colour in attribute slots `primary..primary + 4`, plus the secondary colour in
     /// `secondary..secondary + 4` if given, interpolated perspective-correctly.
     Smooth {
@@ -225,7 +226,12 @@ pub fn draw_triangle(
     // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
     let z_const = z.plane.is_constant().then(|| z.at(0.0, 0.0));
     let flat_color = match *shading {
-        Shading::Flat(c) => Some(c),
+        Shading::Flat(c, a) => {
+            if !target.state.alpha_passes(a) {
+                return;
+            }
+            Some(c)
+        }
         Shading::Smooth { primary, secondary } => {
             let q = setup.plane(w);
             let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
@@ -235,18 +241,23 @@ pub fn draw_triangle(
             let constant = q.is_constant()
                 && prim.iter().all(FloatPlane::is_constant)
                 && sec.iter().flatten().all(FloatPlane::is_constant);
-            let color_at = |fx: f32, fy: f32| -> [u8; 4] {
+            let color_at = |fx: f32, fy: f32| -> ([u8; 4], f32) {
                 let oow = 1.0 / q.at(fx, fy);
-                std::array::from_fn(|k| {
+                let c: [f32; 4] = std::array::from_fn(|k| {
                     let mut c = prim[k].at(fx, fy) * oow;
                     if let Some(sec) = &sec {
                         c += sec[k].at(fx, fy) * oow;
                     }
-                    unorm8(c)
-                })
+                    c
+                });
+                (c.map(unorm8), c[3])
             };
             if constant {
-                Some(color_at(0.0, 0.0))
+                let (c, a) = color_at(0.0, 0.0);
+                if !target.state.alpha_passes(a) {
+                    return;
+                }
+                Some(c)
             } else {
                 for_each_span(&edges, bounds, |py, x0, x1| {
                     let Some(mut row) = target.row(py) else {
@@ -255,10 +266,12 @@ pub fn draw_triangle(
                     let fy = py as f32;
                     for px in x0..=x1 {
                         let fx = px as f32;
+                        let (c, a) = color_at(fx, fy);
                         if row.stipple_passes(px as usize)
+                            && row.alpha_passes(a)
                             && row.depth_test(px as usize, z.at(fx, fy))
                         {
-                            row.write_color(px as usize, color_at(fx, fy));
+                            row.write_color(px as usize, c);
                         }
                     }
                 });
@@ -278,16 +291,17 @@ pub fn draw_triangle(
                 let fy = py as f32;
                 for px in x0..=x1 {
                     let fx = px as f32;
-                    if !row.stipple_passes(px as usize)
-                        || !row.depth_test(px as usize, z.at(fx, fy))
-                    {
+                    if !row.stipple_passes(px as usize) {
                         continue;
                     }
                     let oow = 1.0 / q.at(fx, fy);
                     for (a, p) in attr.iter_mut().zip(&planes) {
                         *a = p.at(fx, fy) * oow;
                     }
-                    row.write_color(px as usize, shade(&attr).map(unorm8));
+                    let c = shade(&attr);
+                    if row.alpha_passes(c[3]) && row.depth_test(px as usize, z.at(fx, fy)) {
+                        row.write_color(px as usize, c.map(unorm8));
+                    }
                 }
             });
             None
@@ -325,7 +339,7 @@ mod tests {
         cull: None,
         front_ccw: true,
     };
-    const WHITE: Shading<'static> = Shading::Flat([255; 4]);
+    const WHITE: Shading<'static> = Shading::Flat([255; 4], 1.0);
 
     fn fragment_state(fb: &Framebuffer) -> FragmentState {
         FragmentState {
