@@ -351,6 +351,7 @@ mod tests {
             polygon_stipple: None,
             blend: None,
             stencil: None,
+            alpha_test: None,
         }
     }
 
