@@ -194,6 +194,8 @@ gl_enum! {
         StencilTest = GL_STENCIL_TEST,
         /// GL_ALPHA_TEST
         AlphaTest = GL_ALPHA_TEST,
+        /// GL_FOG
+        Fog = GL_FOG,
     }
 }
 

@@ -2524,6 +2524,26 @@ void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
 void glAlphaFunc(GLenum func, GLclampf ref_);
 
 /*
+ Sets a single-valued fog parameter.
+ */
+void glFogf(GLenum pname, GLfloat param);
+
+/*
+ Sets a single-valued fog parameter from an integer.
+ */
+void glFogi(GLenum pname, GLint param);
+
+/*
+ Sets a fog parameter from an array (four values for GL_FOG_COLOR).
+ */
+void glFogfv(GLenum pname, const GLfloat *params);
+
+/*
+ Sets a fog parameter from an integer array (colours map [-2^31, 2^31-1] to [-1, 1]).
+ */
+void glFogiv(GLenum pname, const GLint *params);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

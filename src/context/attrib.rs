@@ -15,7 +15,7 @@ use crate::types::GLbitfield;
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, for GL_ENABLE_BIT.
-const CAPABILITIES: [Capability; 27] = [
+const CAPABILITIES: [Capability; 28] = [
     Capability::DepthTest,
     Capability::ScissorTest,
     Capability::Dither,
@@ -43,6 +43,7 @@ const CAPABILITIES: [Capability; 27] = [
     Capability::Blend,
     Capability::StencilTest,
     Capability::AlphaTest,
+    Capability::Fog,
 ];
 
 /// One entry of the attribute stack: the groups saved and the state they were saved from.
@@ -129,6 +130,9 @@ impl Context {
         }
         if has(GL_DEPTH_BUFFER_BIT) {
             s.depth = old.depth;
+        }
+        if has(GL_FOG_BIT) {
+            s.fog = old.fog;
         }
         if has(GL_STENCIL_BUFFER_BIT) {
             s.stencil = old.stencil;

@@ -142,6 +142,8 @@ pub enum Command {
     StencilOp([GLenum; 3]),
     /// glAlphaFunc.
     AlphaFunc(GLenum, f32),
+    /// glFog.
+    Fog(GLenum, Vec<f32>),
     /// glStencilMask.
     StencilMask(u32),
     /// glClearStencil.
@@ -515,6 +517,7 @@ impl Context {
             C::PixelZoom(x, y) => self.pixel_zoom(*x, *y),
             C::StencilOp([a, b, c]) => self.stencil_op(*a, *b, *c),
             C::AlphaFunc(f, r) => self.alpha_func(*f, *r),
+            C::Fog(p, v) => self.fog(*p, v),
             C::StencilMask(m) => self.stencil_mask(*m),
             C::ClearStencil(s) => self.clear_stencil(*s),
             C::BlendEquation(m) => self.blend_equation(*m),

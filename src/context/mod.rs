@@ -222,11 +222,10 @@ impl Context {
         if ds.lighting.is_none() && !self.batch.color_varying() {
             // The colour is the same current value for every vertex: Mesa's fragment
             // program reads it as a constant, so it is never interpolated.
-            ds.constant_color = self
-                .batch
-                .vertices()
-                .first()
-                .map(|v| (pipeline::fragment::unorm8x4(v.color.to_array()), v.color.w));
+            ds.constant_color = self.batch.vertices().first().map(|v| {
+                let c = v.color.clamp(Vec4::ZERO, Vec4::ONE).to_array();
+                (pipeline::fragment::unorm8x4(c), c)
+            });
         }
         pipeline::draw_batch(&ds, &mut self.fb, &self.batch, &mut self.scratch);
         self.batch.clear();
@@ -431,6 +430,41 @@ impl Context {
         } else {
             c.clamp(Vec4::ZERO, Vec4::ONE)
         };
+    }
+
+    /// glFog{f,i}[v]: `params` holds one value, or four for GL_FOG_COLOR.
+    pub fn fog(&mut self, pname: GLenum, params: &[f32]) {
+        record!(self, Command::Fog(pname, params.to_vec()));
+        let r = (|| {
+            self.outside_begin_end()?;
+            let v = *params.first().ok_or(GlError::InvalidEnum)?;
+            let f = &mut self.state.fog;
+            let mut next = *f;
+            match pname {
+                GL_FOG_MODE => match v as GLenum {
+                    m @ (GL_LINEAR | GL_EXP | GL_EXP2) if v == m as f32 => next.mode = m,
+                    _ => return Err(GlError::InvalidEnum),
+                },
+                GL_FOG_DENSITY if v < 0.0 => return Err(GlError::InvalidValue),
+                GL_FOG_DENSITY => next.density = v,
+                GL_FOG_START => next.start = v,
+                GL_FOG_END => next.end = v,
+                GL_FOG_INDEX => next.index = v,
+                GL_FOG_COLOR if params.len() >= 4 => {
+                    let c = Vec4::new(params[0], params[1], params[2], params[3]);
+                    next.color = if c.is_nan() {
+                        Vec4::ZERO
+                    } else {
+                        c.clamp(Vec4::ZERO, Vec4::ONE)
+                    };
+                }
+                _ => return Err(GlError::InvalidEnum),
+            }
+            self.flush_vertices();
+            self.state.fog = next;
+            Ok(())
+        })();
+        self.check(r);
     }
 
     /// glAlphaFunc (the reference value is clamped to [0, 1]).

@@ -1886,6 +1886,56 @@ pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
     with_current("glAlphaFunc", |c| c.alpha_func(func, ref_))
 }
 
+// ---- Fog (GL 1.5 §3.10) --------------------------------------------------------------
+
+/// The number of values glFog{f,i}v reads for `pname`.
+fn fog_count(pname: GLenum) -> usize {
+    if pname == GL_FOG_COLOR { 4 } else { 1 }
+}
+
+/// Sets a single-valued fog parameter.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
+    with_current("glFogf", |c| {
+        if pname == GL_FOG_COLOR {
+            c.report_invalid_enum();
+        } else {
+            c.fog(pname, &[param])
+        }
+    })
+}
+
+/// Sets a single-valued fog parameter from an integer.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
+    glFogf(pname, param as GLfloat)
+}
+
+/// Sets a fog parameter from an array (four values for GL_FOG_COLOR).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
+    let n = fog_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        with_current("glFogfv", |c| c.fog(pname, &v[..n]))
+    }
+}
+
+/// Sets a fog parameter from an integer array (colours map [-2^31, 2^31-1] to [-1, 1]).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
+    let n = fog_count(pname);
+    // SAFETY: the caller passes NULL or as many values as `pname` takes.
+    if let Some(v) = unsafe { read_params(params, n) } {
+        let f: Vec<f32> = if pname == GL_FOG_COLOR {
+            v[..n].iter().map(|&x| cc::from_i32(x)).collect()
+        } else {
+            v[..n].iter().map(|&x| x as f32).collect()
+        };
+        with_current("glFogiv", |c| c.fog(pname, &f))
+    }
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

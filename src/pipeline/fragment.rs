@@ -33,6 +33,62 @@ pub struct FragmentState {
     pub stencil: Option<Stencil>,
     /// GL_ALPHA_TEST: the comparison and the reference value in [0, 1].
     pub alpha_test: Option<(DepthFunc, f32)>,
+    /// GL_FOG.
+    pub fog: Option<Fog>,
+}
+
+/// Fog as Mesa's fixed-function fragment program computes it per fragment from the
+/// interpolated eye-space z (`STATE_FOG_PARAMS_OPTIMIZED`): GL_LINEAR
+/// f = clamp(|z|·(−1/(end − start)) + end/(end − start)), GL_EXP f = 2^−(|z|·d/ln 2),
+/// GL_EXP2 f = 2^−((z·d/√ln 2)²), then colour = fog + f·(colour − fog) for red, green
+/// and blue. (llvmpipe's 2^x is a polynomial; litgl's is the exact one, which may round
+/// a colour one level apart.)
+#[derive(Clone, Copy, Debug)]
+pub struct Fog {
+    mode: GLenum,
+    params: [f32; 4],
+    color: [f32; 3],
+}
+
+impl Fog {
+    fn new(f: &crate::state::FogState) -> Fog {
+        let scale = if f.end == f.start {
+            1.0
+        } else {
+            -1.0 / (f.end - f.start)
+        };
+        Fog {
+            mode: f.mode,
+            params: [
+                scale,
+                f.end * -scale,
+                f.density * std::f32::consts::LOG2_E,
+                f.density * (1.0 / std::f32::consts::LN_2.sqrt()),
+            ],
+            color: [f.color.x, f.color.y, f.color.z],
+        }
+    }
+
+    /// The colour `c` of a fragment at eye-space depth `z`, fogged.
+    #[inline]
+    pub fn apply(&self, c: [f32; 4], z: f32) -> [f32; 4] {
+        use crate::consts::*;
+        let p = &self.params;
+        let f = match self.mode {
+            GL_LINEAR => super::fma(z.abs(), p[0], p[1]),
+            GL_EXP => (-(z.abs() * p[2])).exp2(),
+            _ => {
+                let t = z * p[3];
+                (-(t * t)).exp2()
+            }
+        };
+        let f = if f > 0.0 { f.min(1.0) } else { 0.0 };
+        let mut out = c;
+        for k in 0..3 {
+            out[k] = super::fma(f, c[k] - self.color[k], self.color[k]);
+        }
+        out
+    }
 }
 
 /// The stencil test of a batch (GL 1.5 §4.1.5), on an 8-bit stencil buffer.
@@ -114,6 +170,7 @@ impl FragmentState {
             depth_max: fb.depth_max() as f32,
             color_mask: state.color.color_mask,
             blend: blend_state(state),
+            fog: state.fog.enabled.then(|| Fog::new(&state.fog)),
             alpha_test: state
                 .color
                 .alpha_test

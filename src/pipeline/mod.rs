@@ -117,9 +117,13 @@ pub struct DrawState {
     pub line_width: f32,
     /// Unlit batches whose colour is not a per-vertex attribute: that colour, for every
     /// fragment (see `Batch::color_varying`).
-    pub constant_color: Option<([u8; 4], f32)>,
+    pub constant_color: Option<([u8; 4], [f32; 4])>,
     /// GL_LINE_STIPPLE: the pattern and its repeat factor.
     pub stipple: Option<(u16, i32)>,
+    /// GL_FOG: vertices carry their eye-space z in `slots::FOG`.
+    pub fog: bool,
+    /// The modelview matrix (for the fog coordinate of unlit vertices).
+    pub modelview: Mat4,
 }
 
 impl DrawState {
@@ -132,7 +136,9 @@ impl DrawState {
         let phong = (lighting.is_some() && r.shade_model == ShadeModel::Phong).then_some(());
         let two_sided = lighting.is_some() && l.model.two_side;
         let separate_specular = lighting.as_ref().is_some_and(|v| v.setup.separate_specular);
-        let attrs = if phong.is_some() {
+        let attrs = if state.fog.enabled {
+            slots::FOG + 1
+        } else if phong.is_some() {
             slots::PHONG_COUNT
         } else if separate_specular {
             slots::BACK_SECONDARY + 4
@@ -183,6 +189,8 @@ impl DrawState {
             stipple: r
                 .line_stipple
                 .then_some((r.stipple_pattern, r.stipple_repeat)),
+            fog: state.fog.enabled,
+            modelview: *t.modelview.top(),
         }
     }
 
@@ -347,12 +355,13 @@ fn with_shadings<R>(
     }
     let make = |front: bool| {
         let (primary, secondary) = ds.color_slots(front);
-        if let Some((c, a)) = ds.constant_color {
-            Shading::Flat(c, a)
+        if let Some((c, cf)) = ds.constant_color {
+            Shading::Flat(c, cf)
         } else if ds.flat {
-            let (c, a) =
-                raster::point::vertex_color(provoking, &Shading::Smooth { primary, secondary });
-            Shading::Flat(c, a)
+            let cf: [f32; 4] = std::array::from_fn(|k| {
+                provoking.attr[primary + k] + secondary.map_or(0.0, |s| provoking.attr[s + k])
+            });
+            Shading::Flat(cf.map(fragment::unorm8), cf)
         } else {
             Shading::Smooth { primary, secondary }
         }

@@ -35,6 +35,8 @@ pub mod slots {
     pub const COLOR: usize = 6;
     /// Phong shading: the number of slots used.
     pub const PHONG_COUNT: usize = 10;
+    /// With fog: the eye-space z the fog coordinate comes from.
+    pub const FOG: usize = 16;
 }
 
 /// A vertex after vertex processing: clip coordinates, the clip test's outcome, and
@@ -202,6 +204,9 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
             let clip = transform_point(&ds.mvp, v.position);
             let mut attr = [0.0; MAX_ATTRS];
             put(&mut attr, slots::FRONT, v.color.as_dvec4());
+            if ds.fog {
+                attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
+            }
             *o = finish(ds, clip, attr);
         }
         return;
@@ -237,6 +242,9 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
         let eye = lit.eye_position(v.position);
         let n = lit.eye_normal(v.normal);
         let mut attr = [0.0; MAX_ATTRS];
+        if ds.fog {
+            attr[slots::FOG] = eye[2] as f32;
+        }
         if ds.phong.is_some() {
             for k in 0..3 {
                 attr[slots::NORMAL + k] = n[k] as f32;

@@ -26,7 +26,7 @@ pub struct WinVertex {
 }
 
 /// The number of attribute slots a vertex carries.
-pub const MAX_ATTRS: usize = 16;
+pub const MAX_ATTRS: usize = 17;
 
 /// A vertex's attributes.
 pub type Attributes = [f32; MAX_ATTRS];

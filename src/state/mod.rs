@@ -130,6 +130,39 @@ impl Default for DepthState {
     }
 }
 
+/// Fog (GL 1.5 §3.10, table 6.10).
+#[derive(Clone, Copy, Debug)]
+pub struct FogState {
+    /// GL_FOG. Default: off.
+    pub enabled: bool,
+    /// GL_FOG_MODE. Default: GL_EXP.
+    pub mode: GLenum,
+    /// GL_FOG_DENSITY. Default: 1.
+    pub density: f32,
+    /// GL_FOG_START. Default: 0.
+    pub start: f32,
+    /// GL_FOG_END. Default: 1.
+    pub end: f32,
+    /// GL_FOG_COLOR, clamped to [0, 1]. Default: (0, 0, 0, 0).
+    pub color: Vec4,
+    /// GL_FOG_INDEX. Default: 0.
+    pub index: f32,
+}
+
+impl Default for FogState {
+    fn default() -> Self {
+        FogState {
+            enabled: false,
+            mode: crate::consts::GL_EXP,
+            density: 1.0,
+            start: 0.0,
+            end: 1.0,
+            color: Vec4::ZERO,
+            index: 0.0,
+        }
+    }
+}
+
 /// The stencil test and buffer state (GL 1.5 tables 6.17, 6.18).
 #[derive(Clone, Copy, Debug)]
 pub struct StencilState {
@@ -262,6 +295,8 @@ pub struct State {
     pub lighting: LightingState,
     /// The stencil test.
     pub stencil: StencilState,
+    /// Fog.
+    pub fog: FogState,
 }
 
 /// Maps each capability to the flag that holds it, once for shared and once for
@@ -314,4 +349,5 @@ capability_flags! {
     Blend => color.blend,
     StencilTest => stencil.test,
     AlphaTest => color.alpha_test,
+    Fog => fog.enabled,
 }

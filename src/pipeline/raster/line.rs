@@ -231,8 +231,8 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
     let z = setup.plane(a.z, b.z);
     let q = setup.plane(a.inv_w, b.inv_w);
     let channel = |slot: usize| setup.plane(a.attr[slot] * a.inv_w, b.attr[slot] * b.inv_w);
-    if let Shading::Flat(_, a) = *shading
-        && !target.state.alpha_passes(a)
+    if let Shading::Flat(_, cf) = *shading
+        && !target.state.alpha_passes(cf[3])
     {
         return;
     }
@@ -247,6 +247,8 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
         }
         Shading::PerFragment(_, count) => (0..count.min(MAX_ATTRS)).map(channel).collect(),
     };
+    let fog = target.state.fog;
+    let fog_plane = fog.map(|_| channel(crate::pipeline::slots::FOG));
     let mut attr = [0.0f32; MAX_ATTRS];
     for_each_span(&edges, bounds, |py, x0, x1| {
         let Some(mut row) = target.row(py) else {
@@ -255,28 +257,31 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
         let fy = py as f32;
         for px in x0..=x1 {
             let fx = px as f32;
-            let (c, a) = match *shading {
-                Shading::Flat(c, a) => (c, a),
+            let cf: [f32; 4] = match *shading {
+                Shading::Flat(_, cf) => cf,
                 Shading::Smooth { secondary, .. } => {
                     let oow = 1.0 / q.at(fx, fy);
-                    let c: [f32; 4] = std::array::from_fn(|k| {
+                    std::array::from_fn(|k| {
                         let mut c = planes[k].at(fx, fy) * oow;
                         if secondary.is_some() {
                             c += planes[4 + k].at(fx, fy) * oow;
                         }
                         c
-                    });
-                    (c.map(unorm8), c[3])
+                    })
                 }
                 Shading::PerFragment(shade, _) => {
                     let oow = 1.0 / q.at(fx, fy);
                     for (v, p) in attr.iter_mut().zip(&planes) {
                         *v = p.at(fx, fy) * oow;
                     }
-                    let c = shade(&attr);
-                    (c.map(unorm8), c[3])
+                    shade(&attr)
                 }
             };
+            let cf = match (&fog, &fog_plane) {
+                (Some(f), Some(p)) => f.apply(cf, p.at(fx, fy) * (1.0 / q.at(fx, fy))),
+                _ => cf,
+            };
+            let (c, a) = (cf.map(unorm8), cf[3]);
             if !row.alpha_passes(a) || !row.depth_test(px as usize, z.at(fx, fy) + 0.0) {
                 continue;
             }

@@ -45,7 +45,7 @@ pub fn point_color(w: &WinVertex, shading: &Shading) -> ([u8; 4], f32) {
 /// converted directly (primary plus secondary when there is one).
 pub fn vertex_color(w: &WinVertex, shading: &Shading) -> ([u8; 4], f32) {
     let c: [f32; 4] = match *shading {
-        Shading::Flat(c, a) => return (c, a),
+        Shading::Flat(c, cf) => return (c, cf[3]),
         Shading::Smooth { primary, secondary } => std::array::from_fn(|k| {
             let s = secondary.map_or(0.0, |s| w.attr[s + k]);
             w.attr[primary + k] + s
@@ -74,9 +74,28 @@ pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shadi
     };
     let (x0, y0) = (first(xs), first(ys));
     let clip = target.clip_rect();
-    let (c, a) = point_color(w, shading);
+    let (mut c, a) = point_color(w, shading);
     if !target.state.alpha_passes(a) {
         return;
+    }
+    if let Some(fog) = target.state.fog {
+        // The point's colour and fog coordinate are constant over it, each through the
+        // perspective round trip (v·q)·(1/q).
+        let q = w.inv_w;
+        let oow = 1.0 / q;
+        let cf: [f32; 4] = match *shading {
+            Shading::Flat(_, cf) => cf,
+            Shading::Smooth { primary, secondary } => std::array::from_fn(|k| {
+                let mut c = (w.attr[primary + k] * q) * oow;
+                if let Some(s) = secondary {
+                    c += (w.attr[s + k] * q) * oow;
+                }
+                c
+            }),
+            Shading::PerFragment(shade, _) => shade(&w.attr),
+        };
+        let z = (w.attr[crate::pipeline::slots::FOG] * q) * oow;
+        c = fog.apply(cf, z).map(unorm8);
     }
     for py in y0.max(clip.y0 as i64)..(y0 + width).min(clip.y1 as i64) {
         let Some(mut row) = target.row(py) else {

@@ -115,9 +115,9 @@ impl PlaneSetup {
 
 /// How a triangle's fragments get their colour, for one facing.
 pub enum Shading<'a> {
-    /// One colour for every fragment (flat shading), and its alpha before conversion (for
-    /// the alpha test).
-    Flat([u8; 4], f32),
+    /// One colour for every fragment (flat shading), in 8 bits and as it was before the
+    /// conversion (for the alpha test and fog).
+    Flat([u8; 4], [f32; 4]),
     /// The colour in attribute slots `primary..primary + 4`, plus the secondary colour in
     /// `secondary..secondary + 4` if given, interpolated perspective-correctly.
     Smooth {
@@ -225,9 +225,13 @@ pub fn draw_triangle(
     // A plane with zero slopes evaluates to its a0 exactly at every pixel
     // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
     let z_const = z.plane.is_constant().then(|| z.at(0.0, 0.0));
+    if let Some(fog) = target.state.fog {
+        fogged_triangle(target, v, &setup, &z, shading, &fog, edges, bounds);
+        return;
+    }
     let flat_color = match *shading {
-        Shading::Flat(c, a) => {
-            if !target.state.alpha_passes(a) {
+        Shading::Flat(c, cf) => {
+            if !target.state.alpha_passes(cf[3]) {
                 return;
             }
             Some(c)
@@ -329,6 +333,71 @@ pub fn draw_triangle(
     }
 }
 
+/// A triangle with fog: every fragment's colour computed in float, fogged at its
+/// interpolated eye-space z, then tested and converted.
+#[allow(clippy::too_many_arguments)]
+fn fogged_triangle(
+    target: &mut Target,
+    v: [&WinVertex; 3],
+    setup: &PlaneSetup,
+    z: &DepthPlane,
+    shading: &Shading,
+    fog: &crate::pipeline::fragment::Fog,
+    edges: [Edge; 3],
+    bounds: (i64, i64, i64, i64),
+) {
+    use crate::pipeline::slots::FOG;
+    let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
+    let q = setup.plane(w);
+    let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
+    let fog_plane = channel(FOG);
+    let planes: Vec<FloatPlane> = match *shading {
+        Shading::Flat(..) => Vec::new(),
+        Shading::Smooth { primary, secondary } => {
+            let mut p: Vec<FloatPlane> = (0..4).map(|k| channel(primary + k)).collect();
+            if let Some(s) = secondary {
+                p.extend((0..4).map(|k| channel(s + k)));
+            }
+            p
+        }
+        Shading::PerFragment(_, count) => (0..count.min(MAX_ATTRS)).map(channel).collect(),
+    };
+    let mut attr = [0.0f32; MAX_ATTRS];
+    for_each_span(&edges, bounds, |py, x0, x1| {
+        let Some(mut row) = target.row(py) else {
+            return;
+        };
+        let fy = py as f32;
+        for px in x0..=x1 {
+            let fx = px as f32;
+            let oow = 1.0 / q.at(fx, fy);
+            let c: [f32; 4] = match *shading {
+                Shading::Flat(_, cf) => cf,
+                Shading::Smooth { secondary, .. } => std::array::from_fn(|k| {
+                    let mut c = planes[k].at(fx, fy) * oow;
+                    if secondary.is_some() {
+                        c += planes[4 + k].at(fx, fy) * oow;
+                    }
+                    c
+                }),
+                Shading::PerFragment(shade, _) => {
+                    for (a, p) in attr.iter_mut().zip(&planes) {
+                        *a = p.at(fx, fy) * oow;
+                    }
+                    shade(&attr)
+                }
+            };
+            let c = fog.apply(c, fog_plane.at(fx, fy) * oow);
+            if row.stipple_passes(px as usize)
+                && row.alpha_passes(c[3])
+                && row.depth_test(px as usize, z.at(fx, fy))
+            {
+                row.write_color(px as usize, c.map(unorm8));
+            }
+        }
+    });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -339,7 +408,7 @@ mod tests {
         cull: None,
         front_ccw: true,
     };
-    const WHITE: Shading<'static> = Shading::Flat([255; 4], 1.0);
+    const WHITE: Shading<'static> = Shading::Flat([255; 4], [1.0; 4]);
 
     fn fragment_state(fb: &Framebuffer) -> FragmentState {
         FragmentState {
@@ -352,6 +421,7 @@ mod tests {
             blend: None,
             stencil: None,
             alpha_test: None,
+            fog: None,
         }
     }
 
