@@ -196,6 +196,18 @@ gl_enum! {
         AlphaTest = GL_ALPHA_TEST,
         /// GL_FOG
         Fog = GL_FOG,
+        /// GL_CLIP_PLANE0
+        ClipPlane0 = GL_CLIP_PLANE0,
+        /// GL_CLIP_PLANE1
+        ClipPlane1 = GL_CLIP_PLANE1,
+        /// GL_CLIP_PLANE2
+        ClipPlane2 = GL_CLIP_PLANE2,
+        /// GL_CLIP_PLANE3
+        ClipPlane3 = GL_CLIP_PLANE3,
+        /// GL_CLIP_PLANE4
+        ClipPlane4 = GL_CLIP_PLANE4,
+        /// GL_CLIP_PLANE5
+        ClipPlane5 = GL_CLIP_PLANE5,
     }
 }
 

@@ -2544,6 +2544,16 @@ void glFogfv(GLenum pname, const GLfloat *params);
 void glFogiv(GLenum pname, const GLint *params);
 
 /*
+ Sets a user clip plane (in object coordinates; kept in eye coordinates).
+ */
+void glClipPlane(GLenum plane, const GLdouble *equation);
+
+/*
+ Returns a user clip plane's eye-space equation.
+ */
+void glGetClipPlane(GLenum plane, GLdouble *equation);
+
+/*
  Writes the current context's colour buffer to a PNG file at `path`, top row first.
  Draws everything pending first. Returns GL_TRUE on success; GL_FALSE with no current
  context, a NULL or non-UTF-8 path, or when the file cannot be written.

@@ -15,7 +15,7 @@ use crate::types::GLbitfield;
 pub const MAX_ATTRIB_STACK_DEPTH: usize = 16;
 
 /// Every capability glEnable knows, for GL_ENABLE_BIT.
-const CAPABILITIES: [Capability; 28] = [
+const CAPABILITIES: [Capability; 34] = [
     Capability::DepthTest,
     Capability::ScissorTest,
     Capability::Dither,
@@ -44,6 +44,12 @@ const CAPABILITIES: [Capability; 28] = [
     Capability::StencilTest,
     Capability::AlphaTest,
     Capability::Fog,
+    Capability::ClipPlane0,
+    Capability::ClipPlane1,
+    Capability::ClipPlane2,
+    Capability::ClipPlane3,
+    Capability::ClipPlane4,
+    Capability::ClipPlane5,
 ];
 
 /// One entry of the attribute stack: the groups saved and the state they were saved from.
@@ -143,6 +149,8 @@ impl Context {
         }
         if has(GL_TRANSFORM_BIT) {
             s.transform.matrix_mode = old.transform.matrix_mode;
+            s.transform.clip_planes = old.transform.clip_planes;
+            s.transform.clip_enabled = old.transform.clip_enabled;
             s.lighting.normalize = old.lighting.normalize;
             s.lighting.rescale_normal = old.lighting.rescale_normal;
         }

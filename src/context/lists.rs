@@ -144,6 +144,8 @@ pub enum Command {
     AlphaFunc(GLenum, f32),
     /// glFog.
     Fog(GLenum, Vec<f32>),
+    /// glClipPlane.
+    ClipPlane(GLenum, [f64; 4]),
     /// glStencilMask.
     StencilMask(u32),
     /// glClearStencil.
@@ -518,6 +520,7 @@ impl Context {
             C::StencilOp([a, b, c]) => self.stencil_op(*a, *b, *c),
             C::AlphaFunc(f, r) => self.alpha_func(*f, *r),
             C::Fog(p, v) => self.fog(*p, v),
+            C::ClipPlane(p, e) => self.clip_plane(*p, *e),
             C::StencilMask(m) => self.stencil_mask(*m),
             C::ClearStencil(s) => self.clear_stencil(*s),
             C::BlendEquation(m) => self.blend_equation(*m),

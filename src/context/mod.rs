@@ -432,6 +432,48 @@ impl Context {
         };
     }
 
+    /// glClipPlane: the plane in object coordinates, kept in eye coordinates (times the
+    /// inverse of the current modelview matrix).
+    pub fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
+        record!(self, Command::ClipPlane(plane, equation));
+        let r = (|| {
+            self.outside_begin_end()?;
+            let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+            if i >= 6 {
+                return Err(GlError::InvalidEnum);
+            }
+            self.flush_vertices();
+            let inv = self.state.transform.modelview.top().as_dmat4().inverse();
+            let inv = if inv.is_finite() {
+                inv.as_mat4()
+            } else {
+                Mat4::ZERO
+            };
+            let m = inv.to_cols_array();
+            let e = equation.map(|v| v as f32);
+            let col = |c: usize| {
+                e[0] * m[c * 4] + e[1] * m[c * 4 + 1] + e[2] * m[c * 4 + 2] + e[3] * m[c * 4 + 3]
+            };
+            self.state.transform.clip_planes[i] = [col(0), col(1), col(2), col(3)];
+            Ok(())
+        })();
+        self.check(r);
+    }
+
+    /// glGetClipPlane: the eye-space equation of a clip plane.
+    pub fn get_clip_plane(&mut self, plane: GLenum) -> Option<[f64; 4]> {
+        let i = plane.wrapping_sub(GL_CLIP_PLANE0) as usize;
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return None;
+        }
+        if i >= 6 {
+            self.error(GlError::InvalidEnum);
+            return None;
+        }
+        Some(self.state.transform.clip_planes[i].map(|v| v as f64))
+    }
+
     /// glFog{f,i}[v]: `params` holds one value, or four for GL_FOG_COLOR.
     pub fn fog(&mut self, pname: GLenum, params: &[f32]) {
         record!(self, Command::Fog(pname, params.to_vec()));

@@ -161,6 +161,13 @@ impl Context {
             self.state.current.raster_pos.valid = false;
             return;
         }
+        // The user clip planes too (Mesa's userclip_point, in clip space).
+        let planes = crate::pipeline::transform::clip_space_planes(&s.transform);
+        let (_, outside) = crate::pipeline::transform::user_clip(&clip.to_array(), &planes);
+        if outside != 0 {
+            self.state.current.raster_pos.valid = false;
+            return;
+        }
         let d = if clip.w == 0.0 { 1.0 } else { 1.0 / clip.w };
         let vp = &s.transform.viewport;
         let (half_w, half_h) = (0.5 * vp.width as f32, 0.5 * vp.height as f32);

@@ -1936,6 +1936,26 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
     }
 }
 
+// ---- User clip planes (GL 1.5 §2.12) -------------------------------------------------
+
+/// Sets a user clip plane (in object coordinates; kept in eye coordinates).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
+    // SAFETY: the caller passes NULL or 4 readable values.
+    if let Some(e) = unsafe { read_array::<GLdouble, 4>(equation) } {
+        with_current("glClipPlane", |c| c.clip_plane(plane, e))
+    }
+}
+
+/// Returns a user clip plane's eye-space equation.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) {
+    if let Some(e) = with_current("glGetClipPlane", |c| c.get_clip_plane(plane)) {
+        // SAFETY: the caller passes NULL or room for 4 values.
+        unsafe { write_array(equation, e) }
+    }
+}
+
 // ---- litgl extensions ---------------------------------------------------------------
 
 /// Writes the current context's colour buffer to a PNG file at `path`, top row first.

@@ -28,6 +28,8 @@ const MAX_VERTICES: usize = 3 + 6 + 1;
 #[derive(Clone, Copy, Debug, Default)]
 struct ClipPoint {
     clip: [f32; 4],
+    /// The distances to the user clip planes.
+    user: [f32; 6],
     win: WinVertex,
     /// Whether the edge from this vertex to the next is an edge of the original polygon.
     edge: bool,
@@ -61,6 +63,18 @@ fn distance(c: &[f32; 4], plane: &[f32; 4]) -> f32 {
     c[0] * plane[0] + c[1] * plane[1] + c[2] * plane[2] + c[3] * plane[3]
 }
 
+/// The distance of a point to plane `index`: one of the six frustum planes, or (6 + i)
+/// user plane i, whose distance the vertex carries (Mesa's clip distances, interpolated
+/// for the clipper's new vertices).
+#[inline]
+fn plane_distance(p: &ClipPoint, index: usize) -> f32 {
+    if index < 6 {
+        distance(&p.clip, &PLANES[index])
+    } else {
+        p.user[index - 6]
+    }
+}
+
 #[inline]
 fn lerp4(t: f32, out: &[f32; 4], inside: &[f32; 4]) -> [f32; 4] {
     let mut r = [0.0; 4];
@@ -79,6 +93,10 @@ fn interpolate(
     attrs: usize,
 ) -> ClipPoint {
     let clip = lerp4(t, &out.clip, &inside.clip);
+    let mut user = [0.0f32; 6];
+    for (k, u) in user.iter_mut().enumerate() {
+        *u = out.user[k] + t * (inside.user[k] - out.user[k]);
+    }
     let mut attr = [0.0; MAX_ATTRS];
     for (k, a) in attr.iter_mut().enumerate().take(attrs) {
         let (o, i) = (out.win.attr[k], inside.win.attr[k]);
@@ -86,6 +104,7 @@ fn interpolate(
     }
     ClipPoint {
         clip,
+        user,
         win: vt.to_window_clipped(&clip, attr),
         edge: false,
     }
@@ -96,7 +115,7 @@ fn interpolate(
 /// otherwise `out` holds a convex polygon.
 pub fn clip_triangle(
     tri: [&ShadedVertex; 3],
-    mask: u8,
+    mask: u16,
     vt: &ViewportTransform,
     attrs: usize,
     edges: super::assembly::EdgeFlags,
@@ -107,13 +126,14 @@ pub fn clip_triangle(
     for (i, (slot, v)) in a.iter_mut().zip(tri).enumerate() {
         *slot = ClipPoint {
             clip: v.clip,
+            user: v.user,
             win: v.win,
             edge: edges & (1 << i) != 0,
         };
     }
     let (mut input, mut output) = (&mut a, &mut b);
     let mut n = 3;
-    for (plane_index, plane) in PLANES.iter().enumerate() {
+    for plane_index in 0..12 {
         if mask & (1 << plane_index) == 0 {
             continue;
         }
@@ -121,14 +141,14 @@ pub fn clip_triangle(
             break;
         }
         let mut prev = input[0];
-        let mut dp_prev = distance(&prev.clip, plane);
+        let mut dp_prev = plane_distance(&prev, plane_index);
         if !dp_prev.is_finite() {
             return false;
         }
         input[n] = input[0];
         let mut count = 0;
         for &vert in &input[1..=n] {
-            let dp = distance(&vert.clip, plane);
+            let dp = plane_distance(&vert, plane_index);
             if !dp.is_finite() {
                 return false;
             }
@@ -188,12 +208,19 @@ pub fn clip_line(
 ) -> Option<(WinVertex, WinVertex)> {
     let mask = v0.clip_mask | v1.clip_mask;
     let (mut t0, mut t1) = (0.0f32, 0.0f32);
-    for (plane_index, plane) in PLANES.iter().enumerate() {
+    let point = |v: &ShadedVertex| ClipPoint {
+        clip: v.clip,
+        user: v.user,
+        win: v.win,
+        edge: true,
+    };
+    let (p0, p1) = (point(v0), point(v1));
+    for plane_index in 0..12 {
         if mask & (1 << plane_index) == 0 {
             continue;
         }
-        let dp0 = distance(&v0.clip, plane);
-        let dp1 = distance(&v1.clip, plane);
+        let dp0 = plane_distance(&p0, plane_index);
+        let dp1 = plane_distance(&p1, plane_index);
         if !dp0.is_finite() || !dp1.is_finite() {
             return None;
         }
@@ -207,16 +234,6 @@ pub fn clip_line(
             return None;
         }
     }
-    let p0 = ClipPoint {
-        clip: v0.clip,
-        win: v0.win,
-        edge: true,
-    };
-    let p1 = ClipPoint {
-        clip: v1.clip,
-        win: v1.win,
-        edge: true,
-    };
     let w0 = if v0.clip_mask != 0 {
         interpolate(t0, &p0, &p1, vt, attrs).win
     } else {
@@ -250,6 +267,7 @@ mod tests {
         ShadedVertex {
             clip,
             clip_mask: clip_mask(&clip),
+            user: [0.0; 6],
             win: vt().to_window(&clip, [1.0; MAX_ATTRS]),
         }
     }

@@ -122,6 +122,8 @@ pub struct DrawState {
     pub stipple: Option<(u16, i32)>,
     /// GL_FOG: vertices carry their eye-space z in `slots::FOG`.
     pub fog: bool,
+    /// The enabled user clip planes, in eye space (index, plane).
+    pub user_planes: Vec<(usize, [f32; 4])>,
     /// The modelview matrix (for the fog coordinate of unlit vertices).
     pub modelview: Mat4,
 }
@@ -190,6 +192,7 @@ impl DrawState {
                 .line_stipple
                 .then_some((r.stipple_pattern, r.stipple_repeat)),
             fog: state.fog.enabled,
+            user_planes: transform::eye_planes(t),
             modelview: *t.modelview.top(),
         }
     }

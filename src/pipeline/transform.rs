@@ -46,7 +46,9 @@ pub struct ShadedVertex {
     /// Clip-space position (x, y, z, w).
     pub clip: [f32; 4],
     /// One bit per clip plane the vertex is outside of (see `clip::PLANES`); 0 inside.
-    pub clip_mask: u8,
+    pub clip_mask: u16,
+    /// The distances to the enabled user clip planes (bit 6 + i of the mask).
+    pub user: [f32; 6],
     /// Window position (valid when `clip_mask` is 0) and attributes.
     pub win: WinVertex,
 }
@@ -71,14 +73,62 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> [f32; 4] {
 /// `clip::PLANES` (right, left, top, bottom, near, far). NaN compares false, so a NaN
 /// coordinate sets no bit; such vertices are dropped later, at rasterization.
 #[inline]
-pub fn clip_mask(c: &[f32; 4]) -> u8 {
+pub fn clip_mask(c: &[f32; 4]) -> u16 {
     let [x, y, z, w] = *c;
-    (x > w) as u8
-        | ((0.0 > x + w) as u8) << 1
-        | ((y > w) as u8) << 2
-        | ((0.0 > y + w) as u8) << 3
-        | ((0.0 > z + w) as u8) << 4
-        | ((z > w) as u8) << 5
+    (x > w) as u16
+        | ((0.0 > x + w) as u16) << 1
+        | ((y > w) as u16) << 2
+        | ((0.0 > y + w) as u16) << 3
+        | ((0.0 > z + w) as u16) << 4
+        | ((z > w) as u16) << 5
+}
+
+/// The distances of position `c` to the user clip planes (given in the same space), as
+/// the vertex shader's clip distances: each summed left to right; and the mask bits
+/// (6 + i) of the planes it is outside of (negative or NaN distance).
+#[inline]
+pub fn user_clip(c: &[f32; 4], planes: &[(usize, [f32; 4])]) -> ([f32; 6], u16) {
+    let mut d = [0.0f32; 6];
+    let mut mask = 0u16;
+    for &(i, p) in planes {
+        let v = c[0] * p[0] + c[1] * p[1] + c[2] * p[2] + c[3] * p[3];
+        d[i] = v;
+        if v.is_nan() || v < 0.0 {
+            mask |= 1 << (6 + i);
+        }
+    }
+    (d, mask)
+}
+
+/// The enabled user clip planes in eye space: vertices are tested against them with
+/// their eye-space position, which is what matches Mesa best (measured).
+pub fn eye_planes(t: &crate::state::TransformState) -> Vec<(usize, [f32; 4])> {
+    (0..6)
+        .filter(|&i| t.clip_enabled[i])
+        .map(|i| (i, t.clip_planes[i]))
+        .collect()
+}
+
+/// The enabled user clip planes moved into clip space, as Mesa's glRasterPos tests them
+/// (`_ClipUserPlane`: the eye plane times the inverse projection; litgl inverts in double
+/// and rounds, Mesa in float, so a plane may differ in its last bits).
+pub fn clip_space_planes(t: &crate::state::TransformState) -> Vec<(usize, [f32; 4])> {
+    let inv = t.projection.top().as_dmat4().inverse();
+    let inv = if inv.is_finite() {
+        inv.as_mat4()
+    } else {
+        Mat4::ZERO
+    };
+    let m = inv.to_cols_array();
+    eye_planes(t)
+        .into_iter()
+        .map(|(i, e)| {
+            let col = |c: usize| {
+                e[0] * m[c * 4] + e[1] * m[c * 4 + 1] + e[2] * m[c * 4 + 2] + e[3] * m[c * 4 + 3]
+            };
+            (i, [col(0), col(1), col(2), col(3)])
+        })
+        .collect()
 }
 
 /// How vertices are lit in a batch.
@@ -177,8 +227,13 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
 /// outside the clip volume get no window position: only the clipper's new vertices,
 /// computed from clip coordinates, are ever rasterized in their place.
 #[inline]
-fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes) -> ShadedVertex {
-    let clip_mask = clip_mask(&clip);
+fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes, position: Vec4) -> ShadedVertex {
+    let (user, user_mask) = if ds.user_planes.is_empty() {
+        ([0.0; 6], 0)
+    } else {
+        user_clip(&transform_point(&ds.modelview, position), &ds.user_planes)
+    };
+    let clip_mask = clip_mask(&clip) | user_mask;
     let win = if clip_mask == 0 {
         ds.viewport.to_window(&clip, attr)
     } else {
@@ -190,6 +245,7 @@ fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes) -> ShadedVertex {
     ShadedVertex {
         clip,
         clip_mask,
+        user,
         win,
     }
 }
@@ -207,7 +263,7 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
             if ds.fog {
                 attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
             }
-            *o = finish(ds, clip, attr);
+            *o = finish(ds, clip, attr, v.position);
         }
         return;
     };
@@ -264,7 +320,7 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
             }
         }
-        *o = finish(ds, clip, attr);
+        *o = finish(ds, clip, attr, v.position);
         cache.put(key, o);
     }
 }

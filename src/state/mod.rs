@@ -350,4 +350,10 @@ capability_flags! {
     StencilTest => stencil.test,
     AlphaTest => color.alpha_test,
     Fog => fog.enabled,
+    ClipPlane0 => transform.clip_enabled[0],
+    ClipPlane1 => transform.clip_enabled[1],
+    ClipPlane2 => transform.clip_enabled[2],
+    ClipPlane3 => transform.clip_enabled[3],
+    ClipPlane4 => transform.clip_enabled[4],
+    ClipPlane5 => transform.clip_enabled[5],
 }

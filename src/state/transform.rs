@@ -115,6 +115,10 @@ pub struct TransformState {
     pub viewport: Viewport,
     /// GL_DEPTH_RANGE.
     pub depth_range: DepthRange,
+    /// GL_CLIP_PLANE0..5 equations in eye space. Default: all zero.
+    pub clip_planes: [[f32; 4]; 6],
+    /// GL_CLIP_PLANE0..5 enables. Default: off.
+    pub clip_enabled: [bool; 6],
 }
 
 impl Default for TransformState {
@@ -126,6 +130,8 @@ impl Default for TransformState {
             texture: MatrixStack::new(MAX_TEXTURE_STACK_DEPTH),
             viewport: Viewport::default(),
             depth_range: DepthRange::default(),
+            clip_planes: [[0.0; 4]; 6],
+            clip_enabled: [false; 6],
         }
     }
 }
