@@ -279,3 +279,33 @@ fn shapes_and_fonts_without_a_context_or_with_bad_arguments_do_nothing() {
     assert_eq!(glutStrokeWidth(font(1), b'M' as i32), 105);
     assert_eq!(glGetError(), GL_NO_ERROR);
 }
+
+#[test]
+fn huge_bitmaps_images_and_lists_are_refused_or_bounded() {
+    let _c = Current::new(16, 16);
+    let tiny = [0xffu8; 16];
+    glRasterPos2i(1, 1);
+    unsafe {
+        // Sizes that would overflow a byte count: nothing is read beyond what the
+        // arithmetic allows, nothing panics.
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, i32::MAX);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, i32::MAX);
+        glBitmap(i32::MAX, i32::MAX, 0.0, 0.0, 0.0, 0.0, ptr::null());
+        glDrawPixels(i32::MAX, i32::MAX, GL_RGBA, GL_UNSIGNED_BYTE, ptr::null());
+        assert_eq!(glGetError(), GL_OUT_OF_MEMORY);
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+        let l = glGenLists(1);
+        glNewList(l, GL_COMPILE);
+        glBitmap(1 << 20, 1 << 20, 0.0, 0.0, 1.0, 0.0, ptr::null());
+        glBitmap(8, 2, 0.0, 0.0, 1.0, 0.0, tiny.as_ptr());
+        glEndList();
+        glCallList(l);
+        glDrawPixels(2, 2, GL_LUMINANCE, GL_UNSIGNED_BYTE, tiny.as_ptr().cast());
+        glDrawPixels(2, 2, GL_RGBA, GL_FLOAT, tiny.as_ptr().cast());
+        assert_eq!(glGetError(), GL_INVALID_ENUM);
+        glDrawPixels(-1, 2, GL_RGBA, GL_UNSIGNED_BYTE, tiny.as_ptr().cast());
+        assert_eq!(glGetError(), GL_INVALID_VALUE);
+    }
+    glFinish();
+}

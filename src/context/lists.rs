@@ -538,6 +538,10 @@ impl Context {
         }
         let (w, h) = (width as usize, height as usize);
         let row = w.div_ceil(8);
+        // A bitmap too large to keep is compiled as none (it could not be drawn anyway).
+        if row.saturating_mul(h) > 1 << 26 {
+            return Vec::new();
+        }
         let mut out = vec![0u8; row * h];
         for j in 0..h {
             for i in 0..w {

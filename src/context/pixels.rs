@@ -17,6 +17,10 @@ use crate::pipeline::fma;
 use crate::pipeline::fragment::{FragmentState, Target};
 use crate::types::GLenum;
 
+/// The largest image glDrawPixels unpacks (2^26 pixels, 256 MiB); larger ones are
+/// GL_OUT_OF_MEMORY.
+const MAX_IMAGE_PIXELS: usize = 1 << 26;
+
 /// An image unpacked to RGBA bytes, rows from the bottom.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Image {
@@ -37,7 +41,8 @@ impl Context {
             return 0;
         }
         let l = self.layout(width as usize, n);
-        l.offset(height as usize - 1, width as usize - 1) + n
+        l.offset(height as usize - 1, width as usize - 1)
+            .saturating_add(n)
     }
 
     fn layout(&self, width: usize, components: usize) -> Layout {
@@ -83,6 +88,10 @@ impl Context {
             }
         };
         let (w, h) = (width as usize, height as usize);
+        if w.saturating_mul(h) > MAX_IMAGE_PIXELS {
+            self.error(GlError::OutOfMemory);
+            return;
+        }
         let mut rgba = Vec::new();
         if w > 0 && h > 0 && data.len() >= self.draw_pixels_len(width, height, format, ty) {
             let l = self.layout(w, n);
@@ -222,6 +231,14 @@ struct Layout {
 impl Layout {
     /// The first byte of pixel `i` of row `j` (row 0 at the bottom).
     fn offset(&self, j: usize, i: usize) -> usize {
-        (self.skip + j) * self.row_bytes + (self.skip_pixels + i) * self.components
+        // Saturating, as for bitmaps: absurd sizes never overflow.
+        self.skip
+            .saturating_add(j)
+            .saturating_mul(self.row_bytes)
+            .saturating_add(
+                self.skip_pixels
+                    .saturating_add(i)
+                    .saturating_mul(self.components),
+            )
     }
 }

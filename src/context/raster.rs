@@ -218,7 +218,10 @@ impl Context {
         if width == 0 || height == 0 {
             return 0;
         }
-        layout.offset(height as usize - 1, width as usize - 1).0 + 1
+        layout
+            .offset(height as usize - 1, width as usize - 1)
+            .0
+            .saturating_add(1)
     }
 
     /// glBitmap: draws `width` × `height` bits from `data` (rows as the unpack state
@@ -556,8 +559,14 @@ impl BitmapLayout {
 
     /// The byte and the bit in it of pixel `i` of row `j` (row 0 is the bottom).
     fn offset(&self, j: usize, i: usize) -> (usize, u32) {
-        let bit_index = self.skip_pixels + i;
-        let byte = (self.skip_rows + j) * self.row_bytes + bit_index / 8;
+        // Saturating: absurd sizes give an absurd length, which the caller's data then
+        // fails to cover, instead of an overflow.
+        let bit_index = self.skip_pixels.saturating_add(i);
+        let byte = self
+            .skip_rows
+            .saturating_add(j)
+            .saturating_mul(self.row_bytes)
+            .saturating_add(bit_index / 8);
         let k = (bit_index % 8) as u32;
         (byte, if self.lsb_first { k } else { 7 - k })
     }
