@@ -4,41 +4,15 @@
 //! glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT). Pixels are compared with Mesa by the
 //! array_draws scene.
 
+mod common;
+
 use std::ffi::c_void;
 use std::ptr;
 
+use common::context::Current;
 use litgl::consts::*;
 use litgl::ffi::gl::*;
-use litgl::ffi::osmesa::*;
 use litgl::types::*;
-
-struct Current {
-    ctx: OSMesaContext,
-    buf: Vec<u8>,
-}
-
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-        let mut buf = vec![0u8; 16 * 16 * 4];
-        let ok =
-            unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16) };
-        assert_eq!(ok, GL_TRUE);
-        Current { ctx, buf }
-    }
-
-    fn drawn(&self) -> bool {
-        glFinish();
-        self.buf.chunks_exact(4).any(|p| p[..3] != [0, 0, 0])
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaDestroyContext(self.ctx);
-        assert_eq!(litgl::ffi::caught_panics(), 0);
-    }
-}
 
 fn int(pname: GLenum) -> i32 {
     let mut v = -1;
@@ -50,7 +24,7 @@ static QUAD: [f32; 8] = [-1.0, -1.0, 1.0, -1.0, 1.0, 1.0, -1.0, 1.0];
 
 #[test]
 fn pointer_state_is_kept_and_queried() {
-    let _c = Current::new();
+    let _c = Current::new(16, 16);
     glVertexPointer(2, GL_FLOAT, 8, QUAD.as_ptr().cast());
     assert_eq!(int(GL_VERTEX_ARRAY_SIZE), 2);
     assert_eq!(int(GL_VERTEX_ARRAY_TYPE), GL_FLOAT as i32);
@@ -96,7 +70,7 @@ fn pointer_state_is_kept_and_queried() {
 
 #[test]
 fn draws_check_their_arguments_and_survive_null() {
-    let c = Current::new();
+    let c = Current::new(16, 16);
     glEnableClientState(GL_VERTEX_ARRAY);
     glVertexPointer(2, GL_FLOAT, 0, QUAD.as_ptr().cast());
     unsafe {
@@ -136,7 +110,7 @@ fn draws_check_their_arguments_and_survive_null() {
 
 #[test]
 fn array_draws_leave_the_current_colour_and_normal() {
-    let _c = Current::new();
+    let _c = Current::new(16, 16);
     let colors = [0.5f32; 16];
     let normals = [0.25f32; 12];
     glColor4f(0.1, 0.2, 0.3, 0.4);

@@ -4,51 +4,16 @@
 //! arguments, the current values evaluation leaves alone, and display lists. The pixels
 //! of evaluators are compared with Mesa by the eval_* scenes.
 
+mod common;
+
 use std::ptr;
 
+use common::context::Current;
 use litgl::consts::*;
 use litgl::ffi::eval::*;
 use litgl::ffi::gl::*;
 use litgl::ffi::osmesa::*;
 use litgl::types::*;
-
-struct Current {
-    ctx: OSMesaContext,
-    buf: Vec<u8>,
-}
-
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-        let mut buf = vec![0u8; 16 * 16 * 4];
-        let ok =
-            unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16) };
-        assert_eq!(ok, GL_TRUE);
-        glMatrixMode(GL_PROJECTION);
-        glOrtho(0.0, 16.0, 0.0, 16.0, -1.0, 1.0);
-        glMatrixMode(GL_MODELVIEW);
-        Current { ctx, buf }
-    }
-
-    /// Whether anything but black was drawn (after glFinish).
-    fn drawn(&self) -> bool {
-        glFinish();
-        self.buf.chunks_exact(4).any(|p| p[..3] != [0, 0, 0])
-    }
-
-    fn clear(&mut self) {
-        glClearColor(0.0, 0.0, 0.0, 0.0);
-        glClear(GL_COLOR_BUFFER_BIT);
-        glFinish();
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaDestroyContext(self.ctx);
-        assert_eq!(litgl::ffi::caught_panics(), 0);
-    }
-}
 
 fn error() -> GLenum {
     glGetError()
@@ -108,7 +73,7 @@ const MAP1_TARGETS: [(GLenum, usize); 9] = [
 
 #[test]
 fn initial_maps_and_grids_are_the_specs() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     let initial = |target: GLenum| -> Vec<f32> {
         match target {
             GL_MAP1_COLOR_4 | GL_MAP2_COLOR_4 => vec![1.0, 1.0, 1.0, 1.0],
@@ -145,7 +110,7 @@ fn initial_maps_and_grids_are_the_specs() {
 
 #[test]
 fn map1_round_trips_with_strides_in_every_type() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     // Three points of a VERTEX_3 map, five floats apart: the padding is not copied.
     let padded: [f32; 13] = [
         1.0, 2.0, 3.0, -1.0, -1.0, 4.0, 5.0, 6.0, -1.0, -1.0, 7.0, 8.5, -9.5,
@@ -187,7 +152,7 @@ fn map1_round_trips_with_strides_in_every_type() {
 
 #[test]
 fn map2_copies_points_in_u_major_order() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     // A 2 x 3 net of COLOR_4 points laid out with v varying slowest (vstride 10,
     // ustride 4): the copy holds point (i, j) at (i * 3 + j) * 4.
     let mut net = [0.0f32; 40];
@@ -251,7 +216,7 @@ fn map2_copies_points_in_u_major_order() {
 
 #[test]
 fn map_errors_follow_mesas_order_and_change_nothing() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     let p = CUBIC.as_ptr();
     let unchanged = || {
         assert_eq!(map_i(GL_MAP1_VERTEX_3, GL_ORDER, 1), vec![1]);
@@ -298,7 +263,7 @@ fn map_errors_follow_mesas_order_and_change_nothing() {
 
 #[test]
 fn map2_errors_and_a_null_pointer() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     let p = PATCH.as_ptr();
     let cases: [(GLenum, [f32; 4], [GLint; 4], GLenum); 8] = [
         (
@@ -377,7 +342,7 @@ fn map2_errors_and_a_null_pointer() {
     );
     assert_eq!(map_f(GL_MAP2_VERTEX_3, GL_COEFF, 2), vec![-99.0, -99.0]);
     // Evaluating it draws nothing (Mesa would read through NULL).
-    let c = Current::new();
+    let c = Current::ortho16();
     unsafe {
         glMap2f(
             GL_MAP2_VERTEX_3,
@@ -406,7 +371,7 @@ fn map2_errors_and_a_null_pointer() {
 
 #[test]
 fn grid_errors_and_queries() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     glMapGrid1f(0, 0.0, 1.0);
     assert_eq!(error(), GL_INVALID_VALUE);
     glMapGrid2f(1, 0.0, 1.0, -1, 0.0, 1.0);
@@ -433,7 +398,7 @@ fn grid_errors_and_queries() {
 
 #[test]
 fn get_map_errors_and_null_outputs() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     let mut v = [0.0f32; 4];
     unsafe { glGetMapfv(0x1234, GL_COEFF, v.as_mut_ptr()) };
     assert_eq!(error(), GL_INVALID_ENUM);
@@ -456,7 +421,7 @@ fn get_map_errors_and_null_outputs() {
 
 #[test]
 fn enables_are_queryable_and_refused_inside_begin_end() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     for cap in [
         GL_MAP1_VERTEX_3,
         GL_MAP2_TEXTURE_COORD_4,
@@ -488,7 +453,7 @@ fn enables_are_queryable_and_refused_inside_begin_end() {
 
 #[test]
 fn meshes_check_the_mode_and_need_a_vertex_map() {
-    let mut c = Current::new();
+    let mut c = Current::ortho16();
     glEvalMesh1(GL_FILL, 0, 4);
     assert_eq!(error(), GL_INVALID_ENUM);
     glEvalMesh2(GL_FILL + 1, 0, 4, 0, 4);
@@ -540,7 +505,7 @@ fn meshes_check_the_mode_and_need_a_vertex_map() {
 
 #[test]
 fn evaluation_leaves_the_current_colour_and_normal() {
-    let c = Current::new();
+    let c = Current::ortho16();
     let color = [1.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0];
     let normal = [1.0f32, 0.0, 0.0];
     unsafe {
@@ -576,7 +541,7 @@ fn evaluation_leaves_the_current_colour_and_normal() {
 
 #[test]
 fn null_vectors_are_ignored() {
-    let c = Current::new();
+    let c = Current::ortho16();
     unsafe {
         glMap2f(
             GL_MAP2_VERTEX_3,
@@ -606,7 +571,7 @@ fn null_vectors_are_ignored() {
 
 #[test]
 fn huge_and_non_finite_arguments_never_crash() {
-    let c = Current::new();
+    let c = Current::ortho16();
     let p = CUBIC.as_ptr();
     // Huge orders are refused before any point is read.
     unsafe {
@@ -713,7 +678,7 @@ fn huge_and_non_finite_arguments_never_crash() {
 
 #[test]
 fn lists_record_evaluator_commands_with_copied_points() {
-    let mut c = Current::new();
+    let mut c = Current::ortho16();
     let mut pts = CUBIC;
     let list = glGenLists(1);
     glNewList(list, GL_COMPILE);
@@ -772,7 +737,7 @@ fn lists_record_evaluator_commands_with_copied_points() {
 
 #[test]
 fn compile_and_execute_draws_once_now_and_again_when_called() {
-    let mut c = Current::new();
+    let mut c = Current::ortho16();
     unsafe { glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 4, CUBIC.as_ptr()) };
     glEnable(GL_MAP1_VERTEX_3);
     let list = glGenLists(1);
@@ -795,7 +760,7 @@ fn compile_and_execute_draws_once_now_and_again_when_called() {
 
 #[test]
 fn entry_points_are_in_the_proc_table() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     for name in [
         "glMap1f",
         "glMap1d",

@@ -3,43 +3,18 @@
 //! callback, gluProject/gluUnProject round trips and NULL arguments, glRasterPos
 //! validity and queries, glBitmap errors, and the client attribute stack.
 
+mod common;
+
 use std::ptr;
 use std::sync::atomic::{AtomicU32, Ordering};
 
+use common::context::Current;
 use litgl::consts::*;
 use litgl::ffi::gl::*;
 use litgl::ffi::glu::*;
 use litgl::ffi::glut::*;
-use litgl::ffi::osmesa::*;
 use litgl::glu::{GLU_ERROR, GLU_FILL, GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_VERSION};
 use litgl::types::*;
-
-struct Current {
-    ctx: OSMesaContext,
-    _buf: Vec<u8>,
-}
-
-impl Current {
-    fn new(w: i32, h: i32) -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-        assert!(!ctx.is_null());
-        let mut buf = vec![0u8; (w * h * 4) as usize];
-        let ok = unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h) };
-        assert_eq!(ok, GL_TRUE);
-        Current { ctx, _buf: buf }
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaDestroyContext(self.ctx);
-        assert_eq!(
-            litgl::ffi::caught_panics(),
-            0,
-            "a panic was caught at the C boundary"
-        );
-    }
-}
 
 /// A GLUT font handle: the small integer freeglut's headers cast to a pointer.
 fn font(n: usize) -> *mut std::os::raw::c_void {

@@ -3,44 +3,14 @@
 //! GL_COMPILE (records without drawing) against GL_COMPILE_AND_EXECUTE, the list queries,
 //! and the nesting limit. The pixels of lists are compared with Mesa by the list_* scenes.
 
+mod common;
+
 use std::ptr;
 
+use common::context::Current;
 use litgl::consts::*;
 use litgl::ffi::gl::*;
-use litgl::ffi::osmesa::*;
 use litgl::types::*;
-
-struct Current {
-    ctx: OSMesaContext,
-    buf: Vec<u8>,
-}
-
-impl Current {
-    fn new() -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-        let mut buf = vec![0u8; 16 * 16 * 4];
-        let ok =
-            unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 16, 16) };
-        assert_eq!(ok, GL_TRUE);
-        glMatrixMode(GL_PROJECTION);
-        glOrtho(0.0, 16.0, 0.0, 16.0, -1.0, 1.0);
-        glMatrixMode(GL_MODELVIEW);
-        Current { ctx, buf }
-    }
-
-    /// Whether anything but black was drawn (after glFinish).
-    fn drawn(&self) -> bool {
-        glFinish();
-        self.buf.chunks_exact(4).any(|p| p[..3] != [0, 0, 0])
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaDestroyContext(self.ctx);
-        assert_eq!(litgl::ffi::caught_panics(), 0);
-    }
-}
 
 fn int(pname: GLenum) -> i32 {
     let mut v = -1;
@@ -60,7 +30,7 @@ fn quad() {
 
 #[test]
 fn gen_lists_reserves_consecutive_unused_names() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     let a = glGenLists(3);
     assert!(a > 0);
     assert!((0..3).all(|i| glIsList(a + i) == GL_TRUE));
@@ -80,7 +50,7 @@ fn gen_lists_reserves_consecutive_unused_names() {
 
 #[test]
 fn compile_records_without_drawing_and_call_draws() {
-    let c = Current::new();
+    let c = Current::ortho16();
     let l = glGenLists(1);
     glNewList(l, GL_COMPILE);
     assert_eq!(int(GL_LIST_INDEX), l as i32);
@@ -102,7 +72,7 @@ fn compile_records_without_drawing_and_call_draws() {
 
 #[test]
 fn compile_and_execute_draws_at_once() {
-    let c = Current::new();
+    let c = Current::ortho16();
     let l = glGenLists(1);
     glNewList(l, GL_COMPILE_AND_EXECUTE);
     quad();
@@ -112,7 +82,7 @@ fn compile_and_execute_draws_at_once() {
 
 #[test]
 fn list_errors_and_commands_that_are_not_compiled() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     glNewList(0, GL_COMPILE);
     assert_eq!(glGetError(), GL_INVALID_VALUE);
     glNewList(1, 0x1234);
@@ -148,7 +118,7 @@ fn list_errors_and_commands_that_are_not_compiled() {
 
 #[test]
 fn call_lists_adds_the_base_and_reads_every_type() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     let base = glGenLists(3);
     for i in 0..3 {
         glNewList(base + i, GL_COMPILE);
@@ -179,7 +149,7 @@ fn call_lists_adds_the_base_and_reads_every_type() {
 
 #[test]
 fn nesting_stops_at_the_limit() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     // A list that calls itself: execution stops at GL_MAX_LIST_NESTING levels.
     let l = glGenLists(1);
     glNewList(l, GL_COMPILE);
@@ -194,7 +164,7 @@ fn nesting_stops_at_the_limit() {
 
 #[test]
 fn attribute_stack_errors_and_depth() {
-    let _c = Current::new();
+    let _c = Current::ortho16();
     glPopAttrib();
     assert_eq!(glGetError(), GL_STACK_UNDERFLOW);
     for _ in 0..16 {
