@@ -190,3 +190,29 @@ fn attribute_stack_errors_and_depth() {
     assert_eq!(int(GL_ATTRIB_STACK_DEPTH), 15);
     assert_eq!(int(GL_MAX_ATTRIB_STACK_DEPTH), 16);
 }
+
+#[test]
+fn compile_and_execute_records_shapes_once() {
+    // With additive blending a shape drawn twice would come out brighter.
+    let draw = |in_list: bool| -> [u8; 4] {
+        let c = Current::ortho16();
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+        glColor4f(0.25, 0.25, 0.25, 0.25);
+        glTranslatef(8.0, 8.0, 0.0);
+        glScalef(8.0, 8.0, 0.5);
+        if in_list {
+            let l = glGenLists(1);
+            glNewList(l, GL_COMPILE_AND_EXECUTE);
+            litgl::ffi::glut::glutSolidCube(1.0);
+            glEndList();
+            glClear(GL_COLOR_BUFFER_BIT);
+            glCallList(l);
+        } else {
+            litgl::ffi::glut::glutSolidCube(1.0);
+        }
+        glFinish();
+        c.pixel(8, 8)
+    };
+    assert_eq!(draw(true), draw(false));
+}

@@ -353,23 +353,38 @@ impl Context {
                 indices: indices.to_vec()
             }))
         );
-        if let Err(e) = self.outside_begin_end() {
-            self.error(e);
-            return;
-        }
-        let saved = self.state.current.normal;
-        self.begin(mode);
+        let r = (|| {
+            self.outside_begin_end()?;
+            PrimitiveMode::try_from(mode)
+        })();
+        let mode = match r {
+            Ok(m) => m,
+            Err(e) => {
+                self.error(e);
+                return;
+            }
+        };
+        // Straight into the batch, not through glBegin/glVertex (which a display list
+        // compiled with GL_COMPILE_AND_EXECUTE would record a second time).
+        let (color, mut normal) = (self.state.current.color, self.state.current.normal);
+        self.batch.begin(mode);
         for &i in indices {
             let i = i as usize * 3;
             if let Some(n) = normals.get(i..i + 3) {
-                self.normal(n[0], n[1], n[2]);
+                normal = Vec3::new(n[0], n[1], n[2]);
             }
             if let Some(p) = positions.get(i..i + 3) {
-                self.vertex(p[0], p[1], p[2], 1.0);
+                self.batch.push(BatchVertex {
+                    position: Vec4::new(p[0], p[1], p[2], 1.0),
+                    color,
+                    normal,
+                });
             }
         }
-        self.end();
-        self.state.current.normal = saved;
+        if self.lists.list_semantics() {
+            self.batch.split_quads_as_list();
+        }
+        self.batch.end();
     }
 
     /// glLineStipple: the repeat factor is clamped to [1, 256].
