@@ -230,6 +230,9 @@ macro_rules! record {
 }
 pub(crate) use record;
 
+/// The most names one glGenLists reserves (a larger range is GL_OUT_OF_MEMORY).
+const MAX_GEN_LISTS: i32 = 1 << 16;
+
 impl Context {
     /// Records a command in the list being compiled; true when it must not also run.
     pub(crate) fn record(&mut self, cmd: Command) -> bool {
@@ -252,6 +255,11 @@ impl Context {
             }
             if range == 0 {
                 return Ok(0);
+            }
+            // Each name gets an entry: a range this large would exhaust memory (Mesa
+            // allocates a list per name too). GL 1.5 §2.5 allows GL_OUT_OF_MEMORY.
+            if range > MAX_GEN_LISTS {
+                return Err(GlError::OutOfMemory);
             }
             // The first gap of `range` names after 0.
             let mut first: u64 = 1;

@@ -151,7 +151,10 @@ impl Context {
         let span = |a: f32, b: f32, lo: i32, hi: i32| {
             let (a, b) = if a <= b { (a, b) } else { (b, a) };
             let first = ((a - 0.5).ceil() as i64).max(lo as i64);
-            let last = ((b - 0.5).ceil() as i64 - 1).min(hi as i64 - 1);
+            // Saturating: b is -inf (as i64: i64::MIN) for an infinite zoom.
+            let last = ((b - 0.5).ceil() as i64)
+                .saturating_sub(1)
+                .min(hi as i64 - 1);
             first..=last
         };
         // The texel a pixel centre falls on; a centre exactly on a texel boundary takes

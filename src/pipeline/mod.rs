@@ -690,7 +690,8 @@ pub fn clip_rect(state: &State, fb: &Framebuffer) -> PixelRect {
     let x0 = x.max(0);
     let x1 = (x as i64 + w.max(0) as i64).min(fb.width() as i64) as i32;
     let gy0 = y.max(0);
-    let gy1 = (y as i64 + h.max(0) as i64).min(fb.height() as i64) as i32;
+    // Clamped below at 0 too: `fb.height() - gy1` overflows for y near i32::MIN.
+    let gy1 = (y as i64 + h.max(0) as i64).clamp(0, fb.height() as i64) as i32;
     PixelRect {
         x0,
         x1,
