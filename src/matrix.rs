@@ -134,6 +134,23 @@ pub fn frustum(l: f32, r: f32, b: f32, t: f32, n: f32, f: f32) -> Mat4 {
     Mat4::from_cols_array(&m)
 }
 
+/// A plane (row vector) `e` times the inverse of `m`, as Mesa moves clip planes between
+/// spaces (`_mesa_transform_vector` with the inverse matrix): u_c = e · column c, summed
+/// left to right in float. litgl inverts in double and rounds (Mesa inverts in float, so
+/// the result may differ in its last bits); a singular matrix gives a zero plane.
+pub fn plane_times_inverse(e: [f32; 4], m: &Mat4) -> [f32; 4] {
+    let inv = m.as_dmat4().inverse();
+    let inv = if inv.is_finite() {
+        inv.as_mat4()
+    } else {
+        Mat4::ZERO
+    };
+    let m = inv.to_cols_array();
+    std::array::from_fn(|c| {
+        e[0] * m[c * 4] + e[1] * m[c * 4 + 1] + e[2] * m[c * 4 + 2] + e[3] * m[c * 4 + 3]
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -341,10 +341,7 @@ impl Context {
         match r {
             Ok(()) => true,
             Err(e) => {
-                // Inside a list being compiled the error is the list's, at execution.
-                if !self.lists.recording() {
-                    self.error(e);
-                }
+                self.error(e);
                 false
             }
         }

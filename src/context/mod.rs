@@ -458,18 +458,9 @@ impl Context {
                 return Err(GlError::InvalidEnum);
             }
             self.flush_vertices();
-            let inv = self.state.transform.modelview.top().as_dmat4().inverse();
-            let inv = if inv.is_finite() {
-                inv.as_mat4()
-            } else {
-                Mat4::ZERO
-            };
-            let m = inv.to_cols_array();
             let e = equation.map(|v| v as f32);
-            let col = |c: usize| {
-                e[0] * m[c * 4] + e[1] * m[c * 4 + 1] + e[2] * m[c * 4 + 2] + e[3] * m[c * 4 + 3]
-            };
-            self.state.transform.clip_planes[i] = [col(0), col(1), col(2), col(3)];
+            self.state.transform.clip_planes[i] =
+                matrix::plane_times_inverse(e, self.state.transform.modelview.top());
             Ok(())
         })();
         self.check(r);
@@ -610,9 +601,7 @@ impl Context {
     /// Mesa (`vbo_exec_Rectf`), drawn as one GL_QUADS quad (the spec's polygon looks the
     /// same, every vertex having the current attributes).
     pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
-        if let Err(e) = self.outside_begin_end()
-            && !self.lists.recording()
-        {
+        if let Err(e) = self.outside_begin_end() {
             self.error(e);
             return;
         }

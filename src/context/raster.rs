@@ -468,11 +468,6 @@ impl Context {
         out
     }
 
-    /// The current raster position.
-    pub fn raster_position(&self) -> RasterPosition {
-        self.state.current.raster_pos
-    }
-
     /// glPushClientAttrib.
     pub fn push_client_attrib(&mut self, mask: GLbitfield) {
         if self.client_stack.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
@@ -515,7 +510,7 @@ impl Context {
             GL_CURRENT_RASTER_DISTANCE => QueryValue::floats(&[rp.distance]),
             GL_CURRENT_RASTER_POSITION_VALID => QueryValue::bools(&[rp.valid]),
             GL_CURRENT_RASTER_TEXTURE_COORDS => QueryValue::floats(&[0.0, 0.0, 0.0, 1.0]),
-            GL_CLIENT_ATTRIB_STACK_DEPTH => QueryValue::ints(&[self.client_stack.len() as i64]),
+            GL_CLIENT_ATTRIB_STACK_DEPTH => QueryValue::ints(&[self.client_attrib_depth() as i64]),
             GL_ATTRIB_STACK_DEPTH => QueryValue::ints(&[self.attrib_depth() as i64]),
             GL_MAX_ATTRIB_STACK_DEPTH => QueryValue::ints(&[super::MAX_ATTRIB_STACK_DEPTH as i64]),
             GL_MAX_CLIENT_ATTRIB_STACK_DEPTH => {

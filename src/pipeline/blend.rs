@@ -147,6 +147,9 @@ mod tests {
             for b in 0..=255u32 {
                 let exact = (a * b) as f64 / 255.0;
                 let got = mul(a as u8, b as u8) as f64;
+                // Half a level, plus the 0.002 by which the formula's rounding of a
+                // product just above a half falls the other way (152 · 229 / 255 =
+                // 136.502 gives 136: 0.502 off).
                 assert!((got - exact).abs() <= 0.503, "{a} * {b} = {got}, {exact}");
             }
         }

@@ -31,8 +31,8 @@ pub struct FragmentState {
     pub blend: Option<super::blend::Blend>,
     /// GL_STENCIL_TEST, when enabled and there is a stencil buffer.
     pub stencil: Option<Stencil>,
-    /// GL_ALPHA_TEST: the comparison and the reference value in [0, 1].
-    pub alpha_test: Option<(DepthFunc, f32)>,
+    /// GL_ALPHA_TEST: the comparison and the reference value in 8 bits.
+    pub alpha_test: Option<(DepthFunc, u8)>,
     /// GL_FOG.
     pub fog: Option<Fog>,
 }
@@ -145,7 +145,7 @@ impl FragmentState {
         match self.alpha_test {
             None => true,
             Some((func, r)) => {
-                let (a, r) = (unorm8(a), unorm8(r));
+                let a = unorm8(a);
                 match func {
                     DepthFunc::Never => false,
                     DepthFunc::Less => a < r,
@@ -174,7 +174,7 @@ impl FragmentState {
             alpha_test: state
                 .color
                 .alpha_test
-                .then_some((state.color.alpha_func, state.color.alpha_ref)),
+                .then(|| (state.color.alpha_func, unorm8(state.color.alpha_ref))),
             stencil: (state.stencil.test && fb.has_stencil()).then(|| Stencil::new(&state.stencil)),
             polygon_stipple: state.raster.polygon_stipple.then(|| {
                 // GL counts the pattern's rows from the bottom of the window; storage row

@@ -110,24 +110,11 @@ pub fn eye_planes(t: &crate::state::TransformState) -> Vec<(usize, [f32; 4])> {
 }
 
 /// The enabled user clip planes moved into clip space, as Mesa's glRasterPos tests them
-/// (`_ClipUserPlane`: the eye plane times the inverse projection; litgl inverts in double
-/// and rounds, Mesa in float, so a plane may differ in its last bits).
+/// (`_ClipUserPlane`: the eye plane times the inverse projection).
 pub fn clip_space_planes(t: &crate::state::TransformState) -> Vec<(usize, [f32; 4])> {
-    let inv = t.projection.top().as_dmat4().inverse();
-    let inv = if inv.is_finite() {
-        inv.as_mat4()
-    } else {
-        Mat4::ZERO
-    };
-    let m = inv.to_cols_array();
     eye_planes(t)
         .into_iter()
-        .map(|(i, e)| {
-            let col = |c: usize| {
-                e[0] * m[c * 4] + e[1] * m[c * 4 + 1] + e[2] * m[c * 4 + 2] + e[3] * m[c * 4 + 3]
-            };
-            (i, [col(0), col(1), col(2), col(3)])
-        })
+        .map(|(i, e)| (i, crate::matrix::plane_times_inverse(e, t.projection.top())))
         .collect()
 }
 

@@ -20,39 +20,23 @@ pub fn point_width(size: f32) -> i64 {
     (fixed >> 8).max(1)
 }
 
-/// The colour of a point from its shading: a smooth colour makes a round trip through
-/// 1/w, as llvmpipe's perspective interpolation of a point's constant plane does
-/// ((c·q)·(1/q)); a flat one is the colour itself.
-pub fn point_color(w: &WinVertex, shading: &Shading) -> ([u8; 4], f32) {
+/// The colour of a point from its shading, before conversion to 8 bits: a smooth colour
+/// makes a round trip through 1/w, as llvmpipe's perspective interpolation of a point's
+/// constant plane does ((c·q)·(1/q)); a flat one is the colour itself.
+pub fn point_color(w: &WinVertex, shading: &Shading) -> [f32; 4] {
+    let q = w.inv_w;
+    let oow = 1.0 / q;
     match *shading {
-        Shading::Smooth { primary, secondary } => {
-            let q = w.inv_w;
-            let oow = 1.0 / q;
-            let c: [f32; 4] = std::array::from_fn(|k| {
-                let mut c = (w.attr[primary + k] * q) * oow;
-                if let Some(s) = secondary {
-                    c += (w.attr[s + k] * q) * oow;
-                }
-                c
-            });
-            (c.map(unorm8), c[3])
-        }
-        _ => vertex_color(w, shading),
-    }
-}
-
-/// The colour of a flat-shaded primitive from its provoking vertex: the colour itself,
-/// converted directly (primary plus secondary when there is one).
-pub fn vertex_color(w: &WinVertex, shading: &Shading) -> ([u8; 4], f32) {
-    let c: [f32; 4] = match *shading {
-        Shading::Flat(c, cf) => return (c, cf[3]),
+        Shading::Flat(_, cf) => cf,
         Shading::Smooth { primary, secondary } => std::array::from_fn(|k| {
-            let s = secondary.map_or(0.0, |s| w.attr[s + k]);
-            w.attr[primary + k] + s
+            let mut c = (w.attr[primary + k] * q) * oow;
+            if let Some(s) = secondary {
+                c += (w.attr[s + k] * q) * oow;
+            }
+            c
         }),
         Shading::PerFragment(shade, _) => shade(&w.attr),
-    };
-    (c.map(unorm8), c[3])
+    }
 }
 
 /// Rasterizes one point of `size` pixels at `w`.
@@ -74,29 +58,20 @@ pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shadi
     };
     let (x0, y0) = (first(xs), first(ys));
     let clip = target.clip_rect();
-    let (mut c, a) = point_color(w, shading);
-    if !target.state.alpha_passes(a) {
+    let mut cf = point_color(w, shading);
+    if !target.state.alpha_passes(cf[3]) {
         return;
     }
     if let Some(fog) = target.state.fog {
-        // The point's colour and fog coordinate are constant over it, each through the
-        // perspective round trip (v·q)·(1/q).
+        // The fog coordinate is constant over the point too, through the same round trip.
         let q = w.inv_w;
-        let oow = 1.0 / q;
-        let cf: [f32; 4] = match *shading {
-            Shading::Flat(_, cf) => cf,
-            Shading::Smooth { primary, secondary } => std::array::from_fn(|k| {
-                let mut c = (w.attr[primary + k] * q) * oow;
-                if let Some(s) = secondary {
-                    c += (w.attr[s + k] * q) * oow;
-                }
-                c
-            }),
-            Shading::PerFragment(shade, _) => shade(&w.attr),
-        };
-        let z = (w.attr[crate::pipeline::slots::FOG] * q) * oow;
-        c = fog.apply(cf, z).map(unorm8);
+        let z = (w.attr[crate::pipeline::slots::FOG] * q) * (1.0 / q);
+        cf = fog.apply(cf, z);
     }
+    let c = match *shading {
+        Shading::Flat(c, _) if target.state.fog.is_none() => c,
+        _ => cf.map(unorm8),
+    };
     for py in y0.max(clip.y0 as i64)..(y0 + width).min(clip.y1 as i64) {
         let Some(mut row) = target.row(py) else {
             continue;
