@@ -523,7 +523,7 @@ impl Context {
             C::LineStipple(f, p) => self.line_stipple(*f, *p),
             C::BlendFunc(s, d) => self.blend_func(*s, *d),
             C::StencilFunc(f, r, m) => self.stencil_func(*f, *r, *m),
-            C::DrawImage(i) => self.draw_image((**i).clone()),
+            C::DrawImage(i) => self.draw_image(i),
             C::PixelZoom(x, y) => self.pixel_zoom(*x, *y),
             C::StencilOp([a, b, c]) => self.stencil_op(*a, *b, *c),
             C::AlphaFunc(f, r) => self.alpha_func(*f, *r),

@@ -109,12 +109,12 @@ impl Context {
                 }
             }
         }
-        self.draw_image(Image { size: [w, h], rgba });
+        self.draw_image(&Image { size: [w, h], rgba });
     }
 
     /// Draws an unpacked image at the raster position (the executing half of
     /// glDrawPixels, recorded in display lists).
-    pub fn draw_image(&mut self, image: Image) {
+    pub fn draw_image(&mut self, image: &Image) {
         record!(self, Command::DrawImage(Box::new(image.clone())));
         if let Err(e) = self.outside_begin_end() {
             self.error(e);
