@@ -13,10 +13,10 @@
 //!   llvmpipe's float setup and the same per-pixel evaluation as triangles (verified bit
 //!   for bit against Mesa on millions of pixels).
 
-use super::triangle::{FloatPlane, Shading};
+use super::triangle::{FloatPlane, Shading, ShadingPlanes};
 use super::{Edge, MAX_COORD, for_each_span, pixel_bounds};
 use crate::pipeline::fragment::{Target, unorm8};
-use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
+use crate::pipeline::viewport::WinVertex;
 
 /// Rounds to the nearest integer, ties away from zero, in float (Mesa's `util_iround`).
 #[inline]
@@ -236,20 +236,11 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
     {
         return;
     }
-    let planes: Vec<FloatPlane> = match *shading {
-        Shading::Flat(..) => Vec::new(),
-        Shading::Smooth { primary, secondary } => {
-            let mut v: Vec<FloatPlane> = (0..4).map(|k| channel(primary + k)).collect();
-            if let Some(s) = secondary {
-                v.extend((0..4).map(|k| channel(s + k)));
-            }
-            v
-        }
-        Shading::PerFragment(_, count) => (0..count.min(MAX_ATTRS)).map(channel).collect(),
-    };
-    let fog = target.state.fog;
-    let fog_plane = fog.map(|_| channel(crate::pipeline::slots::FOG));
-    let mut attr = [0.0f32; MAX_ATTRS];
+    let mut colors = ShadingPlanes::new(shading, channel);
+    let fog = target
+        .state
+        .fog
+        .map(|f| (f, channel(crate::pipeline::slots::FOG)));
     for_each_span(&edges, bounds, |py, x0, x1| {
         let Some(mut row) = target.row(py) else {
             return;
@@ -257,29 +248,11 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
         let fy = py as f32;
         for px in x0..=x1 {
             let fx = px as f32;
-            let cf: [f32; 4] = match *shading {
-                Shading::Flat(_, cf) => cf,
-                Shading::Smooth { secondary, .. } => {
-                    let oow = 1.0 / q.at(fx, fy);
-                    std::array::from_fn(|k| {
-                        let mut c = planes[k].at(fx, fy) * oow;
-                        if secondary.is_some() {
-                            c += planes[4 + k].at(fx, fy) * oow;
-                        }
-                        c
-                    })
-                }
-                Shading::PerFragment(shade, _) => {
-                    let oow = 1.0 / q.at(fx, fy);
-                    for (v, p) in attr.iter_mut().zip(&planes) {
-                        *v = p.at(fx, fy) * oow;
-                    }
-                    shade(&attr)
-                }
-            };
-            let cf = match (&fog, &fog_plane) {
-                (Some(f), Some(p)) => f.apply(cf, p.at(fx, fy) * (1.0 / q.at(fx, fy))),
-                _ => cf,
+            let oow = 1.0 / q.at(fx, fy);
+            let cf = colors.color(fx, fy, oow);
+            let cf = match &fog {
+                Some((f, p)) => f.apply(cf, p.at(fx, fy) * oow),
+                None => cf,
             };
             let (c, a) = (cf.map(unorm8), cf[3]);
             if !row.alpha_passes(a) || !row.depth_test(px as usize, z.at(fx, fy) + 0.0) {

@@ -130,6 +130,58 @@ pub enum Shading<'a> {
     PerFragment(&'a dyn Fn(&[f32; MAX_ATTRS]) -> [f32; 4], usize),
 }
 
+/// The planes a shading interpolates and the float colour they give at a pixel: the
+/// general per-pixel path, shared by lines and fogged triangles (the unfogged triangle
+/// path keeps its own constant-colour shortcuts).
+pub struct ShadingPlanes<'s, 'a> {
+    shading: &'s Shading<'a>,
+    planes: Vec<FloatPlane>,
+    attr: [f32; MAX_ATTRS],
+}
+
+impl<'s, 'a> ShadingPlanes<'s, 'a> {
+    /// The planes `shading` needs, each built by `channel` from an attribute slot.
+    pub fn new(shading: &'s Shading<'a>, channel: impl Fn(usize) -> FloatPlane) -> Self {
+        let planes = match *shading {
+            Shading::Flat(..) => Vec::new(),
+            Shading::Smooth { primary, secondary } => {
+                let mut p: Vec<FloatPlane> = (0..4).map(|k| channel(primary + k)).collect();
+                if let Some(s) = secondary {
+                    p.extend((0..4).map(|k| channel(s + k)));
+                }
+                p
+            }
+            Shading::PerFragment(_, count) => (0..count.min(MAX_ATTRS)).map(channel).collect(),
+        };
+        ShadingPlanes {
+            shading,
+            planes,
+            attr: [0.0; MAX_ATTRS],
+        }
+    }
+
+    /// The colour at pixel (fx, fy), where the perspective factor 1/(1/w) is `oow`.
+    #[inline]
+    pub fn color(&mut self, fx: f32, fy: f32, oow: f32) -> [f32; 4] {
+        match *self.shading {
+            Shading::Flat(_, cf) => cf,
+            Shading::Smooth { secondary, .. } => std::array::from_fn(|k| {
+                let mut c = self.planes[k].at(fx, fy) * oow;
+                if secondary.is_some() {
+                    c += self.planes[4 + k].at(fx, fy) * oow;
+                }
+                c
+            }),
+            Shading::PerFragment(shade, _) => {
+                for (a, p) in self.attr.iter_mut().zip(&self.planes) {
+                    *a = p.at(fx, fy) * oow;
+                }
+                shade(&self.attr)
+            }
+        }
+    }
+}
+
 /// What decides a triangle's facing and its fate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Faces {
@@ -351,18 +403,7 @@ fn fogged_triangle(
     let q = setup.plane(w);
     let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
     let fog_plane = channel(FOG);
-    let planes: Vec<FloatPlane> = match *shading {
-        Shading::Flat(..) => Vec::new(),
-        Shading::Smooth { primary, secondary } => {
-            let mut p: Vec<FloatPlane> = (0..4).map(|k| channel(primary + k)).collect();
-            if let Some(s) = secondary {
-                p.extend((0..4).map(|k| channel(s + k)));
-            }
-            p
-        }
-        Shading::PerFragment(_, count) => (0..count.min(MAX_ATTRS)).map(channel).collect(),
-    };
-    let mut attr = [0.0f32; MAX_ATTRS];
+    let mut colors = ShadingPlanes::new(shading, channel);
     for_each_span(&edges, bounds, |py, x0, x1| {
         let Some(mut row) = target.row(py) else {
             return;
@@ -371,22 +412,7 @@ fn fogged_triangle(
         for px in x0..=x1 {
             let fx = px as f32;
             let oow = 1.0 / q.at(fx, fy);
-            let c: [f32; 4] = match *shading {
-                Shading::Flat(_, cf) => cf,
-                Shading::Smooth { secondary, .. } => std::array::from_fn(|k| {
-                    let mut c = planes[k].at(fx, fy) * oow;
-                    if secondary.is_some() {
-                        c += planes[4 + k].at(fx, fy) * oow;
-                    }
-                    c
-                }),
-                Shading::PerFragment(shade, _) => {
-                    for (a, p) in attr.iter_mut().zip(&planes) {
-                        *a = p.at(fx, fy) * oow;
-                    }
-                    shade(&attr)
-                }
-            };
+            let c = colors.color(fx, fy, oow);
             let c = fog.apply(c, fog_plane.at(fx, fy) * oow);
             if row.stipple_passes(px as usize)
                 && row.alpha_passes(c[3])
