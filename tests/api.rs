@@ -2,46 +2,15 @@
 //! contexts, the sticky error flag, calls refused between glBegin and glEnd, bad enums and
 //! values, glGet round trips, NULL pointers, and threads.
 
+mod common;
+
 use std::ptr;
 
+use common::context::Current;
 use litgl::consts::*;
 use litgl::ffi::gl::*;
 use litgl::ffi::osmesa::*;
 use litgl::types::*;
-
-/// A context current on this thread, with its buffer, destroyed on drop.
-struct Current {
-    ctx: OSMesaContext,
-    buf: Vec<u8>,
-}
-
-impl Current {
-    fn new(w: i32, h: i32) -> Current {
-        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, ptr::null_mut());
-        assert!(!ctx.is_null());
-        let mut buf = vec![0u8; (w * h * 4) as usize];
-        let ok = unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, w, h) };
-        assert_eq!(ok, GL_TRUE);
-        Current { ctx, buf }
-    }
-
-    /// The client pixel at (x, y), row 0 at the bottom.
-    fn pixel(&self, w: i32, x: i32, y: i32) -> [u8; 4] {
-        let i = ((y * w + x) * 4) as usize;
-        self.buf[i..i + 4].try_into().unwrap()
-    }
-}
-
-impl Drop for Current {
-    fn drop(&mut self) {
-        OSMesaDestroyContext(self.ctx);
-        assert_eq!(
-            litgl::ffi::caught_panics(),
-            0,
-            "a panic reached the C boundary"
-        );
-    }
-}
 
 fn get_int(pname: GLenum) -> i32 {
     let mut v = [-7i32; 16];
@@ -224,9 +193,9 @@ fn drawing_reaches_the_client_buffer_on_flush() {
     glClearColor(1.0, 0.0, 0.0, 1.0);
     glClear(GL_COLOR_BUFFER_BIT);
     // Mesa copies into the client buffer only on glFlush/glFinish.
-    assert_eq!(c.pixel(4, 0, 0), [0, 0, 0, 0]);
+    assert_eq!(c.pixel(0, 0), [0, 0, 0, 0]);
     glFlush();
-    assert_eq!(c.pixel(4, 0, 0), [255, 0, 0, 255]);
+    assert_eq!(c.pixel(0, 0), [255, 0, 0, 255]);
     let mut rgba = [0u8; 4];
     unsafe {
         glReadPixels(

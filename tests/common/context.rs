@@ -10,7 +10,8 @@ use litgl::ffi::osmesa::*;
 
 /// A context current on this thread, with its client buffer.
 pub struct Current {
-    ctx: OSMesaContext,
+    /// The context.
+    pub ctx: OSMesaContext,
     /// The client buffer (RGBA, row 0 at the bottom).
     pub buf: Vec<u8>,
     width: i32,
