@@ -188,7 +188,7 @@ impl Context {
                     continue;
                 }
                 let c = image.rgba[j as usize * w + i as usize];
-                if row.alpha_passes(c[3] as f32 / 255.0) && row.depth_test(gx as usize, z) {
+                if row.alpha_passes(c[3] as f32 / 255.0) && row.stencil_depth_test(gx as usize, z) {
                     row.write_color(gx as usize, c);
                 }
             }

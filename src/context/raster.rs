@@ -406,7 +406,7 @@ impl Context {
             };
             for i in i_range.clone() {
                 let x = (x0 + i as i64) as usize;
-                if bit(i, j) && row.depth_test(x, z) {
+                if bit(i, j) && row.stencil_depth_test(x, z) {
                     row.write_color(x, color);
                 }
             }

@@ -348,12 +348,13 @@ impl RowMut<'_> {
             .is_none_or(|row| row & (0x8000_0000 >> (x & 31)) != 0)
     }
 
-    /// The depth test at column `x` for window depth `z`: returns whether the fragment
-    /// survives, and writes its depth when it does and the mask allows.
+    /// The stencil test (when enabled) and the depth test at column `x` for window depth
+    /// `z`: returns whether the fragment survives, and writes its depth (and stencil)
+    /// when it does and the masks allow.
     #[inline]
-    pub fn depth_test(&mut self, x: usize, z: f32) -> bool {
+    pub fn stencil_depth_test(&mut self, x: usize, z: f32) -> bool {
         if let Some(s) = self.state.stencil {
-            return self.stencil_and_depth_test(x, z, &s);
+            return self.stencil_then_depth(x, z, &s);
         }
         let Some(func) = self.state.depth_func else {
             return true;
@@ -370,7 +371,7 @@ impl RowMut<'_> {
 
     /// The stencil test then the depth test (GL 1.5 §4.1.5, §4.1.6), with the stencil
     /// operation their outcome selects.
-    fn stencil_and_depth_test(&mut self, x: usize, z: f32, s: &Stencil) -> bool {
+    fn stencil_then_depth(&mut self, x: usize, z: f32, s: &Stencil) -> bool {
         let value = self.stencil[x];
         if !s
             .func
@@ -422,7 +423,7 @@ impl RowMut<'_> {
             || self.state.stencil.is_some()
         {
             for x in x0..=x1 {
-                if self.stipple_passes(x) && self.depth_test(x, z) {
+                if self.stipple_passes(x) && self.stencil_depth_test(x, z) {
                     self.write_color(x, c);
                 }
             }

@@ -255,7 +255,7 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
                 None => cf,
             };
             let (c, a) = (cf.map(unorm8), cf[3]);
-            if !row.alpha_passes(a) || !row.depth_test(px as usize, z.at(fx, fy) + 0.0) {
+            if !row.alpha_passes(a) || !row.stencil_depth_test(px as usize, z.at(fx, fy) + 0.0) {
                 continue;
             }
             row.write_color(px as usize, c);

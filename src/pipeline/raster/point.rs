@@ -77,7 +77,7 @@ pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shadi
             continue;
         };
         for px in x0.max(clip.x0 as i64)..(x0 + width).min(clip.x1 as i64) {
-            if row.depth_test(px as usize, w.z) {
+            if row.stencil_depth_test(px as usize, w.z) {
                 row.write_color(px as usize, c);
             }
         }

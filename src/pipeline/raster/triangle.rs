@@ -325,7 +325,7 @@ pub fn draw_triangle(
                         let (c, a) = color_at(fx, fy);
                         if row.stipple_passes(px as usize)
                             && row.alpha_passes(a)
-                            && row.depth_test(px as usize, z.at(fx, fy))
+                            && row.stencil_depth_test(px as usize, z.at(fx, fy))
                         {
                             row.write_color(px as usize, c);
                         }
@@ -355,7 +355,7 @@ pub fn draw_triangle(
                         *a = p.at(fx, fy) * oow;
                     }
                     let c = shade(&attr);
-                    if row.alpha_passes(c[3]) && row.depth_test(px as usize, z.at(fx, fy)) {
+                    if row.alpha_passes(c[3]) && row.stencil_depth_test(px as usize, z.at(fx, fy)) {
                         row.write_color(px as usize, c.map(unorm8));
                     }
                 }
@@ -374,7 +374,7 @@ pub fn draw_triangle(
                     let fy = py as f32;
                     for px in x0..=x1 {
                         if row.stipple_passes(px as usize)
-                            && row.depth_test(px as usize, z.at(px as f32, fy))
+                            && row.stencil_depth_test(px as usize, z.at(px as f32, fy))
                         {
                             row.write_color(px as usize, c);
                         }
@@ -416,7 +416,7 @@ fn fogged_triangle(
             let c = fog.apply(c, fog_plane.at(fx, fy) * oow);
             if row.stipple_passes(px as usize)
                 && row.alpha_passes(c[3])
-                && row.depth_test(px as usize, z.at(fx, fy))
+                && row.stencil_depth_test(px as usize, z.at(fx, fy))
             {
                 row.write_color(px as usize, c.map(unorm8));
             }
