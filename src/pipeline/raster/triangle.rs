@@ -131,8 +131,8 @@ pub enum Shading<'a> {
 }
 
 /// The planes a shading interpolates and the float colour they give at a pixel: the
-/// general per-pixel path, shared by lines and fogged triangles (the unfogged triangle
-/// path keeps its own constant-colour shortcuts).
+/// general per-pixel path, shared by lines, fogged triangles and per-fragment (Phong)
+/// shading (flat and smooth unfogged triangles keep their constant-colour shortcuts).
 pub struct ShadingPlanes<'s, 'a> {
     shading: &'s Shading<'a>,
     planes: Vec<FloatPlane>,
@@ -334,12 +334,10 @@ pub fn draw_triangle(
                 None
             }
         }
-        Shading::PerFragment(shade, count) => {
+        Shading::PerFragment(..) => {
             let q = setup.plane(w);
-            let planes: Vec<FloatPlane> = (0..count.min(MAX_ATTRS))
-                .map(|slot| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i])))
-                .collect();
-            let mut attr = [0.0f32; MAX_ATTRS];
+            let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
+            let mut colors = ShadingPlanes::new(shading, channel);
             for_each_span(&edges, bounds, |py, x0, x1| {
                 let Some(mut row) = target.row(py) else {
                     return;
@@ -350,11 +348,7 @@ pub fn draw_triangle(
                     if !row.stipple_passes(px as usize) {
                         continue;
                     }
-                    let oow = 1.0 / q.at(fx, fy);
-                    for (a, p) in attr.iter_mut().zip(&planes) {
-                        *a = p.at(fx, fy) * oow;
-                    }
-                    let c = shade(&attr);
+                    let c = colors.color(fx, fy, 1.0 / q.at(fx, fy));
                     if row.alpha_passes(c[3]) && row.stencil_depth_test(px as usize, z.at(fx, fy)) {
                         row.write_color(px as usize, c.map(unorm8));
                     }
