@@ -191,6 +191,12 @@ impl Context {
 
     /// glEnableClientState / glDisableClientState.
     pub fn client_state(&mut self, array: GLenum, on: bool) {
+        // §2.6.3 lets an implementation skip this error; litgl gives it, so a call
+        // between glBegin and glEnd changes nothing.
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
         let a = &mut self.arrays;
         match array {
             GL_VERTEX_ARRAY => a.vertex.enabled = on,
@@ -225,6 +231,7 @@ impl Context {
         stride: i32,
         address: usize,
     ) -> GlResult {
+        self.outside_begin_end()?;
         let (sizes, types): (&[i32], &[GLenum]) = match which {
             GL_VERTEX_ARRAY => (&[2, 3, 4], &[GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
             GL_NORMAL_ARRAY => (&[3], &[GL_BYTE, GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE]),
@@ -289,6 +296,10 @@ impl Context {
     /// glInterleavedArrays: sets up and enables the arrays of `format` at `address`
     /// (stride 0: the format's own element size), and disables the others.
     pub fn interleaved_arrays(&mut self, format: GLenum, stride: i32, address: usize) {
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
         let Some(f) = interleaved(format) else {
             self.error(GlError::InvalidEnum);
             return;
@@ -425,6 +436,10 @@ impl Context {
 
     /// glGetPointerv: the address of an array, or None (GL_INVALID_ENUM) for another name.
     pub fn get_pointer(&mut self, pname: GLenum) -> Option<usize> {
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return None;
+        }
         let a = &self.arrays;
         let v = match pname {
             GL_VERTEX_ARRAY_POINTER => a.vertex.address,

@@ -153,6 +153,8 @@ impl Context {
                     return Err(GlError::InvalidValue);
                 }
                 Vec4::new(params[0], 0.0, 0.0, 0.0)
+            } else if param == MaterialParam::ColorIndexes {
+                Vec4::new(params[0], params[1], params[2], 0.0)
             } else {
                 vec4(params)
             };
@@ -212,6 +214,7 @@ impl Context {
                 MaterialParam::Specular => QueryValue::normalized(&m.specular.to_array()),
                 MaterialParam::Emission => QueryValue::normalized(&m.emission.to_array()),
                 MaterialParam::Shininess => QueryValue::floats(&[m.shininess]),
+                MaterialParam::ColorIndexes => QueryValue::floats(&m.color_indexes.to_array()),
                 MaterialParam::AmbientAndDiffuse => return Err(GlError::InvalidEnum),
             })
         })();
@@ -224,7 +227,7 @@ impl Context {
         let r = (|| {
             let face = MaterialFace::from_raw(face)?;
             let mode = MaterialParam::from_raw(mode)?;
-            if mode == MaterialParam::Shininess {
+            if matches!(mode, MaterialParam::Shininess | MaterialParam::ColorIndexes) {
                 return Err(GlError::InvalidEnum);
             }
             self.outside_begin_end()?;

@@ -460,16 +460,26 @@ impl Context {
 
     /// glGetPolygonStipple: the pattern as 128 bytes, four per row from the bottom, the
     /// most significant bit first (the default pack state's layout).
-    pub fn get_polygon_stipple(&self) -> [u8; 128] {
+    /// None (GL_INVALID_OPERATION) between glBegin and glEnd.
+    pub fn get_polygon_stipple(&mut self) -> Option<[u8; 128]> {
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return None;
+        }
         let mut out = [0u8; 128];
         for (j, row) in self.state.raster.stipple.iter().enumerate() {
             out[j * 4..j * 4 + 4].copy_from_slice(&row.to_be_bytes());
         }
-        out
+        Some(out)
     }
 
     /// glPushClientAttrib.
     pub fn push_client_attrib(&mut self, mask: GLbitfield) {
+        // As glEnableClientState: an error between glBegin and glEnd (§2.6.3 allows it).
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
         if self.client_stack.len() >= MAX_CLIENT_ATTRIB_STACK_DEPTH {
             self.error(GlError::StackOverflow);
             return;
@@ -483,6 +493,10 @@ impl Context {
 
     /// glPopClientAttrib.
     pub fn pop_client_attrib(&mut self) {
+        if let Err(e) = self.outside_begin_end() {
+            self.error(e);
+            return;
+        }
         let Some(saved) = self.client_stack.pop() else {
             self.error(GlError::StackUnderflow);
             return;

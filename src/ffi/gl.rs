@@ -1797,7 +1797,7 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
 /// Returns the polygon stipple pattern as 128 bytes (four per row, bottom row first).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetPolygonStipple(mask: *mut GLubyte) {
-    if let Some(p) = with_current("glGetPolygonStipple", |c| Some(c.get_polygon_stipple())) {
+    if let Some(p) = with_current("glGetPolygonStipple", |c| c.get_polygon_stipple()) {
         // SAFETY: the caller passes NULL or room for 128 bytes.
         unsafe { write_array(mask, p) }
     }
@@ -2118,7 +2118,11 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
     let n = crate::state::lighting::material_param_count(pname);
     // SAFETY: the caller passes NULL or as many values as `pname` takes.
     if let Some(v) = unsafe { read_params(params, n) } {
-        let color = pname != crate::consts::GL_SHININESS;
+        // Colours are normalized; the shininess and the colour indexes are not.
+        let color = !matches!(
+            pname,
+            crate::consts::GL_SHININESS | crate::consts::GL_COLOR_INDEXES
+        );
         let f = v.map(|i| if color { cc::from_i32(i) } else { i as f32 });
         with_current("glMaterialiv", |c| c.material(face, pname, &f[..n]))
     }

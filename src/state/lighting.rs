@@ -71,6 +71,9 @@ pub struct Material {
     pub emission: Vec4,
     /// GL_SHININESS in [0, 128]. Default: 0.
     pub shininess: f32,
+    /// GL_COLOR_INDEXES (ambient, diffuse, specular indexes; unused in RGBA mode, kept
+    /// for glGetMaterial). Default: (0, 1, 1).
+    pub color_indexes: Vec3,
 }
 
 impl Default for Material {
@@ -81,6 +84,7 @@ impl Default for Material {
             specular: Vec4::W,
             emission: Vec4::W,
             shininess: 0.0,
+            color_indexes: Vec3::new(0.0, 1.0, 1.0),
         }
     }
 }
@@ -175,6 +179,8 @@ pub enum MaterialParam {
     AmbientAndDiffuse,
     /// GL_SHININESS (glMaterial only).
     Shininess,
+    /// GL_COLOR_INDEXES (glMaterial only).
+    ColorIndexes,
 }
 
 impl MaterialParam {
@@ -187,6 +193,7 @@ impl MaterialParam {
             GL_EMISSION => MaterialParam::Emission,
             GL_AMBIENT_AND_DIFFUSE => MaterialParam::AmbientAndDiffuse,
             GL_SHININESS => MaterialParam::Shininess,
+            GL_COLOR_INDEXES => MaterialParam::ColorIndexes,
             _ => return Err(GlError::InvalidEnum),
         })
     }
@@ -200,6 +207,7 @@ impl MaterialParam {
             MaterialParam::Emission => GL_EMISSION,
             MaterialParam::AmbientAndDiffuse => GL_AMBIENT_AND_DIFFUSE,
             MaterialParam::Shininess => GL_SHININESS,
+            MaterialParam::ColorIndexes => GL_COLOR_INDEXES,
         }
     }
 }
@@ -217,6 +225,7 @@ impl Material {
                 self.diffuse = c;
             }
             MaterialParam::Shininess => self.shininess = c.x,
+            MaterialParam::ColorIndexes => self.color_indexes = c.truncate(),
         }
     }
 }
@@ -310,6 +319,7 @@ pub fn light_model_param_count(pname: GLenum) -> usize {
 pub fn material_param_count(pname: GLenum) -> usize {
     match pname {
         GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => 4,
+        GL_COLOR_INDEXES => 3,
         GL_SHININESS => 1,
         _ => 0,
     }

@@ -4,6 +4,7 @@
 #![allow(dead_code)]
 
 pub mod context;
+pub mod snapshot;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
