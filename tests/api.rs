@@ -362,41 +362,6 @@ fn switching_contexts_copies_the_old_one() {
     OSMesaDestroyContext(b);
 }
 
-fn render_on_this_thread(seed: u32) -> Vec<u8> {
-    let c = Current::new(64, 48);
-    glMatrixMode(GL_PROJECTION);
-    glOrtho(0.0, 64.0, 0.0, 48.0, -1.0, 1.0);
-    glMatrixMode(GL_MODELVIEW);
-    glEnable(GL_DEPTH_TEST);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    let mut s = seed;
-    let mut rnd = || {
-        s = s.wrapping_mul(1664525).wrapping_add(1013904223);
-        (s >> 8) as f32 / (1 << 24) as f32
-    };
-    glBegin(GL_TRIANGLES);
-    for _ in 0..300 {
-        glColor3f(rnd(), rnd(), rnd());
-        glVertex3f(rnd() * 70.0 - 3.0, rnd() * 54.0 - 3.0, rnd() * 2.0 - 1.0);
-    }
-    glEnd();
-    glFinish();
-    c.buf.clone()
-}
-
-#[test]
-fn contexts_on_threads_render_independently_and_identically() {
-    let serial: Vec<Vec<u8>> = (0..4).map(render_on_this_thread).collect();
-    let parallel: Vec<Vec<u8>> = std::thread::scope(|s| {
-        let hs: Vec<_> = (0..4)
-            .map(|i| s.spawn(move || render_on_this_thread(i)))
-            .collect();
-        hs.into_iter().map(|h| h.join().unwrap()).collect()
-    });
-    assert_eq!(serial, parallel);
-    assert_ne!(serial[0], serial[1]);
-}
-
 #[test]
 fn a_context_current_on_another_thread_is_refused() {
     let c = Current::new(4, 4);

@@ -8,7 +8,11 @@
 //! - each error case gives exactly its error, once, and changes no queried state
 //!   (tests/common/snapshot.rs: every glGet name, lights, materials, maps, clip planes,
 //!   stipple, pointers, list names, the colour and depth buffers) and writes nothing to
-//!   the caller's output memory.
+//!   the caller's output memory;
+//! - the valid call with every pointer argument NULL gives no error (except where Mesa
+//!   gives one, listed in `NULL_ERRORS`), does not crash, and changes nothing (except
+//!   the calls in `NULL_CHANGES_STATE`, which record the pointer or move the raster
+//!   position).
 //!
 //! A further test reads the exported names out of src/ffi/gl.rs and src/ffi/eval.rs, so an
 //! entry point added without a row here fails.
@@ -23,7 +27,7 @@
 
 mod common;
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::BTreeSet;
 
 use common::context::Current;
@@ -56,11 +60,25 @@ const UNWRITTEN: u8 = 0xA5;
 
 thread_local! {
     static OUT: RefCell<Vec<u64>> = RefCell::new(vec![0; OUT_BYTES / 8]);
+    /// Whether every pointer the calls pass is NULL instead.
+    static NULLS: Cell<bool> = const { Cell::new(false) };
 }
 
-/// The output buffer for query calls (8-byte aligned, OUT_BYTES long).
+/// The output buffer for query calls (8-byte aligned, OUT_BYTES long), or NULL.
 fn out<T>() -> *mut T {
+    if NULLS.get() {
+        return std::ptr::null_mut();
+    }
     OUT.with(|o| o.borrow_mut().as_mut_ptr().cast())
+}
+
+/// The input array `a`, or NULL.
+fn p<T>(a: &'static [T]) -> *const T {
+    if NULLS.get() {
+        std::ptr::null()
+    } else {
+        a.as_ptr()
+    }
 }
 
 fn fill_out() {
@@ -91,6 +109,8 @@ struct Entry {
     /// State the valid call needs (for glEndList, a list being compiled).
     setup: fn(),
     valid: fn(),
+    /// The valid call's source text.
+    valid_text: &'static str,
     errors: Vec<Case>,
 }
 
@@ -110,6 +130,7 @@ macro_rules! entry {
             valid: || unsafe {
                 $valid;
             },
+            valid_text: stringify!($valid),
             errors: {
                 #[allow(unused_mut)]
                 let mut v: Vec<Case> = Vec::new();
@@ -175,10 +196,10 @@ fn table() -> Vec<Entry> {
         // §2.7-2.8: matrices and the viewport.
         entry!(glMatrixMode, glMatrixMode(GL_PROJECTION), [ENUM => glMatrixMode(GL_LIGHT0)]),
         outside!(glLoadIdentity, glLoadIdentity()),
-        outside!(glLoadMatrixf, glLoadMatrixf(F.as_ptr())),
-        outside!(glLoadMatrixd, glLoadMatrixd(D.as_ptr())),
-        outside!(glMultMatrixf, glMultMatrixf(F.as_ptr())),
-        outside!(glMultMatrixd, glMultMatrixd(D.as_ptr())),
+        outside!(glLoadMatrixf, glLoadMatrixf(p(&F))),
+        outside!(glLoadMatrixd, glLoadMatrixd(p(&D))),
+        outside!(glMultMatrixf, glMultMatrixf(p(&F))),
+        outside!(glMultMatrixd, glMultMatrixd(p(&D))),
         outside!(glTranslatef, glTranslatef(1.0, 2.0, 3.0)),
         outside!(glTranslated, glTranslated(1.0, 2.0, 3.0)),
         outside!(glScalef, glScalef(1.0, 2.0, 3.0)),
@@ -289,17 +310,17 @@ fn table() -> Vec<Entry> {
             ENUM => glReadPixels(0, 0, 2, 2, GL_RGBA, GL_BITMAP, out()),
             OPERATION => glReadPixels(0, 0, 2, 2, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, out()),
         ]),
-        entry!(glDrawPixels, glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, UB.as_ptr().cast()), [
-            VALUE => glDrawPixels(-1, 2, GL_RGBA, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            VALUE => glDrawPixels(2, -1, GL_RGBA, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            ENUM => glDrawPixels(2, 2, BAD, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            ENUM => glDrawPixels(2, 2, GL_RGBA, BAD, UB.as_ptr().cast()),
-            ENUM => glDrawPixels(2, 2, GL_RGBA, GL_BITMAP, UB.as_ptr().cast()),
+        entry!(glDrawPixels, glDrawPixels(2, 2, GL_RGBA, GL_UNSIGNED_BYTE, p(&UB).cast()), [
+            VALUE => glDrawPixels(-1, 2, GL_RGBA, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            VALUE => glDrawPixels(2, -1, GL_RGBA, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            ENUM => glDrawPixels(2, 2, BAD, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            ENUM => glDrawPixels(2, 2, GL_RGBA, BAD, p(&UB).cast()),
+            ENUM => glDrawPixels(2, 2, GL_RGBA, GL_BITMAP, p(&UB).cast()),
         ]),
         outside!(glPixelZoom, glPixelZoom(2.0, 2.0)),
-        entry!(glBitmap, glBitmap(8, 1, 0.0, 0.0, 1.0, 0.0, UB.as_ptr()), [
-            VALUE => glBitmap(-1, 1, 0.0, 0.0, 1.0, 0.0, UB.as_ptr()),
-            VALUE => glBitmap(8, -1, 0.0, 0.0, 1.0, 0.0, UB.as_ptr()),
+        entry!(glBitmap, glBitmap(8, 1, 0.0, 0.0, 1.0, 0.0, p(&UB)), [
+            VALUE => glBitmap(-1, 1, 0.0, 0.0, 1.0, 0.0, p(&UB)),
+            VALUE => glBitmap(8, -1, 0.0, 0.0, 1.0, 0.0, p(&UB)),
         ]),
         // §6.1.14: the attribute stacks.
         entry!(glPushAttrib, glPushAttrib(GL_ALL_ATTRIB_BITS), [
@@ -333,39 +354,39 @@ fn table() -> Vec<Entry> {
             ..entry!(glEndList, glEndList(), [OPERATION => glEndList()])
         },
         inside!(glCallList, glCallList(1)),
-        inside!(glCallLists, glCallLists(2, GL_UNSIGNED_BYTE, UB.as_ptr().cast()), [
-            VALUE => glCallLists(-1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            ENUM => glCallLists(2, BAD, UB.as_ptr().cast()),
+        inside!(glCallLists, glCallLists(2, GL_UNSIGNED_BYTE, p(&UB).cast()), [
+            VALUE => glCallLists(-1, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            ENUM => glCallLists(2, BAD, p(&UB).cast()),
         ]),
         outside!(glListBase, glListBase(3)),
         entry!(glDeleteLists, glDeleteLists(1, 2), [VALUE => glDeleteLists(1, -1)]),
         outside!(glIsList, glIsList(1)),
         // §2.8: vertex arrays.
-        entry!(glVertexPointer, glVertexPointer(3, GL_FLOAT, 0, F.as_ptr().cast()), [
-            VALUE => glVertexPointer(1, GL_FLOAT, 0, F.as_ptr().cast()),
-            VALUE => glVertexPointer(5, GL_FLOAT, 0, F.as_ptr().cast()),
-            VALUE => glVertexPointer(3, GL_FLOAT, -1, F.as_ptr().cast()),
-            ENUM => glVertexPointer(3, GL_UNSIGNED_BYTE, 0, F.as_ptr().cast()),
+        entry!(glVertexPointer, glVertexPointer(3, GL_FLOAT, 0, p(&F).cast()), [
+            VALUE => glVertexPointer(1, GL_FLOAT, 0, p(&F).cast()),
+            VALUE => glVertexPointer(5, GL_FLOAT, 0, p(&F).cast()),
+            VALUE => glVertexPointer(3, GL_FLOAT, -1, p(&F).cast()),
+            ENUM => glVertexPointer(3, GL_UNSIGNED_BYTE, 0, p(&F).cast()),
         ]),
-        entry!(glNormalPointer, glNormalPointer(GL_FLOAT, 0, F.as_ptr().cast()), [
-            VALUE => glNormalPointer(GL_FLOAT, -1, F.as_ptr().cast()),
-            ENUM => glNormalPointer(GL_UNSIGNED_BYTE, 0, F.as_ptr().cast()),
+        entry!(glNormalPointer, glNormalPointer(GL_FLOAT, 0, p(&F).cast()), [
+            VALUE => glNormalPointer(GL_FLOAT, -1, p(&F).cast()),
+            ENUM => glNormalPointer(GL_UNSIGNED_BYTE, 0, p(&F).cast()),
         ]),
-        entry!(glColorPointer, glColorPointer(4, GL_UNSIGNED_BYTE, 0, UB.as_ptr().cast()), [
-            VALUE => glColorPointer(2, GL_FLOAT, 0, F.as_ptr().cast()),
-            VALUE => glColorPointer(5, GL_FLOAT, 0, F.as_ptr().cast()),
-            VALUE => glColorPointer(3, GL_FLOAT, -1, F.as_ptr().cast()),
-            ENUM => glColorPointer(3, BAD, 0, F.as_ptr().cast()),
+        entry!(glColorPointer, glColorPointer(4, GL_UNSIGNED_BYTE, 0, p(&UB).cast()), [
+            VALUE => glColorPointer(2, GL_FLOAT, 0, p(&F).cast()),
+            VALUE => glColorPointer(5, GL_FLOAT, 0, p(&F).cast()),
+            VALUE => glColorPointer(3, GL_FLOAT, -1, p(&F).cast()),
+            ENUM => glColorPointer(3, BAD, 0, p(&F).cast()),
         ]),
-        entry!(glTexCoordPointer, glTexCoordPointer(2, GL_FLOAT, 0, F.as_ptr().cast()), [
-            VALUE => glTexCoordPointer(0, GL_FLOAT, 0, F.as_ptr().cast()),
-            VALUE => glTexCoordPointer(5, GL_FLOAT, 0, F.as_ptr().cast()),
-            VALUE => glTexCoordPointer(2, GL_FLOAT, -1, F.as_ptr().cast()),
-            ENUM => glTexCoordPointer(2, GL_UNSIGNED_BYTE, 0, F.as_ptr().cast()),
+        entry!(glTexCoordPointer, glTexCoordPointer(2, GL_FLOAT, 0, p(&F).cast()), [
+            VALUE => glTexCoordPointer(0, GL_FLOAT, 0, p(&F).cast()),
+            VALUE => glTexCoordPointer(5, GL_FLOAT, 0, p(&F).cast()),
+            VALUE => glTexCoordPointer(2, GL_FLOAT, -1, p(&F).cast()),
+            ENUM => glTexCoordPointer(2, GL_UNSIGNED_BYTE, 0, p(&F).cast()),
         ]),
-        entry!(glInterleavedArrays, glInterleavedArrays(GL_N3F_V3F, 0, F.as_ptr().cast()), [
-            ENUM => glInterleavedArrays(BAD, 0, F.as_ptr().cast()),
-            VALUE => glInterleavedArrays(GL_V3F, -1, F.as_ptr().cast()),
+        entry!(glInterleavedArrays, glInterleavedArrays(GL_N3F_V3F, 0, p(&F).cast()), [
+            ENUM => glInterleavedArrays(BAD, 0, p(&F).cast()),
+            VALUE => glInterleavedArrays(GL_V3F, -1, p(&F).cast()),
         ]),
         entry!(glEnableClientState, glEnableClientState(GL_VERTEX_ARRAY), [
             ENUM => glEnableClientState(GL_LIGHTING),
@@ -381,21 +402,21 @@ fn table() -> Vec<Entry> {
             ENUM => glDrawArrays(BAD, 0, 1),
             VALUE => glDrawArrays(GL_POINTS, 0, -1),
         ]),
-        entry!(glDrawElements, glDrawElements(GL_POINTS, 1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()), [
-            ENUM => glDrawElements(BAD, 1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            VALUE => glDrawElements(GL_POINTS, -1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            ENUM => glDrawElements(GL_POINTS, 1, GL_FLOAT, UB.as_ptr().cast()),
+        entry!(glDrawElements, glDrawElements(GL_POINTS, 1, GL_UNSIGNED_BYTE, p(&UB).cast()), [
+            ENUM => glDrawElements(BAD, 1, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            VALUE => glDrawElements(GL_POINTS, -1, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            ENUM => glDrawElements(GL_POINTS, 1, GL_FLOAT, p(&UB).cast()),
         ]),
         entry!(glDrawRangeElements,
-            glDrawRangeElements(GL_POINTS, 0, 0, 1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()), [
-            ENUM => glDrawRangeElements(BAD, 0, 0, 1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            VALUE => glDrawRangeElements(GL_POINTS, 0, 0, -1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            VALUE => glDrawRangeElements(GL_POINTS, 1, 0, 1, GL_UNSIGNED_BYTE, UB.as_ptr().cast()),
-            ENUM => glDrawRangeElements(GL_POINTS, 0, 0, 1, GL_FLOAT, UB.as_ptr().cast()),
+            glDrawRangeElements(GL_POINTS, 0, 0, 1, GL_UNSIGNED_BYTE, p(&UB).cast()), [
+            ENUM => glDrawRangeElements(BAD, 0, 0, 1, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            VALUE => glDrawRangeElements(GL_POINTS, 0, 0, -1, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            VALUE => glDrawRangeElements(GL_POINTS, 1, 0, 1, GL_UNSIGNED_BYTE, p(&UB).cast()),
+            ENUM => glDrawRangeElements(GL_POINTS, 0, 0, 1, GL_FLOAT, p(&UB).cast()),
         ]),
         // §3.4-3.5: stipples, polygons, culling.
         outside!(glLineStipple, glLineStipple(2, 0xF0F0)),
-        outside!(glPolygonStipple, glPolygonStipple(UB.as_ptr())),
+        outside!(glPolygonStipple, glPolygonStipple(p(&UB))),
         outside!(glGetPolygonStipple, glGetPolygonStipple(out())),
         entry!(glCullFace, glCullFace(GL_FRONT), [ENUM => glCullFace(GL_LEFT)]),
         entry!(glFrontFace, glFrontFace(GL_CW), [ENUM => glFrontFace(GL_FRONT)]),
@@ -435,19 +456,19 @@ fn table() -> Vec<Entry> {
             ENUM => glFogi(GL_FOG_MODE, GL_FRONT as GLint),
             VALUE => glFogi(GL_FOG_DENSITY, -1),
         ]),
-        entry!(glFogfv, glFogfv(GL_FOG_COLOR, F.as_ptr()), [
-            ENUM => glFogfv(BAD, F.as_ptr()),
-            VALUE => glFogfv(GL_FOG_DENSITY, F_NEG.as_ptr()),
+        entry!(glFogfv, glFogfv(GL_FOG_COLOR, p(&F)), [
+            ENUM => glFogfv(BAD, p(&F)),
+            VALUE => glFogfv(GL_FOG_DENSITY, p(&F_NEG)),
         ]),
-        entry!(glFogiv, glFogiv(GL_FOG_MODE, I_EXP.as_ptr()), [
-            ENUM => glFogiv(BAD, I.as_ptr()),
-            ENUM => glFogiv(GL_FOG_MODE, I_BAD.as_ptr()),
-            VALUE => glFogiv(GL_FOG_DENSITY, I_NEG.as_ptr()),
+        entry!(glFogiv, glFogiv(GL_FOG_MODE, p(&I_EXP)), [
+            ENUM => glFogiv(BAD, p(&I)),
+            ENUM => glFogiv(GL_FOG_MODE, p(&I_BAD)),
+            VALUE => glFogiv(GL_FOG_DENSITY, p(&I_NEG)),
         ]),
         // §2.12: clip planes.
-        entry!(glClipPlane, glClipPlane(GL_CLIP_PLANE0, D.as_ptr()), [
-            ENUM => glClipPlane(GL_CLIP_PLANE0 + 6, D.as_ptr()),
-            ENUM => glClipPlane(BAD, D.as_ptr()),
+        entry!(glClipPlane, glClipPlane(GL_CLIP_PLANE0, p(&D)), [
+            ENUM => glClipPlane(GL_CLIP_PLANE0 + 6, p(&D)),
+            ENUM => glClipPlane(BAD, p(&D)),
         ]),
         entry!(glGetClipPlane, glGetClipPlane(GL_CLIP_PLANE5, out()), [
             ENUM => glGetClipPlane(GL_CLIP_PLANE0 + 6, out()),
@@ -469,17 +490,17 @@ fn table() -> Vec<Entry> {
             VALUE => glLighti(GL_LIGHT1, GL_SPOT_CUTOFF, 100),
             VALUE => glLighti(GL_LIGHT1, GL_SPOT_EXPONENT, 200),
         ]),
-        entry!(glLightfv, glLightfv(GL_LIGHT0, GL_DIFFUSE, F.as_ptr()), [
-            ENUM => glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, F.as_ptr()),
-            ENUM => glLightfv(GL_LIGHT0, GL_EMISSION, F.as_ptr()),
-            VALUE => glLightfv(GL_LIGHT0, GL_SPOT_CUTOFF, F_200.as_ptr()),
-            VALUE => glLightfv(GL_LIGHT0, GL_LINEAR_ATTENUATION, F_NEG.as_ptr()),
+        entry!(glLightfv, glLightfv(GL_LIGHT0, GL_DIFFUSE, p(&F)), [
+            ENUM => glLightfv(GL_LIGHT0 + 8, GL_DIFFUSE, p(&F)),
+            ENUM => glLightfv(GL_LIGHT0, GL_EMISSION, p(&F)),
+            VALUE => glLightfv(GL_LIGHT0, GL_SPOT_CUTOFF, p(&F_200)),
+            VALUE => glLightfv(GL_LIGHT0, GL_LINEAR_ATTENUATION, p(&F_NEG)),
         ]),
-        entry!(glLightiv, glLightiv(GL_LIGHT7, GL_POSITION, I.as_ptr()), [
-            ENUM => glLightiv(BAD, GL_POSITION, I.as_ptr()),
-            ENUM => glLightiv(GL_LIGHT7, BAD, I.as_ptr()),
-            VALUE => glLightiv(GL_LIGHT7, GL_SPOT_EXPONENT, I_200.as_ptr()),
-            VALUE => glLightiv(GL_LIGHT7, GL_QUADRATIC_ATTENUATION, I_NEG.as_ptr()),
+        entry!(glLightiv, glLightiv(GL_LIGHT7, GL_POSITION, p(&I)), [
+            ENUM => glLightiv(BAD, GL_POSITION, p(&I)),
+            ENUM => glLightiv(GL_LIGHT7, BAD, p(&I)),
+            VALUE => glLightiv(GL_LIGHT7, GL_SPOT_EXPONENT, p(&I_200)),
+            VALUE => glLightiv(GL_LIGHT7, GL_QUADRATIC_ATTENUATION, p(&I_NEG)),
         ]),
         entry!(glGetLightfv, glGetLightfv(GL_LIGHT0, GL_POSITION, out()), [
             ENUM => glGetLightfv(GL_LIGHT0 + 8, GL_POSITION, out()),
@@ -497,11 +518,11 @@ fn table() -> Vec<Entry> {
             ENUM => glLightModeli(BAD, 1),
             ENUM => glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_FRONT as GLint),
         ]),
-        entry!(glLightModelfv, glLightModelfv(GL_LIGHT_MODEL_AMBIENT, F.as_ptr()), [
-            ENUM => glLightModelfv(BAD, F.as_ptr()),
+        entry!(glLightModelfv, glLightModelfv(GL_LIGHT_MODEL_AMBIENT, p(&F)), [
+            ENUM => glLightModelfv(BAD, p(&F)),
         ]),
-        entry!(glLightModeliv, glLightModeliv(GL_LIGHT_MODEL_AMBIENT, I.as_ptr()), [
-            ENUM => glLightModeliv(BAD, I.as_ptr()),
+        entry!(glLightModeliv, glLightModeliv(GL_LIGHT_MODEL_AMBIENT, p(&I)), [
+            ENUM => glLightModeliv(BAD, p(&I)),
         ]),
         inside!(glMaterialf, glMaterialf(GL_FRONT, GL_SHININESS, 10.0), [
             ENUM => glMaterialf(GL_LEFT, GL_SHININESS, 10.0),
@@ -512,14 +533,14 @@ fn table() -> Vec<Entry> {
             ENUM => glMateriali(BAD, GL_SHININESS, 10),
             VALUE => glMateriali(GL_BACK, GL_SHININESS, 200),
         ]),
-        inside!(glMaterialfv, glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, F.as_ptr()), [
-            ENUM => glMaterialfv(GL_LEFT, GL_AMBIENT, F.as_ptr()),
-            ENUM => glMaterialfv(GL_FRONT, GL_POSITION, F.as_ptr()),
-            VALUE => glMaterialfv(GL_FRONT, GL_SHININESS, F_200.as_ptr()),
+        inside!(glMaterialfv, glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, p(&F)), [
+            ENUM => glMaterialfv(GL_LEFT, GL_AMBIENT, p(&F)),
+            ENUM => glMaterialfv(GL_FRONT, GL_POSITION, p(&F)),
+            VALUE => glMaterialfv(GL_FRONT, GL_SHININESS, p(&F_200)),
         ]),
-        inside!(glMaterialiv, glMaterialiv(GL_FRONT, GL_EMISSION, I.as_ptr()), [
-            ENUM => glMaterialiv(GL_FRONT, BAD, I.as_ptr()),
-            VALUE => glMaterialiv(GL_FRONT, GL_SHININESS, I_NEG.as_ptr()),
+        inside!(glMaterialiv, glMaterialiv(GL_FRONT, GL_EMISSION, p(&I)), [
+            ENUM => glMaterialiv(GL_FRONT, BAD, p(&I)),
+            VALUE => glMaterialiv(GL_FRONT, GL_SHININESS, p(&I_NEG)),
         ]),
         entry!(glGetMaterialfv, glGetMaterialfv(GL_BACK, GL_SPECULAR, out()), [
             ENUM => glGetMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, out()),
@@ -534,29 +555,29 @@ fn table() -> Vec<Entry> {
             ENUM => glColorMaterial(GL_FRONT, GL_SHININESS),
         ]),
         // §5.1: evaluators.
-        entry!(glMap1f, glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, F.as_ptr()), [
-            ENUM => glMap1f(BAD, 0.0, 1.0, 3, 2, F.as_ptr()),
-            ENUM => glMap1f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, F.as_ptr()),
-            VALUE => glMap1f(GL_MAP1_VERTEX_3, 1.0, 1.0, 3, 2, F.as_ptr()),
-            VALUE => glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 2, 2, F.as_ptr()),
-            VALUE => glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 0, F.as_ptr()),
-            VALUE => glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 31, F.as_ptr()),
+        entry!(glMap1f, glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, p(&F)), [
+            ENUM => glMap1f(BAD, 0.0, 1.0, 3, 2, p(&F)),
+            ENUM => glMap1f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, p(&F)),
+            VALUE => glMap1f(GL_MAP1_VERTEX_3, 1.0, 1.0, 3, 2, p(&F)),
+            VALUE => glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 2, 2, p(&F)),
+            VALUE => glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 0, p(&F)),
+            VALUE => glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 31, p(&F)),
         ]),
-        entry!(glMap1d, glMap1d(GL_MAP1_COLOR_4, 0.0, 1.0, 4, 2, D.as_ptr()), [
-            ENUM => glMap1d(BAD, 0.0, 1.0, 4, 2, D.as_ptr()),
-            VALUE => glMap1d(GL_MAP1_COLOR_4, 0.0, 0.0, 4, 2, D.as_ptr()),
-            VALUE => glMap1d(GL_MAP1_COLOR_4, 0.0, 1.0, 3, 2, D.as_ptr()),
+        entry!(glMap1d, glMap1d(GL_MAP1_COLOR_4, 0.0, 1.0, 4, 2, p(&D)), [
+            ENUM => glMap1d(BAD, 0.0, 1.0, 4, 2, p(&D)),
+            VALUE => glMap1d(GL_MAP1_COLOR_4, 0.0, 0.0, 4, 2, p(&D)),
+            VALUE => glMap1d(GL_MAP1_COLOR_4, 0.0, 1.0, 3, 2, p(&D)),
         ]),
-        entry!(glMap2f, glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, F.as_ptr()), [
-            ENUM => glMap2f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, F.as_ptr()),
-            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 1.0, 1.0, 6, 2, F.as_ptr()),
-            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 2, 2, F.as_ptr()),
-            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 0, F.as_ptr()),
-            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 0, 0.0, 1.0, 6, 2, F.as_ptr()),
+        entry!(glMap2f, glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, p(&F)), [
+            ENUM => glMap2f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, p(&F)),
+            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 1.0, 1.0, 6, 2, p(&F)),
+            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 2, 2, p(&F)),
+            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 0, p(&F)),
+            VALUE => glMap2f(GL_MAP2_VERTEX_3, 0.0, 1.0, 3, 0, 0.0, 1.0, 6, 2, p(&F)),
         ]),
-        entry!(glMap2d, glMap2d(GL_MAP2_NORMAL, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, D.as_ptr()), [
-            ENUM => glMap2d(BAD, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, D.as_ptr()),
-            VALUE => glMap2d(GL_MAP2_NORMAL, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 31, D.as_ptr()),
+        entry!(glMap2d, glMap2d(GL_MAP2_NORMAL, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, p(&D)), [
+            ENUM => glMap2d(BAD, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, p(&D)),
+            VALUE => glMap2d(GL_MAP2_NORMAL, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 31, p(&D)),
         ]),
         entry!(glGetMapfv, glGetMapfv(GL_MAP1_VERTEX_3, GL_DOMAIN, out()), [
             ENUM => glGetMapfv(BAD, GL_DOMAIN, out()),
@@ -583,111 +604,111 @@ fn table() -> Vec<Entry> {
         ]),
         // §2.7: current vertex attributes, raster positions and rectangles.
         inside!(glVertex2s, glVertex2s(1, 1)),
-        inside!(glVertex2sv, glVertex2sv(S.as_ptr())),
+        inside!(glVertex2sv, glVertex2sv(p(&S))),
         inside!(glVertex2i, glVertex2i(1, 1)),
-        inside!(glVertex2iv, glVertex2iv(I.as_ptr())),
+        inside!(glVertex2iv, glVertex2iv(p(&I))),
         inside!(glVertex2f, glVertex2f(0.5, 0.5)),
-        inside!(glVertex2fv, glVertex2fv(F.as_ptr())),
+        inside!(glVertex2fv, glVertex2fv(p(&F))),
         inside!(glVertex2d, glVertex2d(0.5, 0.5)),
-        inside!(glVertex2dv, glVertex2dv(D.as_ptr())),
+        inside!(glVertex2dv, glVertex2dv(p(&D))),
         inside!(glVertex3s, glVertex3s(1, 1, 1)),
-        inside!(glVertex3sv, glVertex3sv(S.as_ptr())),
+        inside!(glVertex3sv, glVertex3sv(p(&S))),
         inside!(glVertex3i, glVertex3i(1, 1, 1)),
-        inside!(glVertex3iv, glVertex3iv(I.as_ptr())),
+        inside!(glVertex3iv, glVertex3iv(p(&I))),
         inside!(glVertex3f, glVertex3f(0.5, 0.5, 0.5)),
-        inside!(glVertex3fv, glVertex3fv(F.as_ptr())),
+        inside!(glVertex3fv, glVertex3fv(p(&F))),
         inside!(glVertex3d, glVertex3d(0.5, 0.5, 0.5)),
-        inside!(glVertex3dv, glVertex3dv(D.as_ptr())),
+        inside!(glVertex3dv, glVertex3dv(p(&D))),
         inside!(glVertex4s, glVertex4s(1, 1, 1, 1)),
-        inside!(glVertex4sv, glVertex4sv(S.as_ptr())),
+        inside!(glVertex4sv, glVertex4sv(p(&S))),
         inside!(glVertex4i, glVertex4i(1, 1, 1, 1)),
-        inside!(glVertex4iv, glVertex4iv(I.as_ptr())),
+        inside!(glVertex4iv, glVertex4iv(p(&I))),
         inside!(glVertex4f, glVertex4f(0.5, 0.5, 0.5, 0.5)),
-        inside!(glVertex4fv, glVertex4fv(F.as_ptr())),
+        inside!(glVertex4fv, glVertex4fv(p(&F))),
         inside!(glVertex4d, glVertex4d(0.5, 0.5, 0.5, 0.5)),
-        inside!(glVertex4dv, glVertex4dv(D.as_ptr())),
+        inside!(glVertex4dv, glVertex4dv(p(&D))),
         inside!(glNormal3b, glNormal3b(1, 1, 1)),
-        inside!(glNormal3bv, glNormal3bv(B.as_ptr())),
+        inside!(glNormal3bv, glNormal3bv(p(&B))),
         inside!(glNormal3s, glNormal3s(1, 1, 1)),
-        inside!(glNormal3sv, glNormal3sv(S.as_ptr())),
+        inside!(glNormal3sv, glNormal3sv(p(&S))),
         inside!(glNormal3i, glNormal3i(1, 1, 1)),
-        inside!(glNormal3iv, glNormal3iv(I.as_ptr())),
+        inside!(glNormal3iv, glNormal3iv(p(&I))),
         inside!(glNormal3f, glNormal3f(0.5, 0.5, 0.5)),
-        inside!(glNormal3fv, glNormal3fv(F.as_ptr())),
+        inside!(glNormal3fv, glNormal3fv(p(&F))),
         inside!(glNormal3d, glNormal3d(0.5, 0.5, 0.5)),
-        inside!(glNormal3dv, glNormal3dv(D.as_ptr())),
+        inside!(glNormal3dv, glNormal3dv(p(&D))),
         inside!(glColor3b, glColor3b(1, 1, 1)),
-        inside!(glColor3bv, glColor3bv(B.as_ptr())),
+        inside!(glColor3bv, glColor3bv(p(&B))),
         inside!(glColor3s, glColor3s(1, 1, 1)),
-        inside!(glColor3sv, glColor3sv(S.as_ptr())),
+        inside!(glColor3sv, glColor3sv(p(&S))),
         inside!(glColor3i, glColor3i(1, 1, 1)),
-        inside!(glColor3iv, glColor3iv(I.as_ptr())),
+        inside!(glColor3iv, glColor3iv(p(&I))),
         inside!(glColor3f, glColor3f(0.5, 0.5, 0.5)),
-        inside!(glColor3fv, glColor3fv(F.as_ptr())),
+        inside!(glColor3fv, glColor3fv(p(&F))),
         inside!(glColor3d, glColor3d(0.5, 0.5, 0.5)),
-        inside!(glColor3dv, glColor3dv(D.as_ptr())),
+        inside!(glColor3dv, glColor3dv(p(&D))),
         inside!(glColor3ub, glColor3ub(1, 1, 1)),
-        inside!(glColor3ubv, glColor3ubv(UB.as_ptr())),
+        inside!(glColor3ubv, glColor3ubv(p(&UB))),
         inside!(glColor3us, glColor3us(1, 1, 1)),
-        inside!(glColor3usv, glColor3usv(US.as_ptr())),
+        inside!(glColor3usv, glColor3usv(p(&US))),
         inside!(glColor3ui, glColor3ui(1, 1, 1)),
-        inside!(glColor3uiv, glColor3uiv(UI.as_ptr())),
+        inside!(glColor3uiv, glColor3uiv(p(&UI))),
         inside!(glColor4b, glColor4b(1, 1, 1, 1)),
-        inside!(glColor4bv, glColor4bv(B.as_ptr())),
+        inside!(glColor4bv, glColor4bv(p(&B))),
         inside!(glColor4s, glColor4s(1, 1, 1, 1)),
-        inside!(glColor4sv, glColor4sv(S.as_ptr())),
+        inside!(glColor4sv, glColor4sv(p(&S))),
         inside!(glColor4i, glColor4i(1, 1, 1, 1)),
-        inside!(glColor4iv, glColor4iv(I.as_ptr())),
+        inside!(glColor4iv, glColor4iv(p(&I))),
         inside!(glColor4f, glColor4f(0.5, 0.5, 0.5, 0.5)),
-        inside!(glColor4fv, glColor4fv(F.as_ptr())),
+        inside!(glColor4fv, glColor4fv(p(&F))),
         inside!(glColor4d, glColor4d(0.5, 0.5, 0.5, 0.5)),
-        inside!(glColor4dv, glColor4dv(D.as_ptr())),
+        inside!(glColor4dv, glColor4dv(p(&D))),
         inside!(glColor4ub, glColor4ub(1, 1, 1, 1)),
-        inside!(glColor4ubv, glColor4ubv(UB.as_ptr())),
+        inside!(glColor4ubv, glColor4ubv(p(&UB))),
         inside!(glColor4us, glColor4us(1, 1, 1, 1)),
-        inside!(glColor4usv, glColor4usv(US.as_ptr())),
+        inside!(glColor4usv, glColor4usv(p(&US))),
         inside!(glColor4ui, glColor4ui(1, 1, 1, 1)),
-        inside!(glColor4uiv, glColor4uiv(UI.as_ptr())),
+        inside!(glColor4uiv, glColor4uiv(p(&UI))),
         outside!(glRasterPos2s, glRasterPos2s(1, 1)),
-        outside!(glRasterPos2sv, glRasterPos2sv(S.as_ptr())),
+        outside!(glRasterPos2sv, glRasterPos2sv(p(&S))),
         outside!(glRasterPos2i, glRasterPos2i(1, 1)),
-        outside!(glRasterPos2iv, glRasterPos2iv(I.as_ptr())),
+        outside!(glRasterPos2iv, glRasterPos2iv(p(&I))),
         outside!(glRasterPos2f, glRasterPos2f(0.5, 0.5)),
-        outside!(glRasterPos2fv, glRasterPos2fv(F.as_ptr())),
+        outside!(glRasterPos2fv, glRasterPos2fv(p(&F))),
         outside!(glRasterPos2d, glRasterPos2d(0.5, 0.5)),
-        outside!(glRasterPos2dv, glRasterPos2dv(D.as_ptr())),
+        outside!(glRasterPos2dv, glRasterPos2dv(p(&D))),
         outside!(glRasterPos3s, glRasterPos3s(1, 1, 1)),
-        outside!(glRasterPos3sv, glRasterPos3sv(S.as_ptr())),
+        outside!(glRasterPos3sv, glRasterPos3sv(p(&S))),
         outside!(glRasterPos3i, glRasterPos3i(1, 1, 1)),
-        outside!(glRasterPos3iv, glRasterPos3iv(I.as_ptr())),
+        outside!(glRasterPos3iv, glRasterPos3iv(p(&I))),
         outside!(glRasterPos3f, glRasterPos3f(0.5, 0.5, 0.5)),
-        outside!(glRasterPos3fv, glRasterPos3fv(F.as_ptr())),
+        outside!(glRasterPos3fv, glRasterPos3fv(p(&F))),
         outside!(glRasterPos3d, glRasterPos3d(0.5, 0.5, 0.5)),
-        outside!(glRasterPos3dv, glRasterPos3dv(D.as_ptr())),
+        outside!(glRasterPos3dv, glRasterPos3dv(p(&D))),
         outside!(glRasterPos4s, glRasterPos4s(1, 1, 1, 1)),
-        outside!(glRasterPos4sv, glRasterPos4sv(S.as_ptr())),
+        outside!(glRasterPos4sv, glRasterPos4sv(p(&S))),
         outside!(glRasterPos4i, glRasterPos4i(1, 1, 1, 1)),
-        outside!(glRasterPos4iv, glRasterPos4iv(I.as_ptr())),
+        outside!(glRasterPos4iv, glRasterPos4iv(p(&I))),
         outside!(glRasterPos4f, glRasterPos4f(0.5, 0.5, 0.5, 0.5)),
-        outside!(glRasterPos4fv, glRasterPos4fv(F.as_ptr())),
+        outside!(glRasterPos4fv, glRasterPos4fv(p(&F))),
         outside!(glRasterPos4d, glRasterPos4d(0.5, 0.5, 0.5, 0.5)),
-        outside!(glRasterPos4dv, glRasterPos4dv(D.as_ptr())),
+        outside!(glRasterPos4dv, glRasterPos4dv(p(&D))),
         outside!(glRects, glRects(1, 1, 1, 1)),
-        outside!(glRectsv, glRectsv(S.as_ptr(), S.as_ptr())),
+        outside!(glRectsv, glRectsv(p(&S), p(&S))),
         outside!(glRecti, glRecti(1, 1, 1, 1)),
-        outside!(glRectiv, glRectiv(I.as_ptr(), I.as_ptr())),
+        outside!(glRectiv, glRectiv(p(&I), p(&I))),
         outside!(glRectf, glRectf(0.5, 0.5, 0.5, 0.5)),
-        outside!(glRectfv, glRectfv(F.as_ptr(), F.as_ptr())),
+        outside!(glRectfv, glRectfv(p(&F), p(&F))),
         outside!(glRectd, glRectd(0.5, 0.5, 0.5, 0.5)),
-        outside!(glRectdv, glRectdv(D.as_ptr(), D.as_ptr())),
+        outside!(glRectdv, glRectdv(p(&D), p(&D))),
         inside!(glEvalCoord1f, glEvalCoord1f(0.5)),
         inside!(glEvalCoord1d, glEvalCoord1d(0.5)),
-        inside!(glEvalCoord1fv, glEvalCoord1fv(F.as_ptr())),
-        inside!(glEvalCoord1dv, glEvalCoord1dv(D.as_ptr())),
+        inside!(glEvalCoord1fv, glEvalCoord1fv(p(&F))),
+        inside!(glEvalCoord1dv, glEvalCoord1dv(p(&D))),
         inside!(glEvalCoord2f, glEvalCoord2f(0.5, 0.5)),
         inside!(glEvalCoord2d, glEvalCoord2d(0.5, 0.5)),
-        inside!(glEvalCoord2fv, glEvalCoord2fv(F.as_ptr())),
-        inside!(glEvalCoord2dv, glEvalCoord2dv(D.as_ptr())),
+        inside!(glEvalCoord2fv, glEvalCoord2fv(p(&F))),
+        inside!(glEvalCoord2dv, glEvalCoord2dv(p(&D))),
         inside!(glEvalPoint1, glEvalPoint1(1)),
         inside!(glEvalPoint2, glEvalPoint2(1, 1)),
     ]
@@ -844,6 +865,66 @@ fn the_first_error_is_kept_until_read() {
     glPopMatrix();
     assert_eq!(glGetError(), GL_INVALID_ENUM);
     assert_eq!(glGetError(), GL_NO_ERROR);
+}
+
+/// The entry points whose valid call, given NULL pointers, still changes state: the array
+/// pointers are set to NULL (a legal address to record; drawing from it is the caller's
+/// error), and glBitmap with no image still moves the raster position (the idiom
+/// `glBitmap(0, 0, 0, 0, dx, dy, NULL)`). glMap2 with NULL points defines the map with no
+/// control points, as Mesa's `map2` does (main/eval.c checks nothing of `points`).
+const NULL_CHANGES_STATE: [&str; 8] = [
+    "glVertexPointer",
+    "glNormalPointer",
+    "glColorPointer",
+    "glTexCoordPointer",
+    "glInterleavedArrays",
+    "glBitmap",
+    "glMap2f",
+    "glMap2d",
+];
+
+/// The entry points whose NULL pointer is an error: glMap1 refuses NULL points with
+/// GL_INVALID_VALUE, as Mesa's `map1` does (the spec names no error for it).
+const NULL_ERRORS: [(&str, GLenum); 2] = [("glMap1f", VALUE), ("glMap1d", VALUE)];
+
+#[test]
+fn null_pointers_give_no_error_and_change_nothing() {
+    let mut failures = Vec::new();
+    let mut tested = 0;
+    for e in table() {
+        if !e.valid_text.contains("p(&") && !e.valid_text.contains("out()") {
+            continue;
+        }
+        tested += 1;
+        let c = context();
+        (e.setup)();
+        if e.in_begin_end {
+            glBegin(GL_POINTS);
+        }
+        let before = (!e.in_begin_end).then(|| snap(&c));
+        NULLS.set(true);
+        (e.valid)();
+        NULLS.set(false);
+        if e.in_begin_end {
+            glEnd();
+        }
+        let got = glGetError();
+        let want = NULL_ERRORS
+            .iter()
+            .find(|(name, _)| *name == e.name)
+            .map_or(GL_NO_ERROR, |&(_, err)| err);
+        if got != want {
+            failures.push(format!("{}: with NULL pointers gave {got:#x}", e.name));
+        }
+        if let Some(before) = before
+            && !NULL_CHANGES_STATE.contains(&e.name)
+            && let Some(d) = before.first_difference(&snap(&c))
+        {
+            failures.push(format!("{}: with NULL pointers changed {d}", e.name));
+        }
+    }
+    assert!(tested > 80, "only {tested} entry points take pointers");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 /// The names exported in the given source file: `extern "C" fn gl...`.

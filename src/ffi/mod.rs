@@ -116,3 +116,43 @@ pub(crate) unsafe fn write_array<T: Copy>(p: *mut T, values: impl IntoIterator<I
         unsafe { p.add(i).write_unaligned(v) };
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::consts::*;
+    use crate::ffi::gl::*;
+    use crate::ffi::osmesa::*;
+
+    /// A panic inside a GL call (forced here: the library has none to trigger) is caught
+    /// at the boundary, counted, reported once, and leaves the context usable: the
+    /// abandoned primitive is dropped and the next calls draw normally.
+    #[test]
+    fn a_panic_is_caught_counted_and_leaves_the_context_usable() {
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, std::ptr::null_mut());
+        let mut buf = vec![0u8; 4 * 4 * 4];
+        // SAFETY: the buffer is 4 x 4 RGBA bytes and outlives the context's use of it.
+        let ok = unsafe { OSMesaMakeCurrent(ctx, buf.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 4, 4) };
+        assert_eq!(ok, GL_TRUE);
+        let before = caught_panics();
+        glBegin(GL_TRIANGLES);
+        glVertex2f(-1.0, -1.0);
+        let r: u32 = with_current("test", |_| panic!("forced"));
+        assert_eq!(r, 0);
+        assert_eq!(caught_panics(), before + 1);
+        // The abandoned call reads as GL_OUT_OF_MEMORY ("state undefined"); the open
+        // primitive was dropped, so glEnd is now an error and drawing works again.
+        assert_eq!(glGetError(), GL_OUT_OF_MEMORY);
+        glEnd();
+        assert_eq!(glGetError(), GL_INVALID_OPERATION);
+        glClearColor(0.0, 0.0, 1.0, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glFinish();
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert_eq!(buf[..4], [0, 0, 255, 255]);
+        let r: u32 = boundary("test", || panic!("forced outside a context"));
+        assert_eq!(r, 0);
+        assert_eq!(caught_panics(), before + 2);
+        OSMesaDestroyContext(ctx);
+    }
+}
