@@ -12,7 +12,7 @@
 #![allow(non_camel_case_types)]
 #![allow(clippy::missing_safety_doc)]
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 use std::ffi::CStr;
 use std::os::raw::c_char;
 use std::sync::Mutex;
@@ -36,14 +36,17 @@ struct Entry {
     on_error: GluCallback,
 }
 
-/// Live quadrics: handle address -> (the box the handle points at, its state).
-type Registry = HashMap<usize, (Box<GLUquadric>, Entry)>;
+/// Live quadrics: handle address -> (the box the handle points at, its state). A B-tree
+/// rather than a hash table: a quadric the program never deletes is then plainly
+/// reachable at exit, where memcheck calls a hash table's interior-pointed block
+/// "possibly lost".
+type Registry = BTreeMap<usize, (Box<GLUquadric>, Entry)>;
 
-static QUADRICS: Mutex<Option<Registry>> = Mutex::new(None);
+static QUADRICS: Mutex<Registry> = Mutex::new(BTreeMap::new());
 
 fn with_registry<R>(f: impl FnOnce(&mut Registry) -> R) -> R {
     let mut guard = QUADRICS.lock().unwrap_or_else(|e| e.into_inner());
-    f(guard.get_or_insert_with(HashMap::new))
+    f(&mut guard)
 }
 
 fn entry(q: *mut GLUquadric) -> Option<Entry> {

@@ -83,7 +83,19 @@ pub enum Build {
 /// Compiles `src` (with `include_dirs` added) to `exe`; panics with the compiler's output
 /// on failure.
 pub fn compile_c(src: &Path, exe: &Path, build: Build, include_dirs: &[PathBuf]) {
+    compile_c_with(src, exe, build, include_dirs, &[]);
+}
+
+/// `compile_c` with extra compiler flags (a sanitizer, say).
+pub fn compile_c_with(
+    src: &Path,
+    exe: &Path,
+    build: Build,
+    include_dirs: &[PathBuf],
+    flags: &[&str],
+) {
     let mut cmd = Command::new("gcc");
+    cmd.args(flags);
     cmd.args([
         "-std=c99",
         "-O1",
