@@ -560,7 +560,7 @@ impl Fuzz {
     /// Makes one random call (sometimes a few) and returns its description.
     fn one(&mut self) -> String {
         let r = &mut self.rng;
-        match r.below(62) {
+        match r.below(64) {
             0..=3 => {
                 let m = r.en(&MODES);
                 glBegin(m);
@@ -1083,6 +1083,7 @@ impl Fuzz {
                 let on = glIsEnabled(c);
                 format!("glIsEnabled({c:#x}) = {on}")
             }
+            62 | 63 => self.osmesa(),
             _ => {
                 let c = r.en(&CAPS);
                 if r.chance(2) {
@@ -1092,6 +1093,117 @@ impl Fuzz {
                     glDisableClientState(c);
                     format!("glDisableClientState({c:#x})")
                 }
+            }
+        }
+    }
+
+    /// OSMesa calls. The main context ends current again, bound to the decoder's colour
+    /// buffer at a size that fits it (the caller's side of the contract: a buffer holds
+    /// what its size says); sizes that do not fit are only passed where they are refused.
+    fn osmesa(&mut self) -> String {
+        let r = &mut self.rng;
+        let p = self.color.as_mut_ptr().cast::<c_void>();
+        match r.below(8) {
+            0 => {
+                // A new size within the buffer, or a refused one (too big, zero, negative).
+                let (w, h) = if r.chance(4) {
+                    r.pick(&[
+                        (0, 4),
+                        (4, -1),
+                        (16385, 1),
+                        (1, 16385),
+                        (i32::MAX, i32::MAX),
+                    ])
+                } else {
+                    (r.range(1, W), r.range(1, H))
+                };
+                let ok = unsafe { OSMesaMakeCurrent(self.ctx, p, GL_UNSIGNED_BYTE, w, h) };
+                format!("OSMesaMakeCurrent({w}, {h}) = {ok}")
+            }
+            1 => {
+                let v = r.range(0, W);
+                let pname = r.pick(&[OSMESA_ROW_LENGTH, OSMESA_Y_UP, 0x7FFF]);
+                let v = if pname == OSMESA_Y_UP { v & 1 } else { v };
+                OSMesaPixelStore(pname, v);
+                format!("OSMesaPixelStore({pname:#x}, {v})")
+            }
+            2 => {
+                let raw = r.next() as i32;
+                let pname = r.pick(&[
+                    OSMESA_WIDTH,
+                    OSMESA_HEIGHT,
+                    OSMESA_FORMAT,
+                    OSMESA_TYPE,
+                    OSMESA_ROW_LENGTH,
+                    OSMESA_Y_UP,
+                    OSMESA_MAX_WIDTH,
+                    OSMESA_MAX_HEIGHT,
+                    raw,
+                ]);
+                let mut v = 0;
+                unsafe {
+                    OSMesaGetIntegerv(pname, if r.chance(8) { ptr::null_mut() } else { &mut v })
+                };
+                format!("OSMesaGetIntegerv({pname:#x}) = {v}")
+            }
+            3 => {
+                let (mut w, mut h, mut b) = (0, 0, 0);
+                let mut q: *mut c_void = ptr::null_mut();
+                let ok = unsafe {
+                    if r.chance(2) {
+                        OSMesaGetDepthBuffer(self.ctx, &mut w, &mut h, &mut b, &mut q)
+                    } else {
+                        OSMesaGetColorBuffer(self.ctx, &mut w, &mut h, &mut b, &mut q)
+                    }
+                };
+                format!("OSMesaGet*Buffer = {ok} ({w} x {h})")
+            }
+            4 => {
+                // A second context made current on the same buffer, then destroyed while
+                // current (or released first); the main one is made current again.
+                let fmt = r.en(&[
+                    OSMESA_RGBA,
+                    OSMESA_BGRA,
+                    OSMESA_ARGB,
+                    OSMESA_RGB,
+                    OSMESA_BGR,
+                ]);
+                let depth = r.pick(&[0, 16, 24, 32, -1]);
+                let other = OSMesaCreateContextExt(fmt, depth, r.pick(&[0, 8]), 0, ptr::null_mut());
+                let (w, h) = (r.range(1, W), r.range(1, H));
+                let ok = unsafe { OSMesaMakeCurrent(other, p, GL_UNSIGNED_BYTE, w, h) };
+                glClear(GL_COLOR_BUFFER_BIT);
+                if r.chance(2) {
+                    unsafe { OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), 0, 0, 0) };
+                }
+                OSMesaDestroyContext(other);
+                OSMesaDestroyContext(other);
+                let back = unsafe { OSMesaMakeCurrent(self.ctx, p, GL_UNSIGNED_BYTE, W, H) };
+                format!("OSMesa second context {fmt:#x}/{depth} ({ok}), back = {back}")
+            }
+            5 => {
+                let names = [
+                    c"glVertex3f",
+                    c"glClear",
+                    c"gluSphere",
+                    c"glNoSuchThing",
+                    c"",
+                ];
+                let name = r.pick(&names);
+                let f = unsafe { OSMesaGetProcAddress(name.as_ptr()) };
+                format!("OSMesaGetProcAddress({name:?}) = {}", f.is_some())
+            }
+            6 => {
+                // Released and made current again.
+                unsafe { OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), 0, 0, 0) };
+                glClear(GL_COLOR_BUFFER_BIT);
+                let back = unsafe { OSMesaMakeCurrent(self.ctx, p, GL_UNSIGNED_BYTE, W, H) };
+                format!("OSMesa release and make current = {back}")
+            }
+            _ => {
+                OSMesaDestroyContext(ptr::null_mut());
+                let c = OSMesaGetCurrentContext();
+                format!("OSMesaDestroyContext(NULL); current = {}", !c.is_null())
             }
         }
     }
