@@ -962,3 +962,34 @@ fn the_table_covers_every_exported_gl_entry_point() {
     );
     assert!(exports.len() > 200, "found only {} exports", exports.len());
 }
+
+#[test]
+fn errors_of_compiled_commands_surface_when_the_list_runs() {
+    let c = context();
+    // GL 1.5 §5.4: a command compiled into a list is checked when the list executes;
+    // the commands that are not compiled (queries, glGenLists, client state) act, and
+    // err, at once.
+    glNewList(1, GL_COMPILE);
+    glLineWidth(-1.0);
+    glEnable(BAD);
+    glBegin(GL_POINTS);
+    glEnd();
+    glEnd();
+    assert_eq!(glGetError(), GL_NO_ERROR, "compiling reports nothing");
+    glGenLists(-1);
+    assert_eq!(glGetError(), GL_INVALID_VALUE, "glGenLists is not compiled");
+    glEnableClientState(BAD);
+    assert_eq!(
+        glGetError(),
+        GL_INVALID_ENUM,
+        "client state is not compiled"
+    );
+    glEndList();
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    let before = snap(&c);
+    glCallList(1);
+    // The first of the list's errors is kept; the failing commands changed nothing.
+    assert_eq!(glGetError(), GL_INVALID_VALUE);
+    assert_eq!(glGetError(), GL_NO_ERROR);
+    assert!(before.first_difference(&snap(&c)).is_none());
+}
