@@ -477,6 +477,9 @@ fn table() -> Vec<Entry> {
         entry!(glLightf, glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 2.0), [
             ENUM => glLightf(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 2.0),
             ENUM => glLightf(GL_LIGHT0, GL_SHININESS, 2.0),
+            // A vector parameter through the scalar form: INVALID_ENUM by the spec, which
+            // litgl follows; Mesa accepts it as (value, 0, 0, 0) (mesa-behavior.md §10).
+            ENUM => glLightf(GL_LIGHT0, GL_AMBIENT, 0.5),
             VALUE => glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, -1.0),
             VALUE => glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 129.0),
             VALUE => glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, -1.0),
