@@ -14,6 +14,9 @@
  *       glVertex3f), 256x256, smooth; GL_TRIANGLES or GL_TRIANGLE_STRIP; 1 directional
  *       light, or 8 lights (positional with attenuation, two spotlights, specular, local
  *       viewer, two-sided lighting).
+ *   elements_1, elements_8
+ *       the same sphere (as GL_TRIANGLES, 1 light or 8) through glVertexPointer,
+ *       glNormalPointer and one glDrawElements of unsigned int indices.
  *   fill_front_to_back, fill_back_to_front
  *       16 overlapping full-screen lit quads at 1920x1080 with the depth test.
  *   lecture
@@ -131,6 +134,36 @@ static void sphere_strips(void)
     }
 }
 
+/* The sphere's triangles as indices into sphere_pos (the normals are the positions). */
+static GLuint *sphere_index;
+
+static void sphere_index_init(void)
+{
+    int i, j, k = 0;
+    sphere_index = (GLuint *)malloc(sizeof(GLuint) * 6 * STACKS * SLICES);
+    for (i = 0; i < STACKS; i++)
+        for (j = 0; j < SLICES; j++) {
+            GLuint a = (GLuint)(i * (SLICES + 1) + j), b = a + SLICES + 1;
+            sphere_index[k++] = a;
+            sphere_index[k++] = b;
+            sphere_index[k++] = b + 1;
+            sphere_index[k++] = a;
+            sphere_index[k++] = b + 1;
+            sphere_index[k++] = a + 1;
+        }
+}
+
+static void sphere_elements(void)
+{
+    glVertexPointer(3, GL_FLOAT, 0, sphere_pos);
+    glNormalPointer(GL_FLOAT, 0, sphere_pos);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glDrawElements(GL_TRIANGLES, 6 * STACKS * SLICES, GL_UNSIGNED_INT, sphere_index);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+}
+
 static void lights(int eight)
 {
     static const GLfloat white[4] = {1, 1, 1, 1}, dir[4] = {0.3f, 0.5f, 1.0f, 0.0f};
@@ -175,6 +208,7 @@ static void lights(int eight)
     }
 }
 
+/* strip: 0 triangles, 1 strips, 2 glDrawElements. */
 static void sphere_scene(int strip, int eight)
 {
     glMatrixMode(GL_PROJECTION);
@@ -187,7 +221,9 @@ static void sphere_scene(int strip, int eight)
     glRotatef(20.0f, 1, 0, 0);
     glEnable(GL_DEPTH_TEST);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (strip)
+    if (strip == 2)
+        sphere_elements();
+    else if (strip)
         sphere_strips();
     else
         sphere_triangles();
@@ -355,6 +391,7 @@ int main(int argc, char **argv)
     else
         begin(256, 256);
     sphere_init();
+    sphere_index_init();
     for (f = 0; f < frames; f++) {
         double t0 = now_ms();
         if (strcmp(scene, "sphere_tris_1") == 0)
@@ -365,6 +402,10 @@ int main(int argc, char **argv)
             sphere_scene(0, 1);
         else if (strcmp(scene, "sphere_strip_8") == 0)
             sphere_scene(1, 1);
+        else if (strcmp(scene, "elements_1") == 0)
+            sphere_scene(2, 0);
+        else if (strcmp(scene, "elements_8") == 0)
+            sphere_scene(2, 1);
         else if (strcmp(scene, "fill_front_to_back") == 0)
             fill_scene(0);
         else if (strcmp(scene, "fill_back_to_front") == 0)

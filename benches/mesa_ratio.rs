@@ -9,12 +9,23 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::time::Instant;
 
-const SCENES: [&str; 9] = [
+#[path = "../tests/common/xvfb.rs"]
+mod xvfb;
+
+/// The GLUT program of the start-up scene.
+const GLUT_PROGRAM: &str = "c_examples/glut/glut_teapot_lit.c";
+/// Process runs per round of the start-up scene (the round's time is their median).
+const STARTUP_RUNS: usize = 7;
+
+const SCENES: [&str; 11] = [
     "sphere_tris_1",
     "sphere_strip_1",
     "sphere_tris_8",
     "sphere_strip_8",
+    "elements_1",
+    "elements_8",
     "fill_front_to_back",
     "fill_back_to_front",
     "lecture",
@@ -58,6 +69,62 @@ fn run(exe: &Path, scene: &str, image: &Path, env: &[(&str, &str)]) -> f64 {
         .nth(1)
         .and_then(|v| v.parse().ok())
         .unwrap_or(f64::NAN)
+}
+
+/// Builds the start-up scene's program against litgl and, with freeglut and Mesa, with
+/// the capture shim that writes its first frame and exits; None without freeglut.
+fn build_glut(dir: &Path) -> (PathBuf, Option<(PathBuf, PathBuf)>) {
+    let src = root().join(GLUT_PROGRAM);
+    let lib = root().join("target/release");
+    let litgl = dir.join("glut_litgl");
+    let ok = Command::new("gcc")
+        .args(["-O2", "-I"])
+        .arg(root().join("include"))
+        .arg(&src)
+        .arg("-o")
+        .arg(&litgl)
+        .arg("-L")
+        .arg(&lib)
+        .arg("-llitgl")
+        .arg(format!("-Wl,-rpath,{}", lib.display()))
+        .arg("-lm")
+        .status()
+        .is_ok_and(|s| s.success());
+    assert!(ok, "building {GLUT_PROGRAM} against litgl failed");
+    if !xvfb::have_freeglut() {
+        return (litgl, None);
+    }
+    let (mesa, shim) = (dir.join("glut_mesa"), dir.join("capture.so"));
+    let ok = Command::new("gcc")
+        .args(["-O2"])
+        .arg(&src)
+        .arg("-o")
+        .arg(&mesa)
+        .args(["-lglut", "-lGLU", "-lGL", "-lm"])
+        .status()
+        .is_ok_and(|s| s.success())
+        && Command::new("gcc")
+            .args(["-shared", "-fPIC"])
+            .arg(root().join("tests/glut_capture/capture.c"))
+            .arg("-o")
+            .arg(&shim)
+            .args(["-ldl", "-lGL", "-lglut"])
+            .status()
+            .is_ok_and(|s| s.success());
+    (litgl, ok.then_some((mesa, shim)))
+}
+
+/// Runs `cmd` STARTUP_RUNS times; the median wall time from spawn to exit, in ms.
+fn time_process(mut cmd: impl FnMut() -> Command) -> f64 {
+    let mut t: Vec<f64> = (0..STARTUP_RUNS)
+        .map(|_| {
+            let start = Instant::now();
+            let ok = cmd().status().is_ok_and(|s| s.success());
+            assert!(ok, "the GLUT program failed");
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    median(&mut t)
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -121,16 +188,6 @@ fn main() {
                 m2.push(run(&mesa, scene, &mi, &[("LP_NUM_THREADS", "2")]));
             }
         }
-        let ratios = |m: &[f64]| {
-            let mut r: Vec<f64> = m.iter().zip(&l).map(|(a, b)| a / b).collect();
-            if r.is_empty() {
-                return "-".to_string();
-            }
-            let (lo, hi) = r
-                .iter()
-                .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
-            format!("{:.2} [{:.2}..{:.2}]", median(&mut r), lo, hi)
-        };
         let differing = if have_mesa {
             let (a, b) = (pam_pixels(&li), pam_pixels(&mi));
             let n = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
@@ -138,16 +195,79 @@ fn main() {
         } else {
             "-".into()
         };
-        let med = |v: &mut Vec<f64>| if v.is_empty() { f64::NAN } else { median(v) };
-        println!(
-            "{:20} {:9.3} {:9.3} {:>20} {:9.3} {:>20} {:>8}",
-            scene,
-            med(&mut l.clone()),
-            med(&mut m.clone()),
-            ratios(&m),
-            med(&mut m2.clone()),
-            ratios(&m2),
-            differing
-        );
+        print_row(scene, &l, &m, &m2, &differing);
     }
+    // Scene 6: process start to image written for a GLUT lecture program, litgl headless
+    // against freeglut and Mesa in an Xvfb window (the server started once, outside the
+    // clock). litgl writes a PNG; the Mesa run's capture shim writes a PAM, which is less
+    // work.
+    let (glut_litgl, glut_mesa) = build_glut(&dir);
+    let server = glut_mesa.as_ref().map(|_| xvfb::Xvfb::start());
+    let (png, pam) = (dir.join("glut.litgl.png"), dir.join("glut.mesa.pam"));
+    let (mut l, mut m, mut m2) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..rounds {
+        l.push(time_process(|| {
+            let mut c = Command::new(&glut_litgl);
+            c.env("LITGL_OUTPUT", &png);
+            c
+        }));
+        if let (Some((exe, shim)), Some(x)) = (&glut_mesa, &server) {
+            for (times, threads) in [(&mut m, None), (&mut m2, Some("2"))] {
+                times.push(time_process(|| {
+                    let mut c = Command::new(exe);
+                    c.env("DISPLAY", &x.display)
+                        .env("LD_PRELOAD", shim)
+                        .env("LITGL_CAPTURE", &pam)
+                        .env("LIBGL_ALWAYS_SOFTWARE", "1")
+                        .env("GALLIUM_DRIVER", "llvmpipe");
+                    if let Some(n) = threads {
+                        c.env("LP_NUM_THREADS", n);
+                    }
+                    c
+                }));
+            }
+        }
+    }
+    let differing = match (image::open(&png), glut_mesa.is_some()) {
+        (Ok(a), true) => {
+            let (a, b) = (a.to_rgba8().into_raw(), pam_pixels(&pam));
+            let n = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
+            format!("{n}")
+        }
+        _ => "-".into(),
+    };
+    println!("glut_startup: ms from process start to image written ({GLUT_PROGRAM})");
+    print_row("glut_startup", &l, &m, &m2, &differing);
+}
+
+/// One line of the table: the medians, the ratios Mesa / litgl with their spread, and how
+/// many pixels of the last images differ.
+fn print_row(scene: &str, l: &[f64], m: &[f64], m2: &[f64], differing: &str) {
+    let ratios = |m: &[f64]| {
+        let mut r: Vec<f64> = m.iter().zip(l).map(|(a, b)| a / b).collect();
+        if r.is_empty() {
+            return "-".to_string();
+        }
+        let (lo, hi) = r
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        format!("{:.2} [{:.2}..{:.2}]", median(&mut r), lo, hi)
+    };
+    let med = |v: &[f64]| {
+        if v.is_empty() {
+            f64::NAN
+        } else {
+            median(&mut v.to_vec())
+        }
+    };
+    println!(
+        "{:20} {:9.3} {:9.3} {:>20} {:9.3} {:>20} {:>8}",
+        scene,
+        med(l),
+        med(m),
+        ratios(m),
+        med(m2),
+        ratios(m2),
+        differing
+    );
 }

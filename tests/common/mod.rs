@@ -5,6 +5,7 @@
 
 pub mod context;
 pub mod snapshot;
+pub mod xvfb;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
