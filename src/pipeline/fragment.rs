@@ -207,7 +207,7 @@ fn blend_state(state: &State) -> Option<super::blend::Blend> {
 /// (Mesa llvmpipe's float-to-unorm8 conversion; NaN becomes 0).
 #[inline]
 pub fn unorm8(c: f32) -> u8 {
-    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+    super::round_even(c.clamp(0.0, 1.0) * 255.0) as u8
 }
 
 /// An RGBA colour as 8-bit channels.
@@ -231,7 +231,7 @@ pub fn quantize_depth(z: f32, max: f32) -> u32 {
         let t = z * (1.0 - 1.0 / 65536.0) + 128.0;
         t.to_bits() & 0xffff
     } else {
-        (z * max).round_ties_even() as u32
+        super::round_even(z * max) as u32
     }
 }
 

@@ -72,6 +72,24 @@ pub fn fma(a: f32, b: f32, c: f32) -> f32 {
     }
 }
 
+/// `x` rounded to the nearest integer, ties to even: `f32::round_ties_even`, which is a
+/// software library call on CPUs built for without SSE4.1 (the x86-64 baseline), done
+/// here with the FPU's own rounding: below 2^23 in magnitude, adding and subtracting 2^23
+/// rounds to an integer in the default round-to-nearest-even mode; from 2^23 on every
+/// float is an integer already (and NaN and the infinities pass through).
+#[inline]
+pub fn round_even(x: f32) -> f32 {
+    const TWO_23: f32 = 8_388_608.0;
+    if x.abs() < TWO_23 {
+        let m = TWO_23.copysign(x);
+        // -0.5 < x < 0 gives +0.0 where round_ties_even gives -0.0: equal as numbers,
+        // and every caller converts to an integer.
+        (x + m) - m
+    } else {
+        x
+    }
+}
+
 /// Polygon offset (GL 1.5 §3.5.5) as it applies to one polygon mode.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PolygonOffset {
@@ -703,7 +721,54 @@ pub fn clip_rect(state: &State, fb: &Framebuffer) -> PixelRect {
 
 #[cfg(test)]
 mod tests {
-    use super::fma;
+    use super::{fma, round_even};
+
+    #[test]
+    fn round_even_equals_round_ties_even() {
+        let same = |x: f32| {
+            let (a, b) = (round_even(x), x.round_ties_even());
+            // Equal as numbers (the sign of a zero may differ), or both NaN.
+            a == b || (a.is_nan() && b.is_nan())
+        };
+        // Every tie and its neighbours from -2^13 to 2^13, in quarter steps.
+        for k in -32768..=32768 {
+            let x = k as f32 * 0.25;
+            for y in [
+                x,
+                f32::from_bits(x.to_bits() + 1),
+                f32::from_bits(x.to_bits().max(1) - 1),
+            ] {
+                assert!(same(y), "{y}");
+            }
+        }
+        // Around 2^22, 2^23 and 2^24, and the specials.
+        for base in [4_194_304.0f32, 8_388_608.0, 16_777_216.0] {
+            for d in -64..64 {
+                let x = base + d as f32 * 0.5;
+                assert!(same(x) && same(-x), "{x}");
+            }
+        }
+        for x in [
+            0.0,
+            -0.0,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::MAX,
+            f32::MIN,
+        ] {
+            assert!(same(x), "{x}");
+        }
+        // Random bit patterns.
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..1_000_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let x = f32::from_bits(state as u32);
+            assert!(same(x), "{x:e}");
+        }
+    }
 
     #[test]
     fn fma_equals_the_fused_operation() {

@@ -60,18 +60,49 @@ fn div_floor(a: i64, b: i64) -> i64 {
 }
 
 /// The pixel rectangle (inclusive bounds) spanned by fixed-point coordinates, cut by `clip`.
-pub fn pixel_bounds(xs: &[i64], ys: &[i64], clip: &PixelRect) -> Option<(i64, i64, i64, i64)> {
-    let min_x = *xs.iter().min()?;
-    let max_x = *xs.iter().max()?;
-    let min_y = *ys.iter().min()?;
-    let max_y = *ys.iter().max()?;
-    // Pixel centres sit at multiples of 256.
-    let x0 = (-div_floor(-min_x, 256)).max(clip.x0 as i64);
-    let x1 = div_floor(max_x, 256).min(clip.x1 as i64 - 1);
-    let y0 = (-div_floor(-min_y, 256)).max(clip.y0 as i64);
-    let y1 = div_floor(max_y, 256).min(clip.y1 as i64 - 1);
+pub fn pixel_bounds<const N: usize>(
+    xs: &[i64; N],
+    ys: &[i64; N],
+    clip: &PixelRect,
+) -> Option<(i64, i64, i64, i64)> {
+    let (mut min_x, mut max_x, mut min_y, mut max_y) = (xs[0], xs[0], ys[0], ys[0]);
+    for i in 1..N {
+        min_x = min_x.min(xs[i]);
+        max_x = max_x.max(xs[i]);
+        min_y = min_y.min(ys[i]);
+        max_y = max_y.max(ys[i]);
+    }
+    // Pixel centres sit at multiples of 256: the first centre at or after the minimum,
+    // ceil(min / 256), and the last at or before the maximum, floor(max / 256) (an
+    // arithmetic shift floors).
+    let x0 = ((min_x + 255) >> 8).max(clip.x0 as i64);
+    let x1 = (max_x >> 8).min(clip.x1 as i64 - 1);
+    let y0 = ((min_y + 255) >> 8).max(clip.y0 as i64);
+    let y1 = (max_y >> 8).min(clip.y1 as i64 - 1);
     (x0 <= x1 && y0 <= y1).then_some((x0, x1, y0, y1))
 }
+
+/// Whether a box of at most `SMALL_BOX` pixels holds a pixel centre inside every edge,
+/// tested centre by centre. The same test as `for_each_span`'s (every edge function
+/// positive), so when it says no, no span would be found: a finely tessellated mesh
+/// has many triangles that cover no centre, and this lets them skip their setup.
+pub fn small_box_covers_nothing(edges: &[Edge], bounds: (i64, i64, i64, i64)) -> bool {
+    let (x0, x1, y0, y1) = bounds;
+    if (x1 - x0 + 1) * (y1 - y0 + 1) > SMALL_BOX {
+        return false;
+    }
+    for py in y0..=y1 {
+        for px in x0..=x1 {
+            if edges.iter().all(|e| e.at(px, py) > 0) {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+/// The largest box `small_box_covers_nothing` tests.
+const SMALL_BOX: i64 = 16;
 
 /// Calls `span(py, x_first, x_last)` for each row's run of pixels inside every edge,
 /// within the inclusive bounds. Runs are solved exactly from the edge functions.

@@ -13,16 +13,16 @@
 //! correct: the planes hold c/w, and the colour is (c/w)·(1/(1/w)), with the reciprocal a
 //! true division. Depth is a plane of window z, evaluated the same way.
 
-use super::{Edge, MAX_COORD, for_each_span, pixel_bounds};
+use super::{Edge, MAX_COORD, for_each_span, pixel_bounds, small_box_covers_nothing};
 use crate::enums::CullFaceMode;
 use crate::pipeline::fragment::{Target, unorm8};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
-use crate::pipeline::{PolygonOffset, fma};
+use crate::pipeline::{PolygonOffset, fma, round_even};
 
 /// Snaps a window coordinate to 24.8 fixed point with the pixel centre at 0.
 #[inline]
 pub fn snap(c: f32) -> i64 {
-    ((c - 0.5) * 256.0).round_ties_even() as i64
+    round_even((c - 0.5) * 256.0) as i64
 }
 
 /// Twice the signed area of the snapped triangle, in the orientation llvmpipe uses:
@@ -265,6 +265,9 @@ pub fn draw_triangle(
     let Some(bounds) = pixel_bounds(&x, &y, &target.clip_rect()) else {
         return;
     };
+    if small_box_covers_nothing(&edges, bounds) {
+        return;
+    }
     let setup = PlaneSetup::new(v);
     let z_plane = setup.plane([v[0].z, v[1].z, v[2].z]);
     let zoffset = offset.map_or(0.0, |o| fill_offset(v, o));
