@@ -401,6 +401,19 @@ impl Context {
         self.flush_vertices();
     }
 
+    /// An empty buffer for the elements of an array draw (the one the last draw used,
+    /// keeping its capacity).
+    pub fn take_array_buffer(&mut self) -> Vec<ArrayVertex> {
+        let mut v = std::mem::take(&mut self.array_buffer);
+        v.clear();
+        v
+    }
+
+    /// Gives the buffer of `take_array_buffer` back for the next draw.
+    pub fn return_array_buffer(&mut self, v: Vec<ArrayVertex>) {
+        self.array_buffer = v;
+    }
+
     /// Records GL_INVALID_ENUM (for checks the `ffi` layer makes, such as an index type).
     pub fn report_invalid_enum(&mut self) {
         self.error(GlError::InvalidEnum);

@@ -110,6 +110,8 @@ pub struct Context {
     fb: Framebuffer,
     batch: Batch,
     scratch: Scratch,
+    /// The elements of the last array draw, kept for its capacity.
+    array_buffer: Vec<ArrayVertex>,
     pixel_store: PixelStore,
     client_stack: Vec<raster::ClientAttribs>,
     attrib_stack: Vec<attrib::SavedAttribs>,
@@ -148,6 +150,7 @@ impl Context {
             fb: Framebuffer::default(),
             batch: Batch::default(),
             scratch: Scratch::default(),
+            array_buffer: Vec::new(),
             pixel_store: PixelStore::default(),
             client_stack: Vec::new(),
             attrib_stack: Vec::new(),

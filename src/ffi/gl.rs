@@ -1433,7 +1433,16 @@ unsafe fn element<const N: usize>(
 ) -> [f32; N] {
     let addr = a.address.wrapping_add((i as usize).wrapping_mul(a.step()));
     let mut out = fill;
-    for (k, o) in out.iter_mut().enumerate().take(a.size.max(0) as usize) {
+    let n = (a.size.max(0) as usize).min(N);
+    if a.ty == GL_FLOAT {
+        // The common case, without the per-component dispatch on the type.
+        for (k, o) in out.iter_mut().enumerate().take(n) {
+            // SAFETY: as the caller promises.
+            *o = unsafe { (addr as *const f32).add(k).read_unaligned() };
+        }
+        return out;
+    }
+    for (k, o) in out.iter_mut().enumerate().take(n) {
         // SAFETY: as the caller promises.
         *o = unsafe { component(addr, a.ty, k, normalized) };
     }
@@ -1488,12 +1497,17 @@ unsafe fn draw_elements_of(
         c.draw_array_vertices(mode, &[], indexed);
         return;
     }
+    // The context's buffer, reused from draw to draw: a large draw then costs no fresh
+    // pages (and their faults) every frame.
+    let mut v = c.take_array_buffer();
     // SAFETY: as the caller promises.
-    let v: Vec<ArrayVertex> = indices
-        .take(MAX_ARRAY_DRAW)
-        .filter_map(|i| unsafe { array_vertex(&arrays, i) })
-        .collect();
+    v.extend(
+        indices
+            .take(MAX_ARRAY_DRAW)
+            .filter_map(|i| unsafe { array_vertex(&arrays, i) }),
+    );
     c.draw_array_vertices(mode, &v, indexed);
+    c.return_array_buffer(v);
 }
 
 /// Defines the vertex array.
