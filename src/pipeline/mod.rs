@@ -448,6 +448,11 @@ fn draw_shaded(
                     stipple = 0.0;
                 }
                 let t = [&v[tri[0]], &v[tri[1]], &v[tri[2]]];
+                if t[0].clip_mask & t[1].clip_mask & t[2].clip_mask != 0 {
+                    // Wholly outside one clip plane: draw_polygon would draw nothing and
+                    // touch no stipple, so the shadings are not even made.
+                    return;
+                }
                 with_shadings(ds, &v[provoking].win, |sh| {
                     draw_polygon(ds, target, t, edges, sh, &mut stipple)
                 });

@@ -318,6 +318,7 @@ pub fn draw_triangle(
                 }
                 Some(c)
             } else {
+                let alpha_tested = target.state.alpha_test.is_some();
                 for_each_span(&edges, bounds, |py, x0, x1| {
                     let Some(mut row) = target.row(py) else {
                         return;
@@ -325,12 +326,20 @@ pub fn draw_triangle(
                     let fy = py as f32;
                     for px in x0..=x1 {
                         let fx = px as f32;
-                        let (c, a) = color_at(fx, fy);
-                        if row.stipple_passes(px as usize)
-                            && row.alpha_passes(a)
-                            && row.stencil_depth_test(px as usize, z.at(fx, fy))
-                        {
-                            row.write_color(px as usize, c);
+                        let x = px as usize;
+                        if alpha_tested {
+                            let (c, a) = color_at(fx, fy);
+                            if row.stipple_passes(x)
+                                && row.alpha_passes(a)
+                                && row.stencil_depth_test(x, z.at(fx, fy))
+                            {
+                                row.write_color(x, c);
+                            }
+                        } else if row.stipple_passes(x) && row.stencil_depth_test(x, z.at(fx, fy)) {
+                            // Without the alpha test only the fragments that survive the
+                            // depth test need their colour (the same value: a pure
+                            // function of the pixel).
+                            row.write_color(x, color_at(fx, fy).0);
                         }
                     }
                 });
