@@ -260,6 +260,9 @@ const PARALLEL_VERTICES: usize = 2048;
 /// Batches whose primitives cover fewer pixels than this (by their bounding box) are
 /// rasterized on one thread: starting a thread costs more than it saves.
 const PARALLEL_PIXELS: f32 = 65536.0;
+/// ... unless they have this many vertices: then the per-triangle work alone pays for the
+/// threads (each thread rejects the triangles outside its bands after the bounds).
+const PARALLEL_RASTER_VERTICES: usize = 16384;
 
 /// Draws every draw of `batch` into `fb`.
 ///
@@ -296,7 +299,8 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             draw_shaded(ds, target, draw.mode, v);
         }
     };
-    if threads > 1 && covered_area(shaded) >= PARALLEL_PIXELS {
+    if threads > 1 && (total >= PARALLEL_RASTER_VERTICES || covered_area(shaded) >= PARALLEL_PIXELS)
+    {
         let mut targets = fragment::split_targets(fb, &ds.fragment, threads, BAND_ROWS);
         std::thread::scope(|s| {
             let mut rest = targets.iter_mut();

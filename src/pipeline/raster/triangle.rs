@@ -257,14 +257,14 @@ pub fn draw_triangle(
         y.swap(0, 1);
         v.swap(0, 1);
     }
+    let Some(bounds) = pixel_bounds(&x, &y, &target.clip_rect()) else {
+        return;
+    };
     let edges = [
         Edge::new(x[0], y[0], x[1], y[1]),
         Edge::new(x[1], y[1], x[2], y[2]),
         Edge::new(x[2], y[2], x[0], y[0]),
     ];
-    let Some(bounds) = pixel_bounds(&x, &y, &target.clip_rect()) else {
-        return;
-    };
     if small_box_covers_nothing(&edges, bounds) {
         return;
     }
