@@ -258,8 +258,10 @@ const BAND_ROWS: usize = 16;
 /// Batches with fewer vertices are shaded on one thread.
 const PARALLEL_VERTICES: usize = 2048;
 /// Batches whose primitives cover fewer pixels than this (by their bounding box) are
-/// rasterized on one thread: starting a thread costs more than it saves.
-const PARALLEL_PIXELS: f32 = 65536.0;
+/// rasterized on one thread: starting a thread costs more than it saves. (128 x 128: the
+/// lecture benchmark's objects at 512 x 512, about 2 ms of rasterizing each, gain ~12%
+/// on two threads from here.)
+const PARALLEL_PIXELS: f32 = 16384.0;
 /// ... unless they have this many vertices: then the per-triangle work alone pays for the
 /// threads (each thread rejects the triangles outside its bands after the bounds).
 const PARALLEL_RASTER_VERTICES: usize = 16384;
@@ -285,8 +287,14 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     if threads > 1 && total >= PARALLEL_VERTICES {
         let chunk = total.div_ceil(threads);
         std::thread::scope(|s| {
-            for (i, part) in shaded.chunks_mut(chunk).enumerate() {
+            let mut parts = shaded.chunks_mut(chunk).enumerate();
+            let first = parts.next();
+            for (i, part) in parts {
                 s.spawn(move || transform::shade_vertices(ds, batch, i * chunk, part));
+            }
+            // The calling thread shades the first chunk: one thread fewer to start.
+            if let Some((_, part)) = first {
+                transform::shade_vertices(ds, batch, 0, part);
             }
         });
     } else {
