@@ -242,7 +242,9 @@ type RowSlices<'a> = (&'a mut [[u8; 4]], &'a mut [u32], &'a mut [u8]);
 /// the way. A target may own only some rows (each drawing thread owns bands of rows);
 /// primitives are clipped to the rows it owns.
 pub struct Target<'a> {
+    /// Rows `first_row..first_row + rows.len()`, each when this target owns it.
     rows: Vec<Option<RowSlices<'a>>>,
+    first_row: usize,
     height: i32,
     /// The fragment operations.
     pub state: FragmentState,
@@ -267,6 +269,7 @@ pub fn split_targets<'a>(
     let mut targets: Vec<Target<'a>> = (0..count)
         .map(|_| Target {
             rows: Vec::with_capacity(height as usize),
+            first_row: 0,
             height,
             state: *state,
         })
@@ -285,6 +288,46 @@ pub fn split_targets<'a>(
             target
                 .rows
                 .push(if t == owner { slices.take() } else { None });
+        }
+    }
+    targets
+}
+
+/// Splits `fb` into one target per band of `band` rows, each owning its band only and
+/// with its clip rectangle cut to it, so that primitives outside are rejected at their
+/// bounds. Drawing a batch band after band keeps a band's pixels in cache while every
+/// primitive of the batch passes over it; each pixel still sees the primitives in order.
+pub fn band_targets<'a>(
+    fb: &'a mut Framebuffer,
+    state: &FragmentState,
+    band: usize,
+) -> Vec<Target<'a>> {
+    let width = fb.width() as usize;
+    let height = fb.height();
+    let (color, depth, stencil) = fb.planes_mut();
+    let mut targets: Vec<Target<'a>> = Vec::new();
+    if width == 0 || band == 0 {
+        return targets;
+    }
+    let mut depth_rows = depth.chunks_mut(width);
+    let mut stencil_rows = stencil.chunks_mut(width);
+    for (row, color_row) in color.chunks_mut(width).enumerate() {
+        let depth_row: &mut [u32] = depth_rows.next().unwrap_or_default();
+        let stencil_row: &mut [u8] = stencil_rows.next().unwrap_or_default();
+        if row % band == 0 {
+            let mut state = *state;
+            let (start, end) = (row as i32, (row + band) as i32);
+            state.clip_rect.y0 = state.clip_rect.y0.max(start);
+            state.clip_rect.y1 = state.clip_rect.y1.min(end);
+            targets.push(Target {
+                rows: Vec::with_capacity(band),
+                first_row: row,
+                height,
+                state,
+            });
+        }
+        if let Some(t) = targets.last_mut() {
+            t.rows.push(Some((color_row, depth_row, stencil_row)));
         }
     }
     targets
@@ -312,7 +355,8 @@ impl<'a> Target<'a> {
     #[inline]
     pub fn row(&mut self, y: i64) -> Option<RowMut<'_>> {
         let state = &self.state;
-        let (color, depth, stencil) = self.rows.get_mut(y as usize)?.as_mut()?;
+        let i = usize::try_from(y).ok()?.checked_sub(self.first_row)?;
+        let (color, depth, stencil) = self.rows.get_mut(i)?.as_mut()?;
         let stipple = state.polygon_stipple.map(|p| p[(y & 31) as usize]);
         Some(RowMut {
             color,
@@ -438,15 +482,37 @@ impl RowMut<'_> {
         let depth = &mut self.depth[x0..=x1];
         let write = self.state.depth_write;
         // One loop per comparison, so that each compiles to straight-line vector code.
+        // Runs of 16 pixels are tested first: none passing (an occluded span) stores
+        // nothing, all passing stores without a test, and a mixed run stores every pixel,
+        // its old value where the test fails (this target owns the row, so rewriting a
+        // value changes nothing), which needs no branch.
+        const RUN: usize = 16;
         macro_rules! run {
             ($pass:expr) => {{
                 let pass = $pass;
-                for (d, px) in depth.iter_mut().zip(color.iter_mut()) {
-                    if pass(q, *d) {
+                let mut d_runs = depth.chunks_mut(RUN);
+                for px_run in color.chunks_mut(RUN) {
+                    let Some(d_run) = d_runs.next() else { break };
+                    let (any, all) = d_run.iter().fold((false, true), |(any, all), &d| {
+                        let p = pass(q, d);
+                        (any | p, all & p)
+                    });
+                    if !any {
+                        continue;
+                    }
+                    if all {
                         if write {
-                            *d = q;
+                            d_run.fill(q);
                         }
-                        *px = c;
+                        px_run.fill(c);
+                        continue;
+                    }
+                    for (d, px) in d_run.iter_mut().zip(px_run.iter_mut()) {
+                        let p = pass(q, *d);
+                        if write {
+                            *d = if p { q } else { *d };
+                        }
+                        *px = if p { c } else { *px };
                     }
                 }
             }};

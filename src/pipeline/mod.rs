@@ -265,6 +265,10 @@ const PARALLEL_PIXELS: f32 = 16384.0;
 /// ... unless they have this many vertices: then the per-triangle work alone pays for the
 /// threads (each thread rejects the triangles outside its bands after the bounds).
 const PARALLEL_RASTER_VERTICES: usize = 16384;
+/// Batches of at most this many vertices that cover PARALLEL_PIXELS are drawn band by
+/// band (`fragment::band_targets`): with so few primitives, setting each up once per
+/// band costs less than sweeping the whole framebuffer through the cache per primitive.
+const BAND_MAJOR_VERTICES: usize = 256;
 
 /// Draws every draw of `batch` into `fb`.
 ///
@@ -307,8 +311,26 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             draw_shaded(ds, target, draw.mode, v);
         }
     };
-    if threads > 1 && (total >= PARALLEL_RASTER_VERTICES || covered_area(shaded) >= PARALLEL_PIXELS)
-    {
+    let area = covered_area(shaded);
+    if total <= BAND_MAJOR_VERTICES && area >= PARALLEL_PIXELS {
+        // Few, large primitives: band after band, each band's pixels staying in cache
+        // while every primitive passes over them; the bands dealt out to the threads.
+        let bands = fragment::band_targets(fb, &ds.fragment, BAND_ROWS);
+        let mut groups: Vec<Vec<fragment::Target>> = (0..threads).map(|_| Vec::new()).collect();
+        for (i, t) in bands.into_iter().enumerate() {
+            groups[i % threads].push(t);
+        }
+        std::thread::scope(|s| {
+            let mut rest = groups.iter_mut();
+            let first = rest.next();
+            for g in rest {
+                s.spawn(move || g.iter_mut().for_each(draw_all));
+            }
+            if let Some(g) = first {
+                g.iter_mut().for_each(draw_all);
+            }
+        });
+    } else if threads > 1 && (total >= PARALLEL_RASTER_VERTICES || area >= PARALLEL_PIXELS) {
         let mut targets = fragment::split_targets(fb, &ds.fragment, threads, BAND_ROWS);
         std::thread::scope(|s| {
             let mut rest = targets.iter_mut();
