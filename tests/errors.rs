@@ -478,7 +478,8 @@ fn table() -> Vec<Entry> {
             ENUM => glLightf(GL_LIGHT0 + 8, GL_SPOT_EXPONENT, 2.0),
             ENUM => glLightf(GL_LIGHT0, GL_SHININESS, 2.0),
             // A vector parameter through the scalar form: INVALID_ENUM by the spec, which
-            // litgl follows; Mesa accepts it as (value, 0, 0, 0) (mesa-behavior.md §10).
+            // litgl follows; Mesa accepts it as (value, 0, 0, 0) (shared/mesa/
+            // mesa-behavior.md §10, beside the repository).
             ENUM => glLightf(GL_LIGHT0, GL_AMBIENT, 0.5),
             VALUE => glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, -1.0),
             VALUE => glLightf(GL_LIGHT0, GL_SPOT_EXPONENT, 129.0),
@@ -529,6 +530,7 @@ fn table() -> Vec<Entry> {
         ]),
         inside!(glMaterialf, glMaterialf(GL_FRONT, GL_SHININESS, 10.0), [
             ENUM => glMaterialf(GL_LEFT, GL_SHININESS, 10.0),
+            ENUM => glMaterialf(GL_FRONT, GL_COLOR_INDEXES, 1.0),
             VALUE => glMaterialf(GL_FRONT, GL_SHININESS, -1.0),
             VALUE => glMaterialf(GL_FRONT, GL_SHININESS, 129.0),
         ]),
@@ -556,6 +558,7 @@ fn table() -> Vec<Entry> {
         entry!(glColorMaterial, glColorMaterial(GL_FRONT, GL_DIFFUSE), [
             ENUM => glColorMaterial(GL_LEFT, GL_DIFFUSE),
             ENUM => glColorMaterial(GL_FRONT, GL_SHININESS),
+            ENUM => glColorMaterial(GL_FRONT, GL_COLOR_INDEXES),
         ]),
         // §5.1: evaluators.
         entry!(glMap1f, glMap1f(GL_MAP1_VERTEX_3, 0.0, 1.0, 3, 2, p(&F)), [
@@ -995,4 +998,28 @@ fn errors_of_compiled_commands_surface_when_the_list_runs() {
     assert_eq!(glGetError(), GL_INVALID_VALUE);
     assert_eq!(glGetError(), GL_NO_ERROR);
     assert!(before.first_difference(&snap(&c)).is_none());
+}
+
+#[test]
+fn material_colour_indexes_are_kept_unnormalized() {
+    let _c = context();
+    let mut v = [0i32; 3];
+    unsafe { glGetMaterialiv(GL_BACK, GL_COLOR_INDEXES, v.as_mut_ptr()) };
+    assert_eq!(v, [0, 1, 1], "the default");
+    let set = [3i32, 7, 12];
+    unsafe { glMaterialiv(GL_FRONT, GL_COLOR_INDEXES, set.as_ptr()) };
+    let mut f = [0f32; 3];
+    unsafe {
+        glGetMaterialiv(GL_FRONT, GL_COLOR_INDEXES, v.as_mut_ptr());
+        glGetMaterialfv(GL_FRONT, GL_COLOR_INDEXES, f.as_mut_ptr());
+    }
+    assert_eq!(v, set);
+    assert_eq!(f, [3.0, 7.0, 12.0]);
+    // Between glBegin and glEnd too, as every glMaterial.
+    glBegin(GL_TRIANGLES);
+    unsafe { glMaterialfv(GL_BACK, GL_COLOR_INDEXES, [1.5f32, 2.0, 4.0].as_ptr()) };
+    glEnd();
+    unsafe { glGetMaterialfv(GL_BACK, GL_COLOR_INDEXES, f.as_mut_ptr()) };
+    assert_eq!(f, [1.5, 2.0, 4.0]);
+    assert_eq!(glGetError(), GL_NO_ERROR);
 }

@@ -1,8 +1,9 @@
 //! libFuzzer target: the fuzzer's bytes decode into GL, GLU, GLUT and OSMesa calls
-//! (tests/common/fuzz.rs, the decoder the test suite runs with seeds). A crash, a caught
-//! panic, an error code the GL does not define, or an erroring GL command that changes
-//! queried state fails the run; built with AddressSanitizer by cargo-fuzz, an
-//! out-of-bounds access does too.
+//! (tests/common/fuzz.rs, the decoder the test suite runs with seeds). A crash, a panic
+//! (libfuzzer-sys's panic hook aborts at once, before litgl's boundary could catch it), an
+//! error code the GL does not define, or an erroring GL command that changes queried
+//! state fails the run; built with AddressSanitizer by cargo-fuzz, an out-of-bounds
+//! access does too.
 //!
 //! cargo +nightly fuzz run gl_calls fuzz/corpus/gl_calls -- -max_total_time=60
 

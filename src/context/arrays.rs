@@ -103,6 +103,9 @@ impl Default for ClientArrays {
     }
 }
 
+/// The largest element buffer a context keeps between array draws (about 100 MB).
+const KEPT_ARRAY_ELEMENTS: usize = 1 << 21;
+
 /// One element of the arrays as a draw uses it: the attributes of the enabled arrays,
 /// converted to float as glVertex, glNormal and glColor convert them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -409,9 +412,12 @@ impl Context {
         v
     }
 
-    /// Gives the buffer of `take_array_buffer` back for the next draw.
+    /// Gives the buffer of `take_array_buffer` back for the next draw; one grown past
+    /// KEPT_ARRAY_ELEMENTS by a huge draw is dropped rather than held for the context's life.
     pub fn return_array_buffer(&mut self, v: Vec<ArrayVertex>) {
-        self.array_buffer = v;
+        if v.capacity() <= KEPT_ARRAY_ELEMENTS {
+            self.array_buffer = v;
+        }
     }
 
     /// Records GL_INVALID_ENUM (for checks the `ffi` layer makes, such as an index type).

@@ -158,7 +158,10 @@ impl Context {
             } else {
                 vec4(params)
             };
-            if self.batch.open_mode().is_some() {
+            if param == MaterialParam::ColorIndexes {
+                // Only kept for glGetMaterial (RGBA mode never reads it): no vertex needs
+                // drawing first, and the batch records no material change for it.
+            } else if self.batch.open_mode().is_some() {
                 let materials = self.state.lighting.materials;
                 self.batch.change_material(materials, face, param, value);
             } else {

@@ -270,12 +270,56 @@ const PARALLEL_RASTER_VERTICES: usize = 16384;
 /// band costs less than sweeping the whole framebuffer through the cache per primitive.
 const BAND_MAJOR_VERTICES: usize = 256;
 
+/// How a batch's primitives are rasterized. Every layout writes the same pixels: each
+/// pixel is written by one target only, and sees the primitives in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Layout {
+    /// One target, the whole framebuffer, on the calling thread.
+    Whole,
+    /// One target per thread, each owning interleaved bands of rows
+    /// (`fragment::split_targets`); every thread walks every primitive.
+    Interleaved,
+    /// One target per band (`fragment::band_targets`), the bands dealt out to the
+    /// threads; every primitive is walked once per band, while that band's pixels stay
+    /// in cache.
+    Bands,
+}
+
+#[cfg(test)]
+thread_local! {
+    /// A layout the unit tests impose on this thread's draws.
+    pub(crate) static FORCE_LAYOUT: std::cell::Cell<Option<Layout>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// The layout for a batch of `total` vertices shaded as `shaded`, on `threads` threads.
+fn choose_layout(total: usize, shaded: &[ShadedVertex], threads: usize) -> Layout {
+    #[cfg(test)]
+    if let Some(l) = FORCE_LAYOUT.with(std::cell::Cell::get) {
+        return l;
+    }
+    let area = covered_area(shaded);
+    // Bands only for few primitives that lie inside the clip volume (a clipped one would
+    // be clipped again in every band) and cover a real area.
+    if total <= BAND_MAJOR_VERTICES
+        && (PARALLEL_PIXELS..f32::MAX).contains(&area)
+        && shaded.iter().all(|s| s.clip_mask == 0)
+    {
+        Layout::Bands
+    } else if threads > 1 && (total >= PARALLEL_RASTER_VERTICES || area >= PARALLEL_PIXELS) {
+        Layout::Interleaved
+    } else {
+        Layout::Whole
+    }
+}
+
 /// Draws every draw of `batch` into `fb`.
 ///
-/// Vertices are shaded once (in parallel chunks for large batches); then each thread
-/// rasterizes every primitive of the batch, in order, into the bands of rows it owns
-/// (`fragment::split_targets`). Each pixel is written by one thread only and in
-/// primitive order, so the image is the same for any number of threads.
+/// Vertices are shaded once (in parallel chunks for large batches); then the primitives
+/// are rasterized, in order, in one of the `Layout`s: on one target, on one target per
+/// thread owning interleaved bands of rows, or band by band. Each pixel is written by
+/// one thread only and in primitive order, so the image is the same for any number of
+/// threads and any layout.
 pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: &mut Scratch) {
     if ds.fragment.clip_rect.is_empty() {
         return;
@@ -311,39 +355,38 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             draw_shaded(ds, target, draw.mode, v);
         }
     };
-    let area = covered_area(shaded);
-    if total <= BAND_MAJOR_VERTICES && area >= PARALLEL_PIXELS {
-        // Few, large primitives: band after band, each band's pixels staying in cache
-        // while every primitive passes over them; the bands dealt out to the threads.
-        let bands = fragment::band_targets(fb, &ds.fragment, BAND_ROWS);
-        let mut groups: Vec<Vec<fragment::Target>> = (0..threads).map(|_| Vec::new()).collect();
-        for (i, t) in bands.into_iter().enumerate() {
-            groups[i % threads].push(t);
+    match choose_layout(total, shaded, threads) {
+        Layout::Bands => {
+            let bands = fragment::band_targets(fb, &ds.fragment, BAND_ROWS);
+            let mut groups: Vec<Vec<fragment::Target>> = (0..threads).map(|_| Vec::new()).collect();
+            for (i, t) in bands.into_iter().enumerate() {
+                groups[i % threads].push(t);
+            }
+            std::thread::scope(|s| {
+                let mut rest = groups.iter_mut();
+                let first = rest.next();
+                for g in rest {
+                    s.spawn(move || g.iter_mut().for_each(draw_all));
+                }
+                if let Some(g) = first {
+                    g.iter_mut().for_each(draw_all);
+                }
+            });
         }
-        std::thread::scope(|s| {
-            let mut rest = groups.iter_mut();
-            let first = rest.next();
-            for g in rest {
-                s.spawn(move || g.iter_mut().for_each(draw_all));
-            }
-            if let Some(g) = first {
-                g.iter_mut().for_each(draw_all);
-            }
-        });
-    } else if threads > 1 && (total >= PARALLEL_RASTER_VERTICES || area >= PARALLEL_PIXELS) {
-        let mut targets = fragment::split_targets(fb, &ds.fragment, threads, BAND_ROWS);
-        std::thread::scope(|s| {
-            let mut rest = targets.iter_mut();
-            let first = rest.next();
-            for t in rest {
-                s.spawn(move || draw_all(t));
-            }
-            if let Some(t) = first {
-                draw_all(t);
-            }
-        });
-    } else {
-        draw_all(&mut fragment::Target::new(fb, &ds.fragment));
+        Layout::Interleaved => {
+            let mut targets = fragment::split_targets(fb, &ds.fragment, threads.max(2), BAND_ROWS);
+            std::thread::scope(|s| {
+                let mut rest = targets.iter_mut();
+                let first = rest.next();
+                for t in rest {
+                    s.spawn(move || draw_all(t));
+                }
+                if let Some(t) = first {
+                    draw_all(t);
+                }
+            });
+        }
+        Layout::Whole => draw_all(&mut fragment::Target::new(fb, &ds.fragment)),
     }
 }
 
@@ -510,9 +553,7 @@ fn draw_polygon(
         draw_fan_triangle(ds, target, w, edges, shading, stipple);
         return;
     }
-    if tri[0].clip_mask & tri[1].clip_mask & tri[2].clip_mask != 0 {
-        return;
-    }
+    // (A triangle wholly outside one plane never gets here: draw_shaded drops it.)
     let mut polygon = clip::ClipPolygon::default();
     if !clip::clip_triangle(tri, or, &ds.viewport, ds.attrs, edges, &mut polygon) {
         return;
@@ -760,7 +801,121 @@ pub fn clip_rect(state: &State, fb: &Framebuffer) -> PixelRect {
 
 #[cfg(test)]
 mod tests {
-    use super::{fma, round_even};
+    use super::{FORCE_LAYOUT, Layout, fma, round_even};
+
+    /// The same random batches drawn in each layout must leave the same colour, depth and
+    /// stencil: random depth functions and masks, stencil, blending, colour masks,
+    /// polygon and line stipple, the alpha test, scissor boxes, polygon modes and offset,
+    /// flat and smooth shading; triangles, quads, strips, lines and points, large and
+    /// small, some crossing the clip volume.
+    #[test]
+    fn every_layout_draws_the_same_pixels() {
+        use crate::consts::*;
+        use crate::context::{Context, ContextConfig};
+        struct Rng(u64);
+        impl Rng {
+            fn next(&mut self) -> u64 {
+                self.0 ^= self.0 << 13;
+                self.0 ^= self.0 >> 7;
+                self.0 ^= self.0 << 17;
+                self.0
+            }
+            fn below(&mut self, n: u64) -> u64 {
+                self.next() % n
+            }
+            fn f(&mut self, lo: f32, hi: f32) -> f32 {
+                lo + (hi - lo) * (self.below(1 << 20) as f32 / (1 << 20) as f32)
+            }
+            fn pick(&mut self, v: &[u32]) -> u32 {
+                v[self.below(v.len() as u64) as usize]
+            }
+        }
+        let (w, h) = (150, 110);
+        let draw = |seed: u64| {
+            let mut r = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+            let config = ContextConfig {
+                depth_bits: 24,
+                stencil_bits: 8,
+                accum_bits: 0,
+            };
+            let mut c = Context::new(config);
+            c.bind_framebuffer(w, h).unwrap();
+            c.matrix_mode(GL_PROJECTION);
+            c.frustum(-1.0, 1.0, -0.8, 0.8, 1.0, 10.0);
+            c.matrix_mode(GL_MODELVIEW);
+            c.clear_color(0.1, 0.2, 0.3, 0.4);
+            c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            for _ in 0..12 {
+                let depth = [GL_LESS, GL_LEQUAL, GL_GREATER, GL_ALWAYS, GL_NOTEQUAL];
+                c.set_enabled(GL_DEPTH_TEST, r.below(4) != 0);
+                c.depth_func(r.pick(&depth));
+                c.depth_mask(r.below(3) != 0);
+                c.set_enabled(GL_STENCIL_TEST, r.below(3) == 0);
+                c.stencil_func(r.pick(&[GL_ALWAYS, GL_EQUAL, GL_GREATER]), 1, 0xff);
+                c.stencil_op(GL_KEEP, GL_INCR, r.pick(&[GL_REPLACE, GL_INVERT, GL_INCR]));
+                c.set_enabled(GL_BLEND, r.below(3) == 0);
+                c.blend_func(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+                let m = r.below(16);
+                let mask = [m & 1 != 0, m & 2 != 0, m & 4 != 0, m & 8 != 0];
+                c.color_mask(mask[0] || m > 11, mask[1], mask[2] || m > 11, mask[3]);
+                c.set_enabled(GL_POLYGON_STIPPLE, r.below(4) == 0);
+                let stipple: Vec<u8> = (0..128).map(|_| r.next() as u8).collect();
+                c.polygon_stipple(&stipple);
+                c.set_enabled(GL_LINE_STIPPLE, r.below(4) == 0);
+                c.line_stipple(1 + r.below(3) as i32, r.next() as u16);
+                c.set_enabled(GL_ALPHA_TEST, r.below(4) == 0);
+                c.alpha_func(GL_GREATER, 0.4);
+                c.set_enabled(GL_SCISSOR_TEST, r.below(3) == 0);
+                let (sx, sy) = (r.below(100) as i32 - 20, r.below(80) as i32 - 20);
+                c.scissor(sx, sy, 30 + r.below(120) as i32, 20 + r.below(100) as i32);
+                c.polygon_mode(GL_FRONT_AND_BACK, r.pick(&[GL_FILL, GL_FILL, GL_LINE]));
+                c.set_enabled(GL_POLYGON_OFFSET_FILL, r.below(4) == 0);
+                c.polygon_offset(1.0, 2.0);
+                c.shade_model(r.pick(&[GL_SMOOTH, GL_FLAT]));
+                let mode = r.pick(&[
+                    GL_TRIANGLES,
+                    GL_QUADS,
+                    GL_TRIANGLE_STRIP,
+                    GL_POLYGON,
+                    GL_LINES,
+                    GL_POINTS,
+                ]);
+                let (scale, n) = if r.below(2) == 0 {
+                    (4.0, 12)
+                } else {
+                    (0.3, 300)
+                };
+                c.begin(mode);
+                for _ in 0..n {
+                    c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0));
+                    let x = r.f(-scale, scale);
+                    let y = r.f(-scale, scale);
+                    c.vertex(x, y, r.f(-6.0, -0.5), 1.0);
+                }
+                c.end();
+                c.finish();
+            }
+            let fb = c.framebuffer();
+            let stencil: Vec<Option<u8>> =
+                (0..w * h).map(|i| fb.stencil_at(i % w, i / w)).collect();
+            (fb.color().to_vec(), fb.depth().to_vec(), stencil)
+        };
+        for seed in 0..24 {
+            let mut images = Vec::new();
+            for layout in [Layout::Whole, Layout::Interleaved, Layout::Bands] {
+                FORCE_LAYOUT.with(|f| f.set(Some(layout)));
+                images.push(draw(seed));
+            }
+            FORCE_LAYOUT.with(|f| f.set(None));
+            let drawn = images[0].0.iter().filter(|p| **p != images[0].0[0]).count();
+            assert!(drawn > 100, "seed {seed}: only {drawn} pixels drawn");
+            assert!(
+                images[0] == images[1],
+                "seed {seed}: interleaved bands differ"
+            );
+            assert!(images[0] == images[2], "seed {seed}: band by band differs");
+        }
+    }
 
     #[test]
     fn round_even_equals_round_ties_even() {

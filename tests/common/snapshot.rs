@@ -6,7 +6,8 @@
 //! `before == after`.
 //!
 //! Take a snapshot only outside glBegin/glEnd (queries are errors there) and with no error
-//! pending; it leaves none.
+//! pending; it leaves none. The stencil buffer is not in it: reading it back goes through
+//! the pack state, which the calls under test may change.
 
 use std::ffi::c_void;
 use std::sync::OnceLock;
@@ -112,7 +113,9 @@ fn get_names() -> &'static [(GLenum, usize)] {
     NAMES.get_or_init(|| {
         let mut names = Vec::new();
         for pname in 0..0x10000u32 {
-            let mut v = [f64::from_bits(0x7FF8_DEAD_BEEF_0001); MAX_GET_VALUES + 1];
+            // Room for far more values than any name returns, so that the count check
+            // below runs before anything could be written out of bounds.
+            let mut v = [f64::from_bits(0x7FF8_DEAD_BEEF_0001); 4 * MAX_GET_VALUES];
             unsafe { glGetDoublev(pname, v.as_mut_ptr()) };
             if glGetError() == GL_NO_ERROR {
                 let n = v
