@@ -256,6 +256,20 @@ pub fn owns_row(row: usize, band: usize, index: usize, count: usize) -> bool {
     (row / band) % count == index
 }
 
+/// The rows of `fb`'s colour, depth and stencil planes, top first (a plane the buffer
+/// lacks gives empty rows).
+fn plane_rows(fb: &mut Framebuffer) -> impl Iterator<Item = RowSlices<'_>> {
+    let width = (fb.width() as usize).max(1);
+    let (color, depth, stencil) = fb.planes_mut();
+    let mut depth_rows = depth.chunks_mut(width);
+    let mut stencil_rows = stencil.chunks_mut(width);
+    color.chunks_mut(width).map(move |color_row| {
+        let depth_row: &mut [u32] = depth_rows.next().unwrap_or_default();
+        let stencil_row: &mut [u8] = stencil_rows.next().unwrap_or_default();
+        (color_row, depth_row, stencil_row)
+    })
+}
+
 /// Splits `fb` into `count` targets that own interleaved bands of `band` rows.
 pub fn split_targets<'a>(
     fb: &'a mut Framebuffer,
@@ -263,9 +277,7 @@ pub fn split_targets<'a>(
     count: usize,
     band: usize,
 ) -> Vec<Target<'a>> {
-    let width = fb.width() as usize;
     let height = fb.height();
-    let (color, depth, stencil) = fb.planes_mut();
     let mut targets: Vec<Target<'a>> = (0..count)
         .map(|_| Target {
             rows: Vec::with_capacity(height as usize),
@@ -274,16 +286,12 @@ pub fn split_targets<'a>(
             state: *state,
         })
         .collect();
-    if width == 0 {
+    if fb.width() == 0 {
         return targets;
     }
-    let mut depth_rows = depth.chunks_mut(width);
-    let mut stencil_rows = stencil.chunks_mut(width);
-    for (row, color_row) in color.chunks_mut(width).enumerate() {
-        let depth_row: &mut [u32] = depth_rows.next().unwrap_or_default();
-        let stencil_row: &mut [u8] = stencil_rows.next().unwrap_or_default();
+    for (row, slices) in plane_rows(fb).enumerate() {
         let owner = (row / band) % count;
-        let mut slices = Some((color_row, depth_row, stencil_row));
+        let mut slices = Some(slices);
         for (t, target) in targets.iter_mut().enumerate() {
             target
                 .rows
@@ -302,18 +310,12 @@ pub fn band_targets<'a>(
     state: &FragmentState,
     band: usize,
 ) -> Vec<Target<'a>> {
-    let width = fb.width() as usize;
     let height = fb.height();
-    let (color, depth, stencil) = fb.planes_mut();
     let mut targets: Vec<Target<'a>> = Vec::new();
-    if width == 0 || band == 0 {
+    if fb.width() == 0 || band == 0 {
         return targets;
     }
-    let mut depth_rows = depth.chunks_mut(width);
-    let mut stencil_rows = stencil.chunks_mut(width);
-    for (row, color_row) in color.chunks_mut(width).enumerate() {
-        let depth_row: &mut [u32] = depth_rows.next().unwrap_or_default();
-        let stencil_row: &mut [u8] = stencil_rows.next().unwrap_or_default();
+    for (row, slices) in plane_rows(fb).enumerate() {
         if row % band == 0 {
             let mut state = *state;
             let (start, end) = (row as i32, (row + band) as i32);
@@ -327,7 +329,7 @@ pub fn band_targets<'a>(
             });
         }
         if let Some(t) = targets.last_mut() {
-            t.rows.push(Some((color_row, depth_row, stencil_row)));
+            t.rows.push(Some(slices));
         }
     }
     targets
