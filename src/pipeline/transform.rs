@@ -319,7 +319,8 @@ struct VertexCache {
 }
 
 impl VertexCache {
-    const SIZE: usize = 1024;
+    const BITS: u32 = 10;
+    const SIZE: usize = 1 << Self::BITS;
 
     fn new() -> VertexCache {
         VertexCache {
@@ -336,12 +337,17 @@ impl VertexCache {
         ]
     }
 
+    /// The slot of a key: three independent multiply-mixes of its position, normal and
+    /// colour words (the full key is compared on a hit, so the hash only decides how
+    /// often vertices are found, never what is drawn).
     fn slot(key: &[u32; 11]) -> usize {
-        let mut h: u32 = 0x811c_9dc5;
-        for &k in key {
-            h = (h ^ k).wrapping_mul(0x0100_0193);
-        }
-        (h ^ (h >> 15)) as usize % Self::SIZE
+        let p = (key[0] ^ key[1].rotate_left(11) ^ key[2].rotate_left(22) ^ key[3])
+            .wrapping_mul(0x9E37_79B1);
+        let n = (key[4] ^ key[5].rotate_left(7) ^ key[6].rotate_left(17)).wrapping_mul(0x85EB_CA77);
+        let c = (key[7] ^ key[8].rotate_left(8) ^ key[9].rotate_left(16) ^ key[10].rotate_left(24))
+            .wrapping_mul(0xC2B2_AE3D);
+        let h = p ^ n.rotate_left(13) ^ c.rotate_left(26);
+        (h >> (32 - Self::BITS)) as usize
     }
 
     fn get(&self, key: &[u32; 11]) -> Option<&ShadedVertex> {
