@@ -280,8 +280,8 @@ pub fn draw_triangle(
     // A plane with zero slopes evaluates to its a0 exactly at every pixel
     // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
     let z_const = z.plane.is_constant().then(|| z.at(0.0, 0.0));
-    if let Some(fog) = target.state.fog {
-        fogged_triangle(target, v, &setup, &z, shading, &fog, edges, bounds);
+    if target.state.fog.is_some() || matches!(shading, Shading::PerFragment(..)) {
+        float_color_triangle(target, v, &setup, &z, shading, edges, bounds);
         return;
     }
     let flat_color = match *shading {
@@ -327,15 +327,15 @@ pub fn draw_triangle(
                     for px in x0..=x1 {
                         let fx = px as f32;
                         let x = px as usize;
+                        if !row.stipple_passes(x) {
+                            continue;
+                        }
                         if alpha_tested {
                             let (c, a) = color_at(fx, fy);
-                            if row.stipple_passes(x)
-                                && row.alpha_passes(a)
-                                && row.stencil_depth_test(x, z.at(fx, fy))
-                            {
+                            if row.alpha_passes(a) && row.stencil_depth_test(x, z.at(fx, fy)) {
                                 row.write_color(x, c);
                             }
-                        } else if row.stipple_passes(x) && row.stencil_depth_test(x, z.at(fx, fy)) {
+                        } else if row.stencil_depth_test(x, z.at(fx, fy)) {
                             // Without the alpha test only the fragments that survive the
                             // depth test need their colour (the same value: a pure
                             // function of the pixel).
@@ -346,28 +346,8 @@ pub fn draw_triangle(
                 None
             }
         }
-        Shading::PerFragment(..) => {
-            let q = setup.plane(w);
-            let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
-            let mut colors = ShadingPlanes::new(shading, channel);
-            for_each_span(&edges, bounds, |py, x0, x1| {
-                let Some(mut row) = target.row(py) else {
-                    return;
-                };
-                let fy = py as f32;
-                for px in x0..=x1 {
-                    let fx = px as f32;
-                    if !row.stipple_passes(px as usize) {
-                        continue;
-                    }
-                    let c = colors.color(fx, fy, 1.0 / q.at(fx, fy));
-                    if row.alpha_passes(c[3]) && row.stencil_depth_test(px as usize, z.at(fx, fy)) {
-                        row.write_color(px as usize, c.map(unorm8));
-                    }
-                }
-            });
-            None
-        }
+        // Drawn by float_color_triangle above.
+        Shading::PerFragment(..) => None,
     };
     if let Some(c) = flat_color {
         for_each_span(&edges, bounds, |py, x0, x1| {
@@ -391,24 +371,24 @@ pub fn draw_triangle(
     }
 }
 
-/// A triangle with fog: every fragment's colour computed in float, fogged at its
-/// interpolated eye-space z, then tested and converted.
-#[allow(clippy::too_many_arguments)]
-fn fogged_triangle(
+/// A triangle whose fragments' colours are computed in float and converted last: with
+/// fog (fogged at the interpolated eye-space z) or per-fragment (Phong) shading.
+fn float_color_triangle(
     target: &mut Target,
     v: [&WinVertex; 3],
     setup: &PlaneSetup,
     z: &DepthPlane,
     shading: &Shading,
-    fog: &crate::pipeline::fragment::Fog,
     edges: [Edge; 3],
     bounds: (i64, i64, i64, i64),
 ) {
-    use crate::pipeline::slots::FOG;
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     let q = setup.plane(w);
     let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
-    let fog_plane = channel(FOG);
+    let fog = target
+        .state
+        .fog
+        .map(|f| (f, channel(crate::pipeline::slots::FOG)));
     let mut colors = ShadingPlanes::new(shading, channel);
     for_each_span(&edges, bounds, |py, x0, x1| {
         let Some(mut row) = target.row(py) else {
@@ -417,13 +397,17 @@ fn fogged_triangle(
         let fy = py as f32;
         for px in x0..=x1 {
             let fx = px as f32;
+            // The colour is a pure function of the pixel: computed only past the stipple.
+            if !row.stipple_passes(px as usize) {
+                continue;
+            }
             let oow = 1.0 / q.at(fx, fy);
             let c = colors.color(fx, fy, oow);
-            let c = fog.apply(c, fog_plane.at(fx, fy) * oow);
-            if row.stipple_passes(px as usize)
-                && row.alpha_passes(c[3])
-                && row.stencil_depth_test(px as usize, z.at(fx, fy))
-            {
+            let c = match &fog {
+                Some((f, p)) => f.apply(c, p.at(fx, fy) * oow),
+                None => c,
+            };
+            if row.alpha_passes(c[3]) && row.stencil_depth_test(px as usize, z.at(fx, fy)) {
                 row.write_color(px as usize, c.map(unorm8));
             }
         }
