@@ -300,9 +300,9 @@ fn choose_layout(total: usize, shaded: &[ShadedVertex], threads: usize) -> Layou
     }
     let area = covered_area(shaded);
     // Bands only for few primitives that lie inside the clip volume (a clipped one would
-    // be clipped again in every band) and cover a real area.
+    // be clipped again in every band; with every vertex inside, `area` is a real box).
     if total <= BAND_MAJOR_VERTICES
-        && (PARALLEL_PIXELS..f32::MAX).contains(&area)
+        && area >= PARALLEL_PIXELS
         && shaded.iter().all(|s| s.clip_mask == 0)
     {
         Layout::Bands
