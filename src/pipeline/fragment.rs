@@ -484,31 +484,16 @@ impl RowMut<'_> {
         let depth = &mut self.depth[x0..=x1];
         let write = self.state.depth_write;
         // One loop per comparison, so that each compiles to straight-line vector code.
-        // Runs of 16 pixels are tested first: none passing (an occluded span) stores
-        // nothing, all passing stores without a test, and a mixed run stores every pixel,
-        // its old value where the test fails (this target owns the row, so rewriting a
-        // value changes nothing), which needs no branch.
+        // Runs of 16 pixels are tested first, by counting the passing pixels in a
+        // fixed-size array (a sum the compiler keeps in vector registers): none passing
+        // (an occluded span) stores nothing, all passing stores without a test, and a
+        // mixed run stores every pixel, its old value where the test fails (this target
+        // owns the row, so rewriting a value changes nothing), which needs no branch.
         const RUN: usize = 16;
         macro_rules! run {
             ($pass:expr) => {{
                 let pass = $pass;
-                let mut d_runs = depth.chunks_mut(RUN);
-                for px_run in color.chunks_mut(RUN) {
-                    let Some(d_run) = d_runs.next() else { break };
-                    let (any, all) = d_run.iter().fold((false, true), |(any, all), &d| {
-                        let p = pass(q, d);
-                        (any | p, all & p)
-                    });
-                    if !any {
-                        continue;
-                    }
-                    if all {
-                        if write {
-                            d_run.fill(q);
-                        }
-                        px_run.fill(c);
-                        continue;
-                    }
+                let mixed = |d_run: &mut [u32], px_run: &mut [[u8; 4]]| {
                     for (d, px) in d_run.iter_mut().zip(px_run.iter_mut()) {
                         let p = pass(q, *d);
                         if write {
@@ -516,7 +501,27 @@ impl RowMut<'_> {
                         }
                         *px = if p { c } else { *px };
                     }
+                };
+                let mut d_runs = depth.chunks_exact_mut(RUN);
+                let mut px_runs = color.chunks_exact_mut(RUN);
+                for (d_run, px_run) in (&mut d_runs).zip(&mut px_runs) {
+                    let Ok(d16) = <&mut [u32; RUN]>::try_from(d_run) else {
+                        break;
+                    };
+                    let passing: u32 = d16.iter().map(|&d| pass(q, d) as u32).sum();
+                    if passing == 0 {
+                        continue;
+                    }
+                    if passing == RUN as u32 {
+                        if write {
+                            d16.fill(q);
+                        }
+                        px_run.fill(c);
+                        continue;
+                    }
+                    mixed(d16, px_run);
                 }
+                mixed(d_runs.into_remainder(), px_runs.into_remainder());
             }};
         }
         match func {

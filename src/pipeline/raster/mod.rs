@@ -105,40 +105,101 @@ pub fn small_box_covers_nothing(edges: &[Edge], bounds: (i64, i64, i64, i64)) ->
 const SMALL_BOX: i64 = 16;
 
 /// Calls `span(py, x_first, x_last)` for each row's run of pixels inside every edge,
-/// within the inclusive bounds. Runs are solved exactly from the edge functions.
-pub fn for_each_span(
-    edges: &[Edge],
+/// within the inclusive bounds. Runs are solved exactly from the edge functions: each
+/// edge's limit in a row is a floor division, carried from row to row as a quotient and
+/// a remainder (the dividend grows by the same amount every row), so no row divides.
+pub fn for_each_span<const N: usize>(
+    edges: &[Edge; N],
     bounds: (i64, i64, i64, i64),
     mut span: impl FnMut(i64, i64, i64),
 ) {
     let (x0, x1, y0, y1) = bounds;
+    let mut walks: [EdgeWalk; N] = std::array::from_fn(|i| EdgeWalk::new(&edges[i], x0, y0));
     for py in y0..=y1 {
         let mut lo = x0;
         let mut hi = x1;
-        for e in edges {
-            // Along the row the function is f(px) = f(x0) − 256·dcdx·(px − x0) and must
-            // stay > 0.
-            let f0 = e.at(x0, py);
-            let step = 256 * e.dcdx;
-            if step == 0 {
-                if f0 <= 0 {
-                    hi = lo - 1;
-                    break;
+        for w in &mut walks {
+            match w.side {
+                Side::Upper => hi = hi.min(x0 + w.q),
+                Side::Lower => lo = lo.max(x0 + w.q + 1),
+                // A row where the edge function is constant: all inside or all outside.
+                Side::Level => {
+                    if w.q <= 0 {
+                        hi = lo - 1;
+                    }
                 }
-            } else if step > 0 {
-                // f0 − step·k > 0  ⟺  k ≤ floor((f0 − 1) / step)
-                if f0 <= 0 {
-                    hi = lo - 1;
-                    break;
-                }
-                hi = hi.min(x0 + div_floor(f0 - 1, step));
-            } else {
-                // f0 + |step|·k > 0  ⟺  k ≥ floor(−f0 / |step|) + 1
-                lo = lo.max(x0 + div_floor(-f0, -step) + 1);
             }
+            w.next_row();
         }
         if lo <= hi {
             span(py, lo, hi);
+        }
+    }
+}
+
+/// Which limit an edge puts on a row's run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Side {
+    /// The function falls along the row: the run ends at x0 + q.
+    Upper,
+    /// The function rises along the row: the run starts at x0 + q + 1.
+    Lower,
+    /// The function is constant along the row; `q` holds its value.
+    Level,
+}
+
+/// One edge's limit on the rows of a box, row after row.
+///
+/// Along row py the function is f(px) = f(x0) − 256·dcdx·(px − x0), and it must stay
+/// positive. With step = 256·dcdx:
+/// - step > 0: f(x0) − step·k > 0 ⟺ k ≤ floor((f(x0) − 1) / step) (an f(x0) ≤ 0 gives
+///   a negative limit, so an empty run);
+/// - step < 0: f(x0) + |step|·k > 0 ⟺ k ≥ floor(−f(x0) / |step|) + 1.
+///
+/// The dividend, (f(x0) − 1) or −f(x0), changes by the same amount every row, so the
+/// quotient `q` and remainder `r` of the floor division are updated by that amount's own
+/// quotient and remainder, with one carry.
+#[derive(Clone, Copy, Debug)]
+struct EdgeWalk {
+    side: Side,
+    /// The floor quotient (or, for `Level`, the function's value).
+    q: i64,
+    /// The remainder, in 0..divisor.
+    r: i64,
+    /// The divisor, |step| (1 for `Level`).
+    divisor: i64,
+    /// The per-row change of the dividend, as a floor quotient and remainder.
+    dq: i64,
+    dr: i64,
+}
+
+impl EdgeWalk {
+    fn new(e: &Edge, x0: i64, y0: i64) -> EdgeWalk {
+        let f0 = e.at(x0, y0);
+        let step = 256 * e.dcdx;
+        let row = 256 * e.dcdy;
+        let (side, dividend, divisor, per_row) = match step.signum() {
+            1 => (Side::Upper, f0 - 1, step, row),
+            -1 => (Side::Lower, -f0, -step, -row),
+            _ => (Side::Level, f0, 1, row),
+        };
+        EdgeWalk {
+            side,
+            q: div_floor(dividend, divisor),
+            r: dividend.rem_euclid(divisor),
+            divisor,
+            dq: div_floor(per_row, divisor),
+            dr: per_row.rem_euclid(divisor),
+        }
+    }
+
+    #[inline]
+    fn next_row(&mut self) {
+        self.q += self.dq;
+        self.r += self.dr;
+        if self.r >= self.divisor {
+            self.r -= self.divisor;
+            self.q += 1;
         }
     }
 }
@@ -176,7 +237,7 @@ impl Plane {
 mod tests {
     use super::*;
 
-    fn covered(edges: &[Edge], bounds: (i64, i64, i64, i64)) -> Vec<(i64, i64)> {
+    fn covered<const N: usize>(edges: &[Edge; N], bounds: (i64, i64, i64, i64)) -> Vec<(i64, i64)> {
         let mut out = Vec::new();
         for_each_span(edges, bounds, |py, a, b| {
             for px in a..=b {
@@ -201,9 +262,9 @@ mod tests {
             if area < 0 {
                 t.swap(0, 1);
             }
-            let edges: Vec<Edge> = (0..3)
-                .map(|i| Edge::new(t[i].0, t[i].1, t[(i + 1) % 3].0, t[(i + 1) % 3].1))
-                .collect();
+            let edges: [Edge; 3] = std::array::from_fn(|i| {
+                Edge::new(t[i].0, t[i].1, t[(i + 1) % 3].0, t[(i + 1) % 3].1)
+            });
             let bounds = (-2, 14, -2, 14);
             let mut want = Vec::new();
             for py in -2..=14 {
@@ -216,5 +277,69 @@ mod tests {
             assert!(!want.is_empty());
             assert_eq!(covered(&edges, bounds), want);
         }
+    }
+
+    /// Every covered pixel by the definition: all edge functions positive at its centre.
+    fn covered_by_definition<const N: usize>(
+        edges: &[Edge; N],
+        (x0, x1, y0, y1): (i64, i64, i64, i64),
+    ) -> Vec<(i64, i64)> {
+        let mut want = Vec::new();
+        for py in y0..=y1 {
+            for px in x0..=x1 {
+                if edges.iter().all(|e| e.at(px, py) > 0) {
+                    want.push((px, py));
+                }
+            }
+        }
+        want
+    }
+
+    #[test]
+    fn carried_spans_agree_with_the_definition_on_random_polygons() {
+        // The row-to-row carry of the span limits against the per-pixel test, on random
+        // triangles and (possibly non-convex) quadrilaterals: fine and coarse
+        // coordinates, axis-aligned edges (a zero step), boxes reaching past the
+        // polygon, and negative coordinates.
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |range: i64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed % (2 * range as u64 + 1)) as i64 - range
+        };
+        let mut nonempty = 0;
+        for round in 0..3000 {
+            let scale = [3, 40, 2000, 9000][round % 4];
+            let mut p: [(i64, i64); 4] = std::array::from_fn(|_| (next(scale), next(scale)));
+            if round % 5 == 0 {
+                // An axis-aligned edge, horizontal or vertical.
+                p[1].1 = p[0].1;
+                p[2].0 = p[1].0;
+            }
+            let bounds = |n: usize| {
+                let xs = p[..n].iter().map(|q| q.0);
+                let ys = p[..n].iter().map(|q| q.1);
+                let (lo, hi) = (xs.clone().min().unwrap(), xs.max().unwrap());
+                let (bl, bh) = (ys.clone().min().unwrap(), ys.max().unwrap());
+                ((lo >> 8) - 1, (hi >> 8) + 1, (bl >> 8) - 1, (bh >> 8) + 1)
+            };
+            let tri: [Edge; 3] = std::array::from_fn(|i| {
+                Edge::new(p[i].0, p[i].1, p[(i + 1) % 3].0, p[(i + 1) % 3].1)
+            });
+            let want = covered_by_definition(&tri, bounds(3));
+            nonempty += usize::from(!want.is_empty());
+            assert_eq!(covered(&tri, bounds(3)), want, "triangle {p:?}");
+            let quad: [Edge; 4] = std::array::from_fn(|i| {
+                Edge::new(p[i].0, p[i].1, p[(i + 1) % 4].0, p[(i + 1) % 4].1)
+            });
+            assert_eq!(
+                covered(&quad, bounds(4)),
+                covered_by_definition(&quad, bounds(4)),
+                "quad {p:?}"
+            );
+        }
+        // The walk must have been tried on polygons that cover something.
+        assert!(nonempty > 500, "{nonempty}");
     }
 }
