@@ -353,6 +353,22 @@ impl<'a> Target<'a> {
         self.state.clip_rect
     }
 
+    /// Whether this target owns any of the rows `y0..=y1`: a primitive whose rows it
+    /// owns none of writes nothing here, so its setup can be skipped. (A target owns
+    /// bands of rows: the first owned row is found within one band and one gap.)
+    #[inline]
+    pub fn owns_any_row(&self, y0: i64, y1: i64) -> bool {
+        let first = usize::try_from(y0.max(0)).unwrap_or(0);
+        let last = usize::try_from(y1).unwrap_or(0);
+        if y1 < 0 || first > last {
+            return false;
+        }
+        let rows = self.rows.len();
+        let lo = first.saturating_sub(self.first_row).min(rows);
+        let hi = (last + 1).saturating_sub(self.first_row).min(rows);
+        self.rows[lo..hi].iter().any(Option::is_some)
+    }
+
     /// Row `y` for writing fragments, if this target owns it.
     #[inline]
     pub fn row(&mut self, y: i64) -> Option<RowMut<'_>> {

@@ -268,7 +268,7 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
     // shaded once: shading is a pure function of the vertex and the materials, so a
     // small cache keyed by the vertex's exact bits changes no result. It is dropped at
     // every material change.
-    let mut cache = VertexCache::new();
+    let mut cache = VertexCache::new(vertices.len());
     for (offset, (v, o)) in vertices.iter().zip(out.iter_mut()).enumerate() {
         let index = range.start + offset;
         while next_change < changes.len() && changes[next_change].vertex <= index {
@@ -316,15 +316,20 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
 /// normal and colour.
 struct VertexCache {
     entries: Vec<Option<([u32; 11], ShadedVertex)>>,
+    bits: u32,
 }
 
 impl VertexCache {
-    const BITS: u32 = 10;
-    const SIZE: usize = 1 << Self::BITS;
+    /// Slots for batches of many vertices (a mesh's repeats are seldom further apart).
+    const MAX_BITS: u32 = 10;
 
-    fn new() -> VertexCache {
+    /// A cache for a run of `len` vertices: no more slots than vertices (up to 1024), so
+    /// that small batches do not pay for clearing a large table.
+    fn new(len: usize) -> VertexCache {
+        let bits = len.next_power_of_two().trailing_zeros().clamp(4, Self::MAX_BITS);
         VertexCache {
-            entries: vec![None; Self::SIZE],
+            entries: vec![None; 1 << bits],
+            bits,
         }
     }
 
@@ -340,25 +345,26 @@ impl VertexCache {
     /// The slot of a key: three independent multiply-mixes of its position, normal and
     /// colour words (the full key is compared on a hit, so the hash only decides how
     /// often vertices are found, never what is drawn).
-    fn slot(key: &[u32; 11]) -> usize {
+    fn slot(&self, key: &[u32; 11]) -> usize {
         let p = (key[0] ^ key[1].rotate_left(11) ^ key[2].rotate_left(22) ^ key[3])
             .wrapping_mul(0x9E37_79B1);
         let n = (key[4] ^ key[5].rotate_left(7) ^ key[6].rotate_left(17)).wrapping_mul(0x85EB_CA77);
         let c = (key[7] ^ key[8].rotate_left(8) ^ key[9].rotate_left(16) ^ key[10].rotate_left(24))
             .wrapping_mul(0xC2B2_AE3D);
         let h = p ^ n.rotate_left(13) ^ c.rotate_left(26);
-        (h >> (32 - Self::BITS)) as usize
+        (h >> (32 - self.bits)) as usize
     }
 
     fn get(&self, key: &[u32; 11]) -> Option<&ShadedVertex> {
-        match &self.entries[Self::slot(key)] {
+        match &self.entries[self.slot(key)] {
             Some((k, v)) if k.iter().zip(key).all(|(a, b)| a == b) => Some(v),
             _ => None,
         }
     }
 
     fn put(&mut self, key: [u32; 11], v: &ShadedVertex) {
-        self.entries[Self::slot(&key)] = Some((key, *v));
+        let slot = self.slot(&key);
+        self.entries[slot] = Some((key, *v));
     }
 
     fn clear(&mut self) {

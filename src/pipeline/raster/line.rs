@@ -14,7 +14,7 @@
 //!   for bit against Mesa on millions of pixels).
 
 use super::triangle::{FloatPlane, Shading, ShadingPlanes};
-use super::{Edge, MAX_COORD, for_each_span, pixel_bounds};
+use super::{Edge, MAX_COORD, Spans, pixel_bounds};
 use crate::pipeline::fragment::{Target, unorm8};
 use crate::pipeline::viewport::WinVertex;
 
@@ -227,6 +227,9 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
     let Some(bounds) = pixel_bounds(&xs, &ys, &target.clip_rect()) else {
         return;
     };
+    if !target.owns_any_row(bounds.2, bounds.3) {
+        return;
+    }
     let setup = LineSetup::new(a, b);
     let z = setup.plane(a.z, b.z);
     let q = setup.plane(a.inv_w, b.inv_w);
@@ -241,7 +244,7 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
         .state
         .fog
         .map(|f| (f, channel(crate::pipeline::slots::FOG)));
-    for_each_span(&edges, bounds, |py, x0, x1| {
+    Spans::new(edges, bounds).for_each(|py, x0, x1| {
         let Some(mut row) = target.row(py) else {
             return;
         };

@@ -82,33 +82,92 @@ pub fn pixel_bounds<const N: usize>(
     (x0 <= x1 && y0 <= y1).then_some((x0, x1, y0, y1))
 }
 
-/// Whether a box of at most `SMALL_BOX` pixels holds a pixel centre inside every edge,
-/// tested centre by centre. The same test as `for_each_span`'s (every edge function
-/// positive), so when it says no, no span would be found: a finely tessellated mesh
-/// has many triangles that cover no centre, and this lets them skip their setup.
-pub fn small_box_covers_nothing(edges: &[Edge], bounds: (i64, i64, i64, i64)) -> bool {
-    let (x0, x1, y0, y1) = bounds;
-    if (x1 - x0 + 1) * (y1 - y0 + 1) > SMALL_BOX {
-        return false;
-    }
-    for py in y0..=y1 {
-        for px in x0..=x1 {
-            if edges.iter().all(|e| e.at(px, py) > 0) {
-                return false;
-            }
-        }
-    }
-    true
+/// The pixels a convex polygon covers within inclusive bounds, row by row.
+///
+/// A box of at most `SMALL_BOX` pixels is tested centre by centre when the spans are set
+/// up (a finely tessellated mesh has many triangles that cover one centre or none, and
+/// an empty mask lets them skip their attribute setup); a larger box has each row's run
+/// solved from the edge functions. Both use the one definition, every edge function
+/// positive at the centre, so they give the same pixels.
+pub struct Spans<const N: usize> {
+    edges: [Edge; N],
+    bounds: (i64, i64, i64, i64),
+    /// For a small box, bit `row · width + column` is set when that pixel is covered.
+    mask: Option<u32>,
 }
 
-/// The largest box `small_box_covers_nothing` tests.
+impl<const N: usize> Spans<N> {
+    /// The spans of the polygon inside `edges` within `bounds`.
+    pub fn new(edges: [Edge; N], bounds: (i64, i64, i64, i64)) -> Spans<N> {
+        let (x0, x1, y0, y1) = bounds;
+        let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
+        let mask = (w * h <= SMALL_BOX).then(|| {
+            // The edge functions stepped across the box: the same integers as `Edge::at`.
+            let mut mask = 0u32;
+            let mut bit = 0;
+            let mut row: [i64; N] = std::array::from_fn(|i| edges[i].at(x0, y0));
+            for _ in 0..h {
+                let mut f = row;
+                for _ in 0..w {
+                    if f.iter().all(|&v| v > 0) {
+                        mask |= 1 << bit;
+                    }
+                    bit += 1;
+                    for (f, e) in f.iter_mut().zip(&edges) {
+                        *f -= 256 * e.dcdx;
+                    }
+                }
+                for (r, e) in row.iter_mut().zip(&edges) {
+                    *r += 256 * e.dcdy;
+                }
+            }
+            mask
+        });
+        Spans {
+            edges,
+            bounds,
+            mask,
+        }
+    }
+
+    /// Whether no pixel is covered, when that is known without walking the rows (a small
+    /// box); false otherwise.
+    #[inline]
+    pub fn known_empty(&self) -> bool {
+        self.mask == Some(0)
+    }
+
+    /// Calls `span(py, x_first, x_last)` for each row's run of covered pixels, top row
+    /// first.
+    pub fn for_each(&self, mut span: impl FnMut(i64, i64, i64)) {
+        let (x0, x1, y0, y1) = self.bounds;
+        let Some(mut mask) = self.mask else {
+            for_each_span(&self.edges, self.bounds, span);
+            return;
+        };
+        let w = x1 - x0 + 1;
+        let row_bits = (1u32 << w) - 1;
+        for py in y0..=y1 {
+            // A convex polygon's centres on one row are contiguous: one run per row.
+            let bits = mask & row_bits;
+            if bits != 0 {
+                let first = bits.trailing_zeros() as i64;
+                let last = 31 - bits.leading_zeros() as i64;
+                span(py, x0 + first, x0 + last);
+            }
+            mask >>= w;
+        }
+    }
+}
+
+/// The largest box `Spans` tests centre by centre (its mask has a bit per pixel).
 const SMALL_BOX: i64 = 16;
 
 /// Calls `span(py, x_first, x_last)` for each row's run of pixels inside every edge,
 /// within the inclusive bounds. Runs are solved exactly from the edge functions: each
 /// edge's limit in a row is a floor division, carried from row to row as a quotient and
 /// a remainder (the dividend grows by the same amount every row), so no row divides.
-pub fn for_each_span<const N: usize>(
+fn for_each_span<const N: usize>(
     edges: &[Edge; N],
     bounds: (i64, i64, i64, i64),
     mut span: impl FnMut(i64, i64, i64),
@@ -237,14 +296,25 @@ impl Plane {
 mod tests {
     use super::*;
 
+    /// The pixels `Spans` gives, checked against the row walk alone.
     fn covered<const N: usize>(edges: &[Edge; N], bounds: (i64, i64, i64, i64)) -> Vec<(i64, i64)> {
-        let mut out = Vec::new();
-        for_each_span(edges, bounds, |py, a, b| {
-            for px in a..=b {
-                out.push((px, py));
+        let collect = |walk: bool| {
+            let mut out = Vec::new();
+            let push = |py, a, b| {
+                for px in a..=b {
+                    out.push((px, py));
+                }
+            };
+            if walk {
+                for_each_span(edges, bounds, push);
+            } else {
+                Spans::new(*edges, bounds).for_each(push);
             }
-        });
-        out
+            out
+        };
+        let spans = collect(false);
+        assert_eq!(spans, collect(true), "mask and walk differ");
+        spans
     }
 
     #[test]
@@ -296,8 +366,9 @@ mod tests {
     }
 
     #[test]
-    fn carried_spans_agree_with_the_definition_on_random_polygons() {
-        // The row-to-row carry of the span limits against the per-pixel test, on random
+    fn spans_agree_with_the_definition_on_random_polygons() {
+        // The small-box mask and the row walk with its row-to-row carry against the
+        // per-pixel test, on random
         // triangles and (possibly non-convex) quadrilaterals: fine and coarse
         // coordinates, axis-aligned edges (a zero step), boxes reaching past the
         // polygon, and negative coordinates.
@@ -309,8 +380,10 @@ mod tests {
             (seed % (2 * range as u64 + 1)) as i64 - range
         };
         let mut nonempty = 0;
-        for round in 0..3000 {
-            let scale = [3, 40, 2000, 9000][round % 4];
+        for round in 0..4000 {
+            // Boxes of one pixel to a few dozen, through the mask (up to 16 pixels) and
+            // through the row walk.
+            let scale = [3, 40, 300, 700, 2000, 9000][round % 6];
             let mut p: [(i64, i64); 4] = std::array::from_fn(|_| (next(scale), next(scale)));
             if round % 5 == 0 {
                 // An axis-aligned edge, horizontal or vertical.
@@ -339,7 +412,7 @@ mod tests {
                 "quad {p:?}"
             );
         }
-        // The walk must have been tried on polygons that cover something.
-        assert!(nonempty > 500, "{nonempty}");
+        // Both must have been tried on polygons that cover something.
+        assert!(nonempty > 1000, "{nonempty}");
     }
 }

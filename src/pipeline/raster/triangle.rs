@@ -13,7 +13,7 @@
 //! correct: the planes hold c/w, and the colour is (c/w)·(1/(1/w)), with the reciprocal a
 //! true division. Depth is a plane of window z, evaluated the same way.
 
-use super::{Edge, MAX_COORD, for_each_span, pixel_bounds, small_box_covers_nothing};
+use super::{Edge, MAX_COORD, Spans, pixel_bounds};
 use crate::enums::CullFaceMode;
 use crate::pipeline::fragment::{Target, unorm8};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
@@ -260,12 +260,18 @@ pub fn draw_triangle(
     let Some(bounds) = pixel_bounds(&x, &y, &target.clip_rect()) else {
         return;
     };
-    let edges = [
-        Edge::new(x[0], y[0], x[1], y[1]),
-        Edge::new(x[1], y[1], x[2], y[2]),
-        Edge::new(x[2], y[2], x[0], y[0]),
-    ];
-    if small_box_covers_nothing(&edges, bounds) {
+    if !target.owns_any_row(bounds.2, bounds.3) {
+        return;
+    }
+    let spans = Spans::new(
+        [
+            Edge::new(x[0], y[0], x[1], y[1]),
+            Edge::new(x[1], y[1], x[2], y[2]),
+            Edge::new(x[2], y[2], x[0], y[0]),
+        ],
+        bounds,
+    );
+    if spans.known_empty() {
         return;
     }
     let setup = PlaneSetup::new(v);
@@ -281,7 +287,7 @@ pub fn draw_triangle(
     // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
     let z_const = z.plane.is_constant().then(|| z.at(0.0, 0.0));
     if target.state.fog.is_some() || matches!(shading, Shading::PerFragment(..)) {
-        float_color_triangle(target, v, &setup, &z, shading, edges, bounds);
+        float_color_triangle(target, v, &setup, &z, shading, &spans);
         return;
     }
     let flat_color = match *shading {
@@ -319,7 +325,7 @@ pub fn draw_triangle(
                 Some(c)
             } else {
                 let alpha_tested = target.state.alpha_test.is_some();
-                for_each_span(&edges, bounds, |py, x0, x1| {
+                spans.for_each(|py, x0, x1| {
                     let Some(mut row) = target.row(py) else {
                         return;
                     };
@@ -350,7 +356,7 @@ pub fn draw_triangle(
         Shading::PerFragment(..) => None,
     };
     if let Some(c) = flat_color {
-        for_each_span(&edges, bounds, |py, x0, x1| {
+        spans.for_each(|py, x0, x1| {
             let Some(mut row) = target.row(py) else {
                 return;
             };
@@ -379,8 +385,7 @@ fn float_color_triangle(
     setup: &PlaneSetup,
     z: &DepthPlane,
     shading: &Shading,
-    edges: [Edge; 3],
-    bounds: (i64, i64, i64, i64),
+    spans: &Spans<3>,
 ) {
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     let q = setup.plane(w);
@@ -390,7 +395,7 @@ fn float_color_triangle(
         .fog
         .map(|f| (f, channel(crate::pipeline::slots::FOG)));
     let mut colors = ShadingPlanes::new(shading, channel);
-    for_each_span(&edges, bounds, |py, x0, x1| {
+    spans.for_each(|py, x0, x1| {
         let Some(mut row) = target.row(py) else {
             return;
         };
