@@ -54,12 +54,131 @@ pub(crate) fn boundary<R: Default>(what: &str, f: impl FnOnce() -> R) -> R {
 }
 
 /// The thread's current context pointer (null if none).
+#[inline]
 pub(crate) fn current_ptr() -> *mut osmesa_context {
+    if let Some(tp) = fast::thread_pointer()
+        && fast::OWNER.load(Ordering::Relaxed) == tp
+    {
+        return fast::CONTEXT.load(Ordering::Relaxed);
+    }
     CURRENT.with(|c| c.get())
 }
 
 pub(crate) fn set_current_ptr(p: *mut osmesa_context) {
     CURRENT.with(|c| c.set(p));
+    fast::set(p);
+}
+
+/// A copy of one thread's current pointer outside thread-local storage.
+///
+/// A thread-local in a shared library is reached through `__tls_get_addr`, a call that
+/// costs about a quarter of a glVertex3f. Programs draw from one thread; the first thread
+/// that makes a context current becomes the owner, and its current pointer is also kept
+/// in a global that only the owner writes and only the owner reads. A thread knows it is
+/// the owner by its thread pointer, which is unique among live threads; when the owner
+/// exits, a thread-local destructor retires the slot for good, so a later thread given the
+/// same thread pointer takes the thread-local path. Every other thread always does.
+mod fast {
+    use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
+
+    use super::osmesa_context;
+
+    /// The owner's thread pointer; `NONE` before any thread claimed it, `RETIRED` after
+    /// the owner exited (thread pointers are never 0 or 1).
+    pub static OWNER: AtomicUsize = AtomicUsize::new(NONE);
+    /// The owner's current context, written by the owner only.
+    pub static CONTEXT: AtomicPtr<osmesa_context> = AtomicPtr::new(std::ptr::null_mut());
+    const NONE: usize = 0;
+    const RETIRED: usize = 1;
+
+    /// The calling thread's thread pointer, where it can be read directly.
+    #[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+    #[inline(always)]
+    pub fn thread_pointer() -> Option<usize> {
+        let tp: usize;
+        // SAFETY: on x86-64 Linux (glibc and musl alike) fs:0 holds the thread control
+        // block's pointer to itself, present for every thread from its start (the TLS
+        // ABI's variant II, which glibc's own THREAD_SELF reads); the load touches no
+        // other memory.
+        unsafe {
+            std::arch::asm!(
+                "mov {}, qword ptr fs:[0]",
+                out(reg) tp,
+                options(nostack, preserves_flags, readonly, pure)
+            );
+        }
+        Some(tp)
+    }
+
+    /// Elsewhere every thread takes the thread-local path.
+    #[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
+    #[inline(always)]
+    pub fn thread_pointer() -> Option<usize> {
+        None
+    }
+
+    /// Retires the slot when its owner thread exits.
+    struct Retire(usize);
+
+    impl Drop for Retire {
+        fn drop(&mut self) {
+            let _ = OWNER.compare_exchange(self.0, RETIRED, Ordering::Relaxed, Ordering::Relaxed);
+        }
+    }
+
+    thread_local! {
+        static RETIRE: std::cell::Cell<Option<Retire>> = const { std::cell::Cell::new(None) };
+    }
+
+    /// Records the calling thread's new current pointer, claiming the slot if it is free.
+    pub fn set(p: *mut osmesa_context) {
+        let Some(tp) = thread_pointer() else { return };
+        let owner = OWNER.load(Ordering::Relaxed);
+        if owner == tp {
+            CONTEXT.store(p, Ordering::Relaxed);
+            return;
+        }
+        if owner != NONE || p.is_null() {
+            return;
+        }
+        // The destructor that retires the slot is registered before the claim (if
+        // thread-locals are already being torn down, no claim is made). Only the owner
+        // ever writes CONTEXT, and only after its claim succeeded.
+        if RETIRE.try_with(|r| r.set(Some(Retire(tp)))).is_err() {
+            return;
+        }
+        if OWNER
+            .compare_exchange(NONE, tp, Ordering::Relaxed, Ordering::Relaxed)
+            .is_ok()
+        {
+            CONTEXT.store(p, Ordering::Relaxed);
+            // A child of fork() keeps only the forking thread; should that not be the
+            // owner, a thread the child starts later could be given the owner's thread
+            // pointer, so the child retires the slot.
+            // SAFETY: registers a handler that only touches atomics; the arguments are
+            // null or a valid function.
+            #[cfg(target_os = "linux")]
+            unsafe {
+                pthread_atfork(None, None, Some(retire_in_child));
+            }
+        }
+    }
+
+    #[cfg(target_os = "linux")]
+    extern "C" fn retire_in_child() {
+        if thread_pointer() != Some(OWNER.load(Ordering::Relaxed)) {
+            OWNER.store(RETIRED, Ordering::Relaxed);
+        }
+    }
+
+    #[cfg(target_os = "linux")]
+    unsafe extern "C" {
+        fn pthread_atfork(
+            prepare: Option<extern "C" fn()>,
+            parent: Option<extern "C" fn()>,
+            child: Option<extern "C" fn()>,
+        ) -> i32;
+    }
 }
 
 /// Runs `f` on the current context inside the panic boundary; without a current context

@@ -34,6 +34,10 @@ pub struct EyeLight {
     pub diffuse: DVec4,
     /// Light specular colour.
     pub specular: DVec4,
+    /// For a directional light, the vectors that do not depend on the vertex: VP (the
+    /// unit direction to the light) and the half vector for a viewer at infinity,
+    /// computed once per batch with the same operations the per-vertex code would use.
+    pub directional: Option<(DVec3, DVec3)>,
 }
 
 /// The lighting state of a batch, prepared for per-vertex evaluation.
@@ -81,6 +85,10 @@ impl LightingSetup {
                 ambient: d4(l.ambient),
                 diffuse: d4(l.diffuse),
                 specular: d4(l.specular),
+                directional: (l.position.w == 0.0).then(|| {
+                    let vp = unit(d4(l.position).truncate());
+                    (vp, unit(vp + DVec3::Z))
+                }),
             })
             .collect();
         LightingSetup {
@@ -122,14 +130,17 @@ pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -
     let shininess = m.shininess as f64;
     let mut primary = d4(m.emission) + m_ambient * setup.model_ambient;
     let mut secondary = DVec4::ZERO;
+    // The unit vector to a local viewer, the same for every light.
+    let to_viewer = setup.local_viewer.then(|| unit(-eye));
     for l in &setup.lights {
-        let (vp, attenuation) = if l.position.w != 0.0 {
-            let to_light = l.position.truncate() / l.position.w - eye;
-            let d = to_light.length();
-            let [k0, k1, k2] = l.attenuation;
-            (unit(to_light), 1.0 / (k0 + k1 * d + k2 * d * d))
-        } else {
-            (unit(l.position.truncate()), 1.0)
+        let (vp, attenuation) = match l.directional {
+            None => {
+                let to_light = l.position.truncate() / l.position.w - eye;
+                let d = to_light.length();
+                let [k0, k1, k2] = l.attenuation;
+                (unit(to_light), 1.0 / (k0 + k1 * d + k2 * d * d))
+            }
+            Some((vp, _)) => (vp, 1.0),
         };
         let spot = match l.cos_cutoff {
             None => 1.0,
@@ -149,10 +160,10 @@ pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -
             }
         };
         let n_dot_vp = n.dot(vp);
-        let h = if setup.local_viewer {
-            unit(vp + unit(-eye))
-        } else {
-            unit(vp + DVec3::Z)
+        let h = match (to_viewer, l.directional) {
+            (Some(to_viewer), _) => unit(vp + to_viewer),
+            (None, Some((_, h))) => h,
+            (None, None) => unit(vp + DVec3::Z),
         };
         let n_dot_h = n.dot(h);
         // The specular term is zero where the light is behind the surface (f = 0 for

@@ -297,7 +297,14 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
                 attr[slots::COLOR + k] = v.color[k];
             }
         } else {
-            let m = vertex_materials(&materials, lit.color_material, v.color);
+            // Without glColorMaterial the batch's materials light the vertex as they are.
+            let tracked;
+            let m = if lit.color_material.is_some() {
+                tracked = vertex_materials(&materials, lit.color_material, v.color);
+                &tracked
+            } else {
+                &materials
+            };
             let front = light_vertex(&lit.setup, &m[0], eye, n);
             put(&mut attr, slots::FRONT, front.primary);
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
@@ -326,7 +333,10 @@ impl VertexCache {
     /// A cache for a run of `len` vertices: no more slots than vertices (up to 1024), so
     /// that small batches do not pay for clearing a large table.
     fn new(len: usize) -> VertexCache {
-        let bits = len.next_power_of_two().trailing_zeros().clamp(4, Self::MAX_BITS);
+        let bits = len
+            .next_power_of_two()
+            .trailing_zeros()
+            .clamp(4, Self::MAX_BITS);
         VertexCache {
             entries: vec![None; 1 << bits],
             bits,

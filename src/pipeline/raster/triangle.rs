@@ -135,27 +135,40 @@ pub enum Shading<'a> {
 /// shading (flat and smooth unfogged triangles keep their constant-colour shortcuts).
 pub struct ShadingPlanes<'s, 'a> {
     shading: &'s Shading<'a>,
-    planes: Vec<FloatPlane>,
+    /// The first `count` hold the planes (a fixed array: no allocation per primitive).
+    planes: [FloatPlane; MAX_ATTRS],
+    count: usize,
     attr: [f32; MAX_ATTRS],
 }
 
 impl<'s, 'a> ShadingPlanes<'s, 'a> {
     /// The planes `shading` needs, each built by `channel` from an attribute slot.
     pub fn new(shading: &'s Shading<'a>, channel: impl Fn(usize) -> FloatPlane) -> Self {
-        let planes = match *shading {
-            Shading::Flat(..) => Vec::new(),
+        let mut planes = [FloatPlane::default(); MAX_ATTRS];
+        let count = match *shading {
+            Shading::Flat(..) => 0,
             Shading::Smooth { primary, secondary } => {
-                let mut p: Vec<FloatPlane> = (0..4).map(|k| channel(primary + k)).collect();
-                if let Some(s) = secondary {
-                    p.extend((0..4).map(|k| channel(s + k)));
+                let slots =
+                    (primary..primary + 4).chain(secondary.into_iter().flat_map(|s| s..s + 4));
+                let mut count = 0;
+                for (p, slot) in planes.iter_mut().zip(slots) {
+                    *p = channel(slot);
+                    count += 1;
                 }
-                p
+                count
             }
-            Shading::PerFragment(_, count) => (0..count.min(MAX_ATTRS)).map(channel).collect(),
+            Shading::PerFragment(_, count) => {
+                let count = count.min(MAX_ATTRS);
+                for (slot, p) in planes[..count].iter_mut().enumerate() {
+                    *p = channel(slot);
+                }
+                count
+            }
         };
         ShadingPlanes {
             shading,
             planes,
+            count,
             attr: [0.0; MAX_ATTRS],
         }
     }
@@ -173,7 +186,7 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
                 c
             }),
             Shading::PerFragment(shade, _) => {
-                for (a, p) in self.attr.iter_mut().zip(&self.planes) {
+                for (a, p) in self.attr.iter_mut().zip(&self.planes[..self.count]) {
                     *a = p.at(fx, fy) * oow;
                 }
                 shade(&self.attr)
