@@ -413,7 +413,8 @@ impl RowMut<'_> {
     /// The stencil test (when enabled) and the depth test at column `x` for window depth
     /// `z`: returns whether the fragment survives, and writes its depth (and stencil)
     /// when it does and the masks allow.
-    #[inline]
+    // Per fragment: always inlined (the compiler kept it out of line).
+    #[inline(always)]
     pub fn stencil_depth_test(&mut self, x: usize, z: f32) -> bool {
         if let Some(s) = self.state.stencil {
             return self.stencil_then_depth(x, z, &s);
@@ -457,7 +458,8 @@ impl RowMut<'_> {
     }
 
     /// Writes a fragment's colour at column `x`, honouring the colour mask.
-    #[inline]
+    // Per fragment: always inlined (the compiler kept it out of line).
+    #[inline(always)]
     pub fn write_color(&mut self, x: usize, c: [u8; 4]) {
         let c = match &self.state.blend {
             Some(b) => b.apply(c, self.color[x]),

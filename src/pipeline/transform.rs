@@ -269,7 +269,7 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
     // small cache keyed by the vertex's exact bits changes no result. It is dropped at
     // every material change.
     let mut cache = VertexCache::new(vertices.len());
-    for (offset, (v, o)) in vertices.iter().zip(out.iter_mut()).enumerate() {
+    for (offset, v) in vertices.iter().enumerate() {
         let index = range.start + offset;
         while next_change < changes.len() && changes[next_change].vertex <= index {
             apply_change(&mut materials, &changes[next_change]);
@@ -278,9 +278,10 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
         }
         let key = VertexCache::key(v);
         if let Some(hit) = cache.get(&key) {
-            *o = *hit;
+            out[offset] = out[hit];
             continue;
         }
+        let o = &mut out[offset];
         let clip = transform_point(&ds.mvp, v.position);
         let eye = lit.eye_position(v.position);
         let n = lit.eye_normal(v.normal);
@@ -315,20 +316,24 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
             }
         }
         *o = finish(ds, clip, attr, v.position);
-        cache.put(key, o);
+        cache.put(key, offset);
     }
 }
 
 /// A direct-mapped cache of shaded vertices, keyed by the bits of a vertex's position,
-/// normal and colour.
+/// normal and colour: each entry holds a key and where in the output that vertex was
+/// shaded (an index, not a copy: the table stays small enough to come from the heap
+/// rather than from fresh pages, and is cheap to clear).
 struct VertexCache {
-    entries: Vec<Option<([u32; 11], ShadedVertex)>>,
+    entries: Vec<([u32; 11], u32)>,
     bits: u32,
 }
 
 impl VertexCache {
     /// Slots for batches of many vertices (a mesh's repeats are seldom further apart).
     const MAX_BITS: u32 = 10;
+    /// The index of an entry that holds no vertex.
+    const EMPTY: u32 = u32::MAX;
 
     /// A cache for a run of `len` vertices: no more slots than vertices (up to 1024), so
     /// that small batches do not pay for clearing a large table.
@@ -338,7 +343,7 @@ impl VertexCache {
             .trailing_zeros()
             .clamp(4, Self::MAX_BITS);
         VertexCache {
-            entries: vec![None; 1 << bits],
+            entries: vec![([0; 11], Self::EMPTY); 1 << bits],
             bits,
         }
     }
@@ -365,20 +370,22 @@ impl VertexCache {
         (h >> (32 - self.bits)) as usize
     }
 
-    fn get(&self, key: &[u32; 11]) -> Option<&ShadedVertex> {
-        match &self.entries[self.slot(key)] {
-            Some((k, v)) if k.iter().zip(key).all(|(a, b)| a == b) => Some(v),
-            _ => None,
+    /// Where in the output a vertex with this key was shaded, if the cache holds it.
+    fn get(&self, key: &[u32; 11]) -> Option<usize> {
+        let (k, at) = &self.entries[self.slot(key)];
+        (*at != Self::EMPTY && k.iter().zip(key).all(|(a, b)| a == b)).then_some(*at as usize)
+    }
+
+    fn put(&mut self, key: [u32; 11], at: usize) {
+        // An index that does not fit (never: runs are far shorter) is simply not cached.
+        if let Ok(at) = u32::try_from(at) {
+            let slot = self.slot(&key);
+            self.entries[slot] = (key, at);
         }
     }
 
-    fn put(&mut self, key: [u32; 11], v: &ShadedVertex) {
-        let slot = self.slot(&key);
-        self.entries[slot] = Some((key, *v));
-    }
-
     fn clear(&mut self) {
-        self.entries.iter_mut().for_each(|e| *e = None);
+        self.entries.iter_mut().for_each(|e| e.1 = Self::EMPTY);
     }
 }
 

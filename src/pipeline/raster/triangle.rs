@@ -15,7 +15,7 @@
 
 use super::{Edge, MAX_COORD, Spans, pixel_bounds};
 use crate::enums::CullFaceMode;
-use crate::pipeline::fragment::{Target, unorm8};
+use crate::pipeline::fragment::{Target, unorm8, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
 use crate::pipeline::{PolygonOffset, fma, round_even};
 
@@ -178,13 +178,15 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
     pub fn color(&mut self, fx: f32, fy: f32, oow: f32) -> [f32; 4] {
         match *self.shading {
             Shading::Flat(_, cf) => cf,
-            Shading::Smooth { secondary, .. } => std::array::from_fn(|k| {
-                let mut c = self.planes[k].at(fx, fy) * oow;
+            Shading::Smooth { secondary, .. } => {
+                let c = channels_at(&self.planes[..4], fx, fy, oow);
                 if secondary.is_some() {
-                    c += self.planes[4 + k].at(fx, fy) * oow;
+                    let s = channels_at(&self.planes[4..8], fx, fy, oow);
+                    [c[0] + s[0], c[1] + s[1], c[2] + s[2], c[3] + s[3]]
+                } else {
+                    c
                 }
-                c
-            }),
+            }
             Shading::PerFragment(shade, _) => {
                 for (a, p) in self.attr.iter_mut().zip(&self.planes[..self.count]) {
                     *a = p.at(fx, fy) * oow;
@@ -193,6 +195,19 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
             }
         }
     }
+}
+
+/// Four colour channels at pixel (fx, fy), each plane's value times the perspective
+/// factor `oow`; written out, as it runs per pixel and the generic array builders are
+/// not always inlined.
+#[inline(always)]
+fn channels_at(p: &[FloatPlane], fx: f32, fy: f32, oow: f32) -> [f32; 4] {
+    [
+        p[0].at(fx, fy) * oow,
+        p[1].at(fx, fy) * oow,
+        p[2].at(fx, fy) * oow,
+        p[3].at(fx, fy) * oow,
+    ]
 }
 
 /// What decides a triangle's facing and its fate.
@@ -321,14 +336,15 @@ pub fn draw_triangle(
                 && sec.iter().flatten().all(FloatPlane::is_constant);
             let color_at = |fx: f32, fy: f32| -> ([u8; 4], f32) {
                 let oow = 1.0 / q.at(fx, fy);
-                let c: [f32; 4] = std::array::from_fn(|k| {
-                    let mut c = prim[k].at(fx, fy) * oow;
-                    if let Some(sec) = &sec {
-                        c += sec[k].at(fx, fy) * oow;
+                let p = channels_at(&prim, fx, fy, oow);
+                let c = match &sec {
+                    Some(sec) => {
+                        let s = channels_at(sec, fx, fy, oow);
+                        [p[0] + s[0], p[1] + s[1], p[2] + s[2], p[3] + s[3]]
                     }
-                    c
-                });
-                (c.map(unorm8), c[3])
+                    None => p,
+                };
+                (unorm8x4(c), c[3])
             };
             if constant {
                 let (c, a) = color_at(0.0, 0.0);
