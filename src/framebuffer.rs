@@ -339,14 +339,22 @@ impl Framebuffer {
         if opaque {
             rgba.chunks_exact_mut(4).for_each(|p| p[3] = 255);
         }
-        image::save_buffer(
-            path,
-            &rgba,
-            self.width as u32,
-            self.height as u32,
-            image::ColorType::Rgba8,
-        )
-        .map_err(|e| e.to_string())
+        // Fast deflate with the Sub filter on every row: writing the image is a sizeable
+        // part of a short GLUT program's run, and trying every filter per row (the
+        // default, adaptive) costs about a third of the encoding for files ~12% smaller.
+        use image::ImageEncoder;
+        use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+        let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
+        let mut out = std::io::BufWriter::new(file);
+        PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Sub)
+            .write_image(
+                &rgba,
+                self.width as u32,
+                self.height as u32,
+                image::ExtendedColorType::Rgba8,
+            )
+            .map_err(|e| e.to_string())?;
+        std::io::Write::flush(&mut out).map_err(|e| e.to_string())
     }
 }
 

@@ -15,7 +15,7 @@
 
 use super::triangle::{FloatPlane, Shading, ShadingPlanes};
 use super::{Edge, MAX_COORD, Spans, pixel_bounds};
-use crate::pipeline::fragment::{Target, unorm8};
+use crate::pipeline::fragment::{Target, unorm8x4};
 use crate::pipeline::viewport::WinVertex;
 
 /// Rounds to the nearest integer, ties away from zero, in float (Mesa's `util_iround`).
@@ -257,7 +257,7 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
                 Some((f, p)) => f.apply(cf, p.at(fx, fy) * oow),
                 None => cf,
             };
-            let (c, a) = (cf.map(unorm8), cf[3]);
+            let (c, a) = (unorm8x4(cf), cf[3]);
             if !row.alpha_passes(a) || !row.stencil_depth_test(px as usize, z.at(fx, fy) + 0.0) {
                 continue;
             }

@@ -11,7 +11,7 @@
 use super::MAX_COORD;
 use super::line::round_away;
 use super::triangle::Shading;
-use crate::pipeline::fragment::{Target, unorm8};
+use crate::pipeline::fragment::{Target, unorm8x4};
 use crate::pipeline::viewport::WinVertex;
 
 /// The point's width in whole pixels for a GL_POINT_SIZE of `size`.
@@ -70,7 +70,7 @@ pub fn draw_point(target: &mut Target, w: &WinVertex, size: f32, shading: &Shadi
     }
     let c = match *shading {
         Shading::Flat(c, _) if target.state.fog.is_none() => c,
-        _ => cf.map(unorm8),
+        _ => unorm8x4(cf),
     };
     for py in y0.max(clip.y0 as i64)..(y0 + width).min(clip.y1 as i64) {
         let Some(mut row) = target.row(py) else {

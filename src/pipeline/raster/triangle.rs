@@ -15,7 +15,7 @@
 
 use super::{Edge, MAX_COORD, Spans, pixel_bounds};
 use crate::enums::CullFaceMode;
-use crate::pipeline::fragment::{Target, unorm8, unorm8x4};
+use crate::pipeline::fragment::{Target, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
 use crate::pipeline::{PolygonOffset, fma, round_even};
 
@@ -442,7 +442,7 @@ fn float_color_triangle(
                 None => c,
             };
             if row.alpha_passes(c[3]) && row.stencil_depth_test(px as usize, z.at(fx, fy)) {
-                row.write_color(px as usize, c.map(unorm8));
+                row.write_color(px as usize, unorm8x4(c));
             }
         }
     });
@@ -452,7 +452,7 @@ fn float_color_triangle(
 mod tests {
     use super::*;
     use crate::framebuffer::Framebuffer;
-    use crate::pipeline::fragment::FragmentState;
+    use crate::pipeline::fragment::{FragmentState, unorm8};
 
     const FACES: Faces = Faces {
         cull: None,
