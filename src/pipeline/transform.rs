@@ -243,14 +243,23 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
     let range = start..start + out.len();
     let vertices: &[BatchVertex] = &batch.vertices()[range.clone()];
     let Some(lit) = &ds.lighting else {
-        for (v, o) in vertices.iter().zip(out.iter_mut()) {
+        // Unlit vertices that repeat are also taken from the cache (see below): the
+        // result is as pure a function of the vertex.
+        let mut cache = VertexCache::new(vertices.len());
+        for (offset, v) in vertices.iter().enumerate() {
+            let key = VertexCache::key(v);
+            if let Some(hit) = cache.get(&key) {
+                out[offset] = out[hit];
+                continue;
+            }
             let clip = transform_point(&ds.mvp, v.position);
             let mut attr = [0.0; MAX_ATTRS];
             put(&mut attr, slots::FRONT, v.color.as_dvec4());
             if ds.fog {
                 attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
             }
-            *o = finish(ds, clip, attr, v.position);
+            out[offset] = finish(ds, clip, attr, v.position);
+            cache.put(key, offset);
         }
         return;
     };
@@ -371,11 +380,15 @@ impl VertexCache {
     }
 
     /// Where in the output a vertex with this key was shaded, if the cache holds it.
+    #[inline(always)]
     fn get(&self, key: &[u32; 11]) -> Option<usize> {
         let (k, at) = &self.entries[self.slot(key)];
-        (*at != Self::EMPTY && k.iter().zip(key).all(|(a, b)| a == b)).then_some(*at as usize)
+        // All eleven words compared without a branch per word (an or of the xors).
+        let differ = k.iter().zip(key).fold(0, |d, (a, b)| d | (a ^ b));
+        (*at != Self::EMPTY && differ == 0).then_some(*at as usize)
     }
 
+    #[inline(always)]
     fn put(&mut self, key: [u32; 11], at: usize) {
         // An index that does not fit (never: runs are far shorter) is simply not cached.
         if let Ok(at) = u32::try_from(at) {
