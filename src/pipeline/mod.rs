@@ -298,15 +298,22 @@ fn choose_layout(total: usize, shaded: &[ShadedVertex], threads: usize) -> Layou
     if let Some(l) = FORCE_LAYOUT.with(std::cell::Cell::get) {
         return l;
     }
-    let area = covered_area(shaded);
-    // Bands only for few primitives that lie inside the clip volume (a clipped one would
-    // be clipped again in every band; with every vertex inside, `area` is a real box).
-    if total <= BAND_MAJOR_VERTICES
-        && area >= PARALLEL_PIXELS
-        && shaded.iter().all(|s| s.clip_mask == 0)
-    {
-        Layout::Bands
-    } else if threads > 1 && (total >= PARALLEL_RASTER_VERTICES || area >= PARALLEL_PIXELS) {
+    // The covered area is only looked at when it can decide (it walks every vertex).
+    let large = || covered_area(shaded) >= PARALLEL_PIXELS;
+    if total <= BAND_MAJOR_VERTICES {
+        // Bands only for few primitives that lie inside the clip volume (a clipped one
+        // would be clipped again in every band; with every vertex inside, the area is a
+        // real box).
+        if !large() {
+            Layout::Whole
+        } else if shaded.iter().all(|s| s.clip_mask == 0) {
+            Layout::Bands
+        } else if threads > 1 {
+            Layout::Interleaved
+        } else {
+            Layout::Whole
+        }
+    } else if threads > 1 && (total >= PARALLEL_RASTER_VERTICES || large()) {
         Layout::Interleaved
     } else {
         Layout::Whole
