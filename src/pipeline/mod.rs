@@ -444,6 +444,7 @@ fn phong_color(ds: &DrawState, front: bool, attr: &[f32; MAX_ATTRS]) -> [f32; 4]
 }
 
 /// The two shadings (front, back) of a primitive whose provoking vertex is `provoking`.
+#[inline]
 fn with_shadings<R>(
     ds: &DrawState,
     provoking: &WinVertex,
@@ -617,6 +618,7 @@ fn depth_offset(offset: Option<PolygonOffset>, v: [&WinVertex; 3]) -> f32 {
 }
 
 /// Draws one triangle after clipping: filled, or as its flagged edges or vertices.
+#[inline]
 fn draw_fan_triangle(
     ds: &DrawState,
     target: &mut fragment::Target,
