@@ -341,7 +341,7 @@ impl Framebuffer {
         }
         // Fast deflate with the Sub filter on every row: writing the image is a sizeable
         // part of a short GLUT program's run, and trying every filter per row (the
-        // default, adaptive) costs about a third of the encoding for files ~12% smaller.
+        // default, adaptive) cost over 40% of the encoding, for files ~12% smaller.
         use image::ImageEncoder;
         use image::codecs::png::{CompressionType, FilterType, PngEncoder};
         let file = std::fs::File::create(path).map_err(|e| e.to_string())?;

@@ -358,15 +358,16 @@ impl<'a> Target<'a> {
     /// bands of rows: the first owned row is found within one band and one gap.)
     #[inline]
     pub fn owns_any_row(&self, y0: i64, y1: i64) -> bool {
-        let first = usize::try_from(y0.max(0)).unwrap_or(0);
-        let last = usize::try_from(y1).unwrap_or(0);
-        if y1 < 0 || first > last {
+        let (first, Ok(last)) = (usize::try_from(y0).unwrap_or(0), usize::try_from(y1)) else {
             return false;
-        }
+        };
         let rows = self.rows.len();
         let lo = first.saturating_sub(self.first_row).min(rows);
         let hi = (last + 1).saturating_sub(self.first_row).min(rows);
-        self.rows[lo..hi].iter().any(Option::is_some)
+        // An empty or inverted range owns nothing (`get` gives None for lo > hi).
+        self.rows
+            .get(lo..hi)
+            .is_some_and(|r| r.iter().any(Option::is_some))
     }
 
     /// Row `y` for writing fragments, if this target owns it.
@@ -523,6 +524,8 @@ impl RowMut<'_> {
                 let mut d_runs = depth.chunks_exact_mut(RUN);
                 let mut px_runs = color.chunks_exact_mut(RUN);
                 for (d_run, px_run) in (&mut d_runs).zip(&mut px_runs) {
+                    // Always RUN long (exact chunks); the array type lets the count below
+                    // compile to vector code.
                     let Ok(d16) = <&mut [u32; RUN]>::try_from(d_run) else {
                         break;
                     };
@@ -558,6 +561,27 @@ impl RowMut<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_target_owns_the_rows_of_its_bands_only() {
+        let mut fb = Framebuffer::new(4, 64, 0).unwrap();
+        let state = FragmentState::new(&State::default(), &fb);
+        let targets = split_targets(&mut fb, &state, 2, 16);
+        // Target 0 owns rows 0-15 and 32-47, target 1 rows 16-31 and 48-63.
+        let (a, b) = (&targets[0], &targets[1]);
+        assert!(a.owns_any_row(0, 0) && a.owns_any_row(15, 16) && a.owns_any_row(20, 40));
+        assert!(!a.owns_any_row(16, 31) && !a.owns_any_row(48, 63));
+        assert!(b.owns_any_row(31, 31) && b.owns_any_row(10, 20) && b.owns_any_row(60, 1000));
+        assert!(!b.owns_any_row(0, 15) && !b.owns_any_row(-20, 15));
+        // Empty, inverted and outside ranges own nothing; a range reaching in does.
+        assert!(!a.owns_any_row(5, 4) && !a.owns_any_row(-3, -1) && !a.owns_any_row(64, 90));
+        assert!(a.owns_any_row(-5, 0));
+        drop(targets);
+        // A band target starts at its first row.
+        let bands = band_targets(&mut fb, &state, 16);
+        assert!(bands[1].owns_any_row(0, 16) && !bands[1].owns_any_row(0, 15));
+        assert!(!bands[1].owns_any_row(32, 40) && bands[3].owns_any_row(63, 70));
+    }
 
     #[test]
     fn colour_conversion_rounds_half_to_even() {

@@ -336,14 +336,7 @@ mod tests {
                 Edge::new(t[i].0, t[i].1, t[(i + 1) % 3].0, t[(i + 1) % 3].1)
             });
             let bounds = (-2, 14, -2, 14);
-            let mut want = Vec::new();
-            for py in -2..=14 {
-                for px in -2..=14 {
-                    if edges.iter().all(|e| e.at(px, py) > 0) {
-                        want.push((px, py));
-                    }
-                }
-            }
+            let want = covered_by_definition(&edges, bounds);
             assert!(!want.is_empty());
             assert_eq!(covered(&edges, bounds), want);
         }
@@ -368,10 +361,9 @@ mod tests {
     #[test]
     fn spans_agree_with_the_definition_on_random_polygons() {
         // The small-box mask and the row walk with its row-to-row carry against the
-        // per-pixel test, on random
-        // triangles and (possibly non-convex) quadrilaterals: fine and coarse
-        // coordinates, axis-aligned edges (a zero step), boxes reaching past the
-        // polygon, and negative coordinates.
+        // per-pixel test, on random triangles and (possibly non-convex) quadrilaterals:
+        // fine and coarse coordinates, axis-aligned edges (a zero step), boxes reaching
+        // past the polygon, and negative coordinates.
         let mut seed = 0x2545_f491_4f6c_dd1du64;
         let mut next = |range: i64| {
             seed ^= seed << 13;
@@ -379,11 +371,12 @@ mod tests {
             seed ^= seed << 17;
             (seed % (2 * range as u64 + 1)) as i64 - range
         };
-        let mut nonempty = 0;
-        for round in 0..4000 {
-            // Boxes of one pixel to a few dozen, through the mask (up to 16 pixels) and
-            // through the row walk.
-            let scale = [3, 40, 300, 700, 2000, 9000][round % 6];
+        // Covering triangles seen through the mask and through the walk.
+        let (mut masked, mut walked) = (0, 0);
+        for round in 0..8000 {
+            // Boxes of one pixel to a few dozen, through the mask (up to 16 pixels,
+            // mostly from the scales up to 300) and through the row walk.
+            let scale = [3, 40, 150, 200, 250, 300, 700, 9000][round % 8];
             let mut p: [(i64, i64); 4] = std::array::from_fn(|_| (next(scale), next(scale)));
             if round % 5 == 0 {
                 // An axis-aligned edge, horizontal or vertical.
@@ -401,7 +394,12 @@ mod tests {
                 Edge::new(p[i].0, p[i].1, p[(i + 1) % 3].0, p[(i + 1) % 3].1)
             });
             let want = covered_by_definition(&tri, bounds(3));
-            nonempty += usize::from(!want.is_empty());
+            if !want.is_empty() {
+                match Spans::new(tri, bounds(3)).mask {
+                    Some(_) => masked += 1,
+                    None => walked += 1,
+                }
+            }
             assert_eq!(covered(&tri, bounds(3)), want, "triangle {p:?}");
             let quad: [Edge; 4] = std::array::from_fn(|i| {
                 Edge::new(p[i].0, p[i].1, p[(i + 1) % 4].0, p[(i + 1) % 4].1)
@@ -413,6 +411,7 @@ mod tests {
             );
         }
         // Both must have been tried on polygons that cover something.
-        assert!(nonempty > 1000, "{nonempty}");
+        // (This seed gives 662 and 966.)
+        assert!(masked > 500 && walked > 500, "{masked} {walked}");
     }
 }
