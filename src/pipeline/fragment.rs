@@ -246,6 +246,8 @@ pub struct Target<'a> {
     rows: Vec<Option<RowSlices<'a>>>,
     first_row: usize,
     height: i32,
+    /// Whether it owns every row of the framebuffer (`Target::new`).
+    whole: bool,
     /// The fragment operations.
     pub state: FragmentState,
 }
@@ -283,6 +285,7 @@ pub fn split_targets<'a>(
             rows: Vec::with_capacity(height as usize),
             first_row: 0,
             height,
+            whole: count == 1,
             state: *state,
         })
         .collect();
@@ -324,6 +327,7 @@ pub fn band_targets<'a>(
             targets.push(Target {
                 rows: Vec::with_capacity(band),
                 first_row: row,
+                whole: false,
                 height,
                 state,
             });
@@ -339,6 +343,12 @@ impl<'a> Target<'a> {
     /// A target writing every row of `fb` with `state`.
     pub fn new(fb: &'a mut Framebuffer, state: &FragmentState) -> Target<'a> {
         split_targets(fb, state, 1, 1).pop().expect("one target")
+    }
+
+    /// Whether this target owns every row of the framebuffer.
+    #[inline]
+    pub fn is_whole(&self) -> bool {
+        self.whole
     }
 
     /// The framebuffer's height in pixels.

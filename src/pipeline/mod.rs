@@ -512,16 +512,21 @@ fn draw_shaded(
             // Mesa's draw module takes the whole draw through its pipeline (and so its
             // decomposition) as soon as one vertex needs clipping or a pipeline stage
             // (polygon mode, offset) is active: draw_pt_fetch_shade_pipeline_llvm.c.
-            let path = if ds.needs_pipeline() || v.iter().any(|s| s.clip_mask != 0) {
-                assembly::Path::Pipeline
-            } else {
-                assembly::Path::Direct
-            };
+            // Only quads are split differently on the two paths, so only their draws
+            // look at every vertex's clip mask (a pass over the draw's shaded vertices).
+            let splits_by_path = matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
+            let path =
+                if splits_by_path && (ds.needs_pipeline() || v.iter().any(|s| s.clip_mask != 0)) {
+                    assembly::Path::Pipeline
+                } else {
+                    assembly::Path::Direct
+                };
             // The line stipple of polygon edges starts again at every triangle but the
             // second of a quad and all but the first of a polygon (Mesa's decomposition
             // flags, `draw_decompose_tmp.h`).
             let mut stipple = 0.0f32;
             let mut index = 0usize;
+            let filled = !ds.needs_pipeline();
             assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
                 let reset = match mode {
                     PrimitiveMode::Quads | PrimitiveMode::QuadStrip => index.is_multiple_of(2),
@@ -536,6 +541,14 @@ fn draw_shaded(
                 if t[0].clip_mask & t[1].clip_mask & t[2].clip_mask != 0 {
                     // Wholly outside one clip plane: draw_polygon would draw nothing and
                     // touch no stipple, so the shadings are not even made.
+                    return;
+                }
+                if filled
+                    && t[0].clip_mask | t[1].clip_mask | t[2].clip_mask == 0
+                    && !raster::triangle::may_write(target, [t[0].win.y, t[1].win.y, t[2].win.y])
+                {
+                    // A filled triangle inside the clip volume that has no pixel row
+                    // here is skipped before its shadings and setup are made.
                     return;
                 }
                 with_shadings(ds, &v[provoking].win, |sh| {

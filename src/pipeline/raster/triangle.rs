@@ -252,6 +252,23 @@ fn fill_offset(v: [&WinVertex; 3], o: &PolygonOffset) -> f32 {
     o.units + max * o.factor
 }
 
+/// Whether a filled triangle whose window y coordinates are `y` may write a pixel of
+/// `target`: false when the rows of pixel centres between its snapped vertices are none,
+/// or none that `target` owns (`draw_triangle` then returns without writing, from the
+/// same bounds). Always true for a target that owns every row: there the test would
+/// only repeat what `draw_triangle` does anyway.
+#[inline]
+pub fn may_write(target: &Target, y: [f32; 3]) -> bool {
+    if target.is_whole() {
+        return true;
+    }
+    let y = y.map(snap);
+    let clip = target.clip_rect();
+    let y0 = ((y[0].min(y[1]).min(y[2]) + 255) >> 8).max(clip.y0 as i64);
+    let y1 = (y[0].max(y[1]).max(y[2]) >> 8).min(clip.y1 as i64 - 1);
+    y0 <= y1 && target.owns_any_row(y0, y1)
+}
+
 /// Rasterizes one triangle. `shading[0]` shades it when front-facing, `shading[1]` when
 /// back-facing; `offset` is GL_POLYGON_OFFSET_FILL's offset when enabled.
 pub fn draw_triangle(
