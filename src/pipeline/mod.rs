@@ -239,6 +239,8 @@ impl DrawState {
 #[derive(Debug, Default)]
 pub struct Scratch {
     shaded: Vec<ShadedVertex>,
+    /// For each batch vertex, the slot of `shaded` that holds it.
+    map: Vec<u32>,
 }
 
 /// How many threads draw: LITGL_THREADS if set (at least 1), else the machine's cores.
@@ -249,10 +251,12 @@ pub fn thread_count() -> usize {
             .ok()
             .and_then(|v| v.parse::<usize>().ok())
             .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-            .clamp(1, 64)
+            .clamp(1, MAX_THREADS)
     })
 }
 
+/// The most threads that draw.
+const MAX_THREADS: usize = 64;
 /// Rows per band when threads share the framebuffer.
 const BAND_ROWS: usize = 16;
 /// Batches with fewer vertices are shaded on one thread.
@@ -293,20 +297,24 @@ thread_local! {
 }
 
 /// The layout for a batch of `total` vertices shaded as `shaded`, on `threads` threads.
-fn choose_layout(total: usize, shaded: &[ShadedVertex], threads: usize) -> Layout {
+fn choose_layout<'a, I: Iterator<Item = &'a [ShadedVertex]>>(
+    total: usize,
+    shaded: impl Fn() -> I,
+    threads: usize,
+) -> Layout {
     #[cfg(test)]
     if let Some(l) = FORCE_LAYOUT.with(std::cell::Cell::get) {
         return l;
     }
     // The covered area is only looked at when it can decide (it walks every vertex).
-    let large = || covered_area(shaded) >= PARALLEL_PIXELS;
+    let large = || covered_area(shaded().flatten()) >= PARALLEL_PIXELS;
     if total <= BAND_MAJOR_VERTICES {
         // Bands only for few primitives that lie inside the clip volume (a clipped one
         // would be clipped again in every band; with every vertex inside, the area is a
         // real box).
         if !large() {
             Layout::Whole
-        } else if shaded.iter().all(|s| s.clip_mask == 0) {
+        } else if shaded().flatten().all(|s| s.clip_mask == 0) {
             Layout::Bands
         } else if threads > 1 {
             Layout::Interleaved
@@ -333,36 +341,52 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     }
     let threads = thread_count();
     let total = batch.vertices().len();
-    // Every slot up to `total` is overwritten by shading, so the buffer is only grown,
-    // never cleared.
+    // Shading writes what it needs of these before anything reads it, so they are only
+    // grown, never cleared.
     if scratch.shaded.len() < total {
         scratch.shaded.resize(total, ShadedVertex::default());
+        scratch.map.resize(total, 0);
     }
     let shaded = &mut scratch.shaded[..total];
+    let map = &mut scratch.map[..total];
+    // Each chunk of the batch is shaded into the same range of `shaded`, its distinct
+    // vertices from the range's start on; `written` holds those runs.
+    let mut written: [std::ops::Range<usize>; MAX_THREADS] = std::array::from_fn(|_| 0..0);
     if threads > 1 && total >= PARALLEL_VERTICES {
         let chunk = total.div_ceil(threads);
         std::thread::scope(|s| {
-            let mut parts = shaded.chunks_mut(chunk).enumerate();
+            let mut parts = shaded
+                .chunks_mut(chunk)
+                .zip(map.chunks_mut(chunk))
+                .zip(written.iter_mut())
+                .enumerate();
             let first = parts.next();
-            for (i, part) in parts {
-                s.spawn(move || transform::shade_vertices(ds, batch, i * chunk, part));
+            for (i, ((part, m), w)) in parts {
+                s.spawn(move || {
+                    let n = transform::shade_vertices(ds, batch, i * chunk, part, m);
+                    *w = i * chunk..i * chunk + n;
+                });
             }
             // The calling thread shades the first chunk: one thread fewer to start.
-            if let Some((_, part)) = first {
-                transform::shade_vertices(ds, batch, 0, part);
+            if let Some((_, ((part, m), w))) = first {
+                *w = 0..transform::shade_vertices(ds, batch, 0, part, m);
             }
         });
     } else {
-        transform::shade_vertices(ds, batch, 0, shaded);
+        written[0] = 0..transform::shade_vertices(ds, batch, 0, shaded, map);
     }
-    let shaded = &*shaded;
+    let (shaded, map) = (&*shaded, &*map);
     let draw_all = |target: &mut fragment::Target| {
         for draw in batch.draws() {
-            let v = &shaded[draw.start..draw.start + draw.count];
+            let v = Vertices {
+                shaded,
+                map: &map[draw.start..draw.start + draw.count],
+            };
             draw_shaded(ds, target, draw.mode, v);
         }
     };
-    match choose_layout(total, shaded, threads) {
+    let runs = || written.iter().map(|r| &shaded[r.clone()]);
+    match choose_layout(total, runs, threads) {
         Layout::Bands => {
             let bands = fragment::band_targets(fb, &ds.fragment, BAND_ROWS);
             let mut groups: Vec<Vec<fragment::Target>> = (0..threads).map(|_| Vec::new()).collect();
@@ -399,20 +423,18 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
 
 /// The area of the bounding box of the vertices inside the clip volume, a cheap bound
 /// on the work of rasterizing them (vertices outside count as covering the window).
-fn covered_area(v: &[ShadedVertex]) -> f32 {
+fn covered_area<'a>(v: impl Iterator<Item = &'a ShadedVertex>) -> f32 {
     let (mut x0, mut y0, mut x1, mut y1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
-    for chunk in v.chunks(256) {
-        for s in chunk {
-            if s.clip_mask != 0 {
-                return f32::MAX;
-            }
-            x0 = x0.min(s.win.x);
-            x1 = x1.max(s.win.x);
-            y0 = y0.min(s.win.y);
-            y1 = y1.max(s.win.y);
+    for (i, s) in v.enumerate() {
+        if s.clip_mask != 0 {
+            return f32::MAX;
         }
+        x0 = x0.min(s.win.x);
+        x1 = x1.max(s.win.x);
+        y0 = y0.min(s.win.y);
+        y1 = y1.max(s.win.y);
         // Enough is known once the bound passes the threshold.
-        if (x1 - x0) * (y1 - y0) >= PARALLEL_PIXELS {
+        if i % 256 == 255 && (x1 - x0) * (y1 - y0) >= PARALLEL_PIXELS {
             return PARALLEL_PIXELS;
         }
     }
@@ -476,16 +498,35 @@ fn with_shadings<R>(
     f([&s[0], &s[1]])
 }
 
+/// The shaded vertices of one draw: its vertex i is `shaded[map[i]]` (repeated vertices
+/// are shaded once).
+#[derive(Clone, Copy)]
+struct Vertices<'a> {
+    shaded: &'a [ShadedVertex],
+    map: &'a [u32],
+}
+
+impl<'a> Vertices<'a> {
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.map.len()
+    }
+
+    #[inline(always)]
+    fn get(&self, i: usize) -> &'a ShadedVertex {
+        &self.shaded[self.map[i] as usize]
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &'a ShadedVertex> + '_ {
+        self.map.iter().map(|&j| &self.shaded[j as usize])
+    }
+}
+
 /// Decomposes one draw of shaded vertices and rasterizes its primitives.
-fn draw_shaded(
-    ds: &DrawState,
-    target: &mut fragment::Target,
-    mode: PrimitiveMode,
-    v: &[ShadedVertex],
-) {
+fn draw_shaded(ds: &DrawState, target: &mut fragment::Target, mode: PrimitiveMode, v: Vertices) {
     match mode {
         PrimitiveMode::Points => {
-            for s in v {
+            for s in v.iter() {
                 if s.clip_mask == 0 {
                     with_shadings(ds, &s.win, |sh| {
                         raster::point::draw_point(target, &s.win, ds.point_size, sh[0])
@@ -503,8 +544,8 @@ fn draw_shaded(
                     counter = 0.0;
                 }
                 first = false;
-                with_shadings(ds, &v[b].win, |sh| {
-                    draw_line(ds, target, &v[a], &v[b], sh[0], &mut counter)
+                with_shadings(ds, &v.get(b).win, |sh| {
+                    draw_line(ds, target, v.get(a), v.get(b), sh[0], &mut counter)
                 });
             });
         }
@@ -537,7 +578,7 @@ fn draw_shaded(
                 if reset {
                     stipple = 0.0;
                 }
-                let t = [&v[tri[0]], &v[tri[1]], &v[tri[2]]];
+                let t = [v.get(tri[0]), v.get(tri[1]), v.get(tri[2])];
                 if t[0].clip_mask & t[1].clip_mask & t[2].clip_mask != 0 {
                     // Wholly outside one clip plane: draw_polygon would draw nothing and
                     // touch no stipple, so the shadings are not even made.
@@ -551,7 +592,7 @@ fn draw_shaded(
                     // here is skipped before its shadings and setup are made.
                     return;
                 }
-                with_shadings(ds, &v[provoking].win, |sh| {
+                with_shadings(ds, &v.get(provoking).win, |sh| {
                     draw_polygon(ds, target, t, edges, sh, &mut stipple)
                 });
             });

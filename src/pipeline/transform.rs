@@ -237,11 +237,21 @@ fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes, position: Vec4) -> S
     }
 }
 
-/// Transforms and shades the vertices of `batch` from index `start` on into `out`, one
-/// for each slot of `out`.
-pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [ShadedVertex]) {
-    let range = start..start + out.len();
+/// Transforms and shades the vertices of `batch` from index `start` on, one for each
+/// slot of `map`: each distinct vertex once, into `out` from its first slot on, and
+/// `map[i]` = `start` + the slot of out that holds vertex `start + i` (so with `out` the
+/// part of a buffer that begins at `start`, `map` indexes the whole buffer). Returns the
+/// number of slots of `out` written.
+pub fn shade_vertices(
+    ds: &DrawState,
+    batch: &Batch,
+    start: usize,
+    out: &mut [ShadedVertex],
+    map: &mut [u32],
+) -> usize {
+    let range = start..start + map.len();
     let vertices: &[BatchVertex] = &batch.vertices()[range.clone()];
+    let mut written = 0;
     let Some(lit) = &ds.lighting else {
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
@@ -249,7 +259,7 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
         for (offset, v) in vertices.iter().enumerate() {
             let key = VertexCache::key(v);
             if let Some(hit) = cache.get(&key) {
-                out[offset] = out[hit];
+                map[offset] = (start + hit) as u32;
                 continue;
             }
             let clip = transform_point(&ds.mvp, v.position);
@@ -258,15 +268,17 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
             if ds.fog {
                 attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
             }
-            out[offset] = finish(ds, clip, attr, v.position);
-            cache.put(key, offset);
+            out[written] = finish(ds, clip, attr, v.position);
+            map[offset] = (start + written) as u32;
+            cache.put(key, written);
+            written += 1;
         }
-        return;
+        return written;
     };
     // Materials as they stood at this range's first vertex: the batch's starting ones
     // with every change made before it applied.
-    let (start, changes) = batch.material_changes();
-    let mut materials = start.copied().unwrap_or(ds.materials);
+    let (at_start, changes) = batch.material_changes();
+    let mut materials = at_start.copied().unwrap_or(ds.materials);
     let mut next_change = 0;
     while next_change < changes.len() && changes[next_change].vertex <= range.start {
         let c = &changes[next_change];
@@ -287,10 +299,9 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
         }
         let key = VertexCache::key(v);
         if let Some(hit) = cache.get(&key) {
-            out[offset] = out[hit];
+            map[offset] = (start + hit) as u32;
             continue;
         }
-        let o = &mut out[offset];
         let clip = transform_point(&ds.mvp, v.position);
         let eye = lit.eye_position(v.position);
         let n = lit.eye_normal(v.normal);
@@ -324,9 +335,12 @@ pub fn shade_vertices(ds: &DrawState, batch: &Batch, start: usize, out: &mut [Sh
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
             }
         }
-        *o = finish(ds, clip, attr, v.position);
-        cache.put(key, offset);
+        out[written] = finish(ds, clip, attr, v.position);
+        map[offset] = (start + written) as u32;
+        cache.put(key, written);
+        written += 1;
     }
+    written
 }
 
 /// A direct-mapped cache of shaded vertices, keyed by the bits of a vertex's position,
