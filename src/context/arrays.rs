@@ -394,7 +394,7 @@ impl Context {
             self.batch.push(BatchVertex {
                 position: v.position,
                 color: v.color.unwrap_or(color),
-                normal: v.normal.unwrap_or(normal),
+                normal: v.normal.map_or(normal, glam::Vec3A::from),
             });
         }
         if indexed || self.lists.list_semantics() {

@@ -917,7 +917,9 @@ impl Context {
         self.batch.push(BatchVertex {
             position,
             color: v.color.unwrap_or(self.state.current.color),
-            normal: v.normal.unwrap_or(self.state.current.normal),
+            normal: v
+                .normal
+                .map_or(self.state.current.normal, glam::Vec3A::from),
         });
     }
 

@@ -23,7 +23,7 @@ use lists::{Command, IndexedDraw, record};
 
 pub use raster::{MAX_CLIENT_ATTRIB_STACK_DEPTH, RasterPosition};
 
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec3A, Vec4};
 
 use crate::consts::*;
 use crate::enums::{
@@ -332,7 +332,9 @@ impl Context {
     #[inline]
     pub fn normal(&mut self, x: f32, y: f32, z: f32) {
         record!(self, Command::Normal([x, y, z]));
-        self.state.current.normal = Vec3::new(x, y, z);
+        // A 16-byte vector, written with one store: glVertex reads it back whole, and a
+        // read that spans several narrower stores waits until they retire.
+        self.state.current.normal = Vec3A::new(x, y, z);
     }
 
     /// glDrawElements(mode, ...) over client arrays of positions and normals (three
@@ -374,7 +376,7 @@ impl Context {
         for &i in indices {
             let i = i as usize * 3;
             if let Some(n) = normals.get(i..i + 3) {
-                normal = Vec3::new(n[0], n[1], n[2]);
+                normal = Vec3A::new(n[0], n[1], n[2]);
             }
             if let Some(p) = positions.get(i..i + 3) {
                 self.batch.push(BatchVertex {

@@ -8,7 +8,7 @@
 //! POINTS, LINES, TRIANGLES or QUADS. The merge matters because the decision to clip is
 //! made per draw, and it changes how quads are split (see `Path`).
 
-use glam::{Vec3, Vec4};
+use glam::{Vec3A, Vec4};
 
 use crate::enums::PrimitiveMode;
 use crate::state::lighting::{Material, MaterialFace, MaterialParam};
@@ -21,7 +21,7 @@ pub struct BatchVertex {
     /// The current colour, unclamped.
     pub color: Vec4,
     /// The current normal.
-    pub normal: Vec3,
+    pub normal: Vec3A,
 }
 
 /// A glMaterial call made between glBegin and glEnd: it applies from the next vertex on.
@@ -319,7 +319,7 @@ mod tests {
         BatchVertex {
             position: Vec4::W,
             color: Vec4::ONE,
-            normal: Vec3::Z,
+            normal: Vec3A::Z,
         }
     }
 

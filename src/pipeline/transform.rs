@@ -165,7 +165,7 @@ impl VertexLighting {
     }
 
     /// The eye-space normal of an object-space normal.
-    pub fn eye_normal(&self, n: glam::Vec3) -> DVec3 {
+    pub fn eye_normal(&self, n: glam::Vec3A) -> DVec3 {
         let n = self.normal_matrix * n.as_dvec3();
         if self.normalize {
             let len = n.length();
@@ -458,11 +458,11 @@ mod tests {
         let mut l = LightingState::default();
         let mv = Mat4::from_scale(glam::Vec3::new(2.0, 1.0, 1.0));
         let vl = VertexLighting::new(&l, &mv);
-        let n = vl.eye_normal(glam::Vec3::new(1.0, 1.0, 0.0));
+        let n = vl.eye_normal(glam::Vec3A::new(1.0, 1.0, 0.0));
         assert!((n - DVec3::new(0.5, 1.0, 0.0)).length() < 1e-12);
         l.normalize = true;
         let vl = VertexLighting::new(&l, &mv);
-        assert!((vl.eye_normal(glam::Vec3::Z).length() - 1.0).abs() < 1e-12);
+        assert!((vl.eye_normal(glam::Vec3A::Z).length() - 1.0).abs() < 1e-12);
     }
 
     #[test]
@@ -472,7 +472,7 @@ mod tests {
             ..LightingState::default()
         };
         let vl = VertexLighting::new(&l, &Mat4::from_scale(glam::Vec3::splat(2.0)));
-        let n = vl.eye_normal(glam::Vec3::Z);
+        let n = vl.eye_normal(glam::Vec3A::Z);
         assert!((n - DVec3::Z).length() < 1e-12);
     }
 }

@@ -7,7 +7,7 @@
 pub mod lighting;
 pub mod transform;
 
-use glam::{Vec3, Vec4};
+use glam::{Vec3A, Vec4};
 
 use crate::types::GLenum;
 
@@ -24,7 +24,7 @@ pub struct CurrentState {
     /// GL_CURRENT_COLOR. Default: (1, 1, 1, 1). Stored unclamped.
     pub color: Vec4,
     /// GL_CURRENT_NORMAL. Default: (0, 0, 1).
-    pub normal: Vec3,
+    pub normal: Vec3A,
     /// The current raster position (glRasterPos).
     pub raster_pos: crate::context::RasterPosition,
 }
@@ -33,7 +33,7 @@ impl Default for CurrentState {
     fn default() -> Self {
         CurrentState {
             color: Vec4::ONE,
-            normal: Vec3::Z,
+            normal: Vec3A::Z,
             raster_pos: crate::context::RasterPosition::default(),
         }
     }
