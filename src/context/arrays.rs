@@ -25,6 +25,42 @@ use crate::pipeline::BatchVertex;
 use crate::query::QueryValue;
 use crate::types::GLenum;
 
+/// The distinct values of `indices` in the order of their first use, and for each index
+/// its position among them: (distinct, elements) with `distinct[elements[k]] ==
+/// indices[k]`.
+pub fn distinct_elements(indices: &[u32]) -> (Vec<u32>, Vec<u32>) {
+    let mut distinct = Vec::new();
+    let max = indices.iter().copied().max().unwrap_or(0) as usize;
+    // A table over the index range when it is not much larger than the draw (at most
+    // 16 bytes per index), else a hash map.
+    let elements = if max <= 4 * indices.len() + 1024 {
+        let mut slot = vec![u32::MAX; max + 1];
+        indices
+            .iter()
+            .map(|&i| {
+                let s = &mut slot[i as usize];
+                if *s == u32::MAX {
+                    *s = distinct.len() as u32;
+                    distinct.push(i);
+                }
+                *s
+            })
+            .collect()
+    } else {
+        let mut slot = std::collections::HashMap::new();
+        indices
+            .iter()
+            .map(|&i| {
+                *slot.entry(i).or_insert_with(|| {
+                    distinct.push(i);
+                    distinct.len() as u32 - 1
+                })
+            })
+            .collect()
+    };
+    (distinct, elements)
+}
+
 /// One client array: where it is and how its elements are laid out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ArrayPointer {
@@ -116,6 +152,17 @@ pub struct ArrayVertex {
     pub normal: Option<Vec3>,
     /// The colour, when the colour array is used.
     pub color: Option<Vec4>,
+}
+
+impl ArrayVertex {
+    /// The batch vertex: the current colour and normal where no array gives them.
+    fn with_current(&self, color: Vec4, normal: glam::Vec3A) -> BatchVertex {
+        BatchVertex {
+            position: self.position,
+            color: self.color.unwrap_or(color),
+            normal: self.normal.map_or(normal, glam::Vec3A::from),
+        }
+    }
 }
 
 /// The offsets, in bytes from the start of an interleaved element, of glInterleavedArrays'
@@ -361,6 +408,16 @@ impl Context {
         }
     }
 
+    /// The primitive mode of an array draw, or None with its error recorded.
+    fn array_draw_mode(&mut self, mode: GLenum) -> Option<PrimitiveMode> {
+        let r = (|| {
+            let m = PrimitiveMode::try_from(mode)?;
+            self.outside_begin_end()?;
+            Ok(m)
+        })();
+        r.map_err(|e| self.error(e)).ok()
+    }
+
     /// The draw of glDrawArrays (`indexed` false) or glDrawElements (true): `vertices`
     /// are the array elements in the order the draw uses them.
     ///
@@ -369,17 +426,8 @@ impl Context {
     /// immediate mode does.
     pub fn draw_array_vertices(&mut self, mode: GLenum, vertices: &[ArrayVertex], indexed: bool) {
         record!(self, Command::ArrayDraw(mode, vertices.to_vec()));
-        let r = (|| {
-            let m = PrimitiveMode::try_from(mode)?;
-            self.outside_begin_end()?;
-            Ok(m)
-        })();
-        let mode = match r {
-            Ok(m) => m,
-            Err(e) => {
-                self.error(e);
-                return;
-            }
+        let Some(mode) = self.array_draw_mode(mode) else {
+            return;
         };
         if vertices.is_empty() {
             return;
@@ -391,16 +439,51 @@ impl Context {
         }
         self.batch.begin(mode);
         for v in vertices {
-            self.batch.push(BatchVertex {
-                position: v.position,
-                color: v.color.unwrap_or(color),
-                normal: v.normal.map_or(normal, glam::Vec3A::from),
-            });
+            self.batch.push(v.with_current(color, normal));
         }
         if indexed || self.lists.list_semantics() {
             self.batch.split_quads_as_list();
         }
         self.batch.end();
+        self.flush_vertices();
+    }
+
+    /// The draw of glDrawElements with its repeated indices read once: `vertices` are
+    /// the distinct array elements the draw names (see `distinct_elements`), `elements`
+    /// the draw's sequence of positions in `vertices`. Each distinct element is then
+    /// transformed and lit once; the pixels are those of `draw_array_vertices` with the
+    /// elements written out (vertex processing is a pure function of the vertex).
+    pub fn draw_indexed_vertices(
+        &mut self,
+        mode: GLenum,
+        vertices: &[ArrayVertex],
+        elements: &[u32],
+    ) {
+        // A display list keeps the draw written out, as glDrawElements always recorded it.
+        record!(
+            self,
+            Command::ArrayDraw(
+                mode,
+                elements
+                    .iter()
+                    .filter_map(|&e| vertices.get(e as usize).copied())
+                    .collect()
+            )
+        );
+        let Some(mode) = self.array_draw_mode(mode) else {
+            return;
+        };
+        if vertices.is_empty() || elements.iter().any(|&e| e as usize >= vertices.len()) {
+            return;
+        }
+        self.flush_vertices();
+        let (color, normal) = (self.state.current.color, self.state.current.normal);
+        if vertices[0].color.is_some() {
+            self.batch.mark_color_varying();
+        }
+        let batch_vertices = vertices.iter().map(|v| v.with_current(color, normal));
+        // As `draw_array_vertices` with `indexed`: quads split as display lists do.
+        self.batch.push_indexed(mode, batch_vertices, elements);
         self.flush_vertices();
     }
 
@@ -472,5 +555,31 @@ impl Context {
             }
         };
         Some(v)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn distinct_elements_name_each_index_once_in_order_of_first_use() {
+        // A small range (the table) and one far beyond the draw's length (the map).
+        for indices in [
+            vec![3, 1, 3, 0, 1, 7, 3],
+            vec![4_000_000_000, 5, 4_000_000_000, 9],
+        ] {
+            let (distinct, elements) = distinct_elements(&indices);
+            let mut seen = Vec::new();
+            for &i in &indices {
+                if !seen.contains(&i) {
+                    seen.push(i);
+                }
+            }
+            assert_eq!(distinct, seen);
+            let back: Vec<u32> = elements.iter().map(|&e| distinct[e as usize]).collect();
+            assert_eq!(back, indices);
+        }
+        assert_eq!(distinct_elements(&[]), (vec![], vec![]));
     }
 }

@@ -16,7 +16,7 @@ mod lists;
 mod pixels;
 mod raster;
 
-pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays};
+pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays, distinct_elements};
 pub use attrib::MAX_ATTRIB_STACK_DEPTH;
 pub use lists::MAX_LIST_NESTING;
 use lists::{Command, IndexedDraw, record};

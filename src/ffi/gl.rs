@@ -1510,6 +1510,29 @@ unsafe fn draw_elements_of(
     c.return_array_buffer(v);
 }
 
+/// Draws the array elements named by `indices`, each distinct element read once.
+///
+/// # Safety
+/// Every enabled, non-NULL array holds every element in `indices`.
+unsafe fn draw_indexed(c: &mut crate::Context, mode: GLenum, indices: &[u32]) {
+    let arrays = *c.client_arrays();
+    if !arrays.vertex.used() {
+        // SAFETY: with no vertex array no element is read.
+        unsafe { draw_elements_of(c, mode, std::iter::empty(), true) };
+        return;
+    }
+    let (distinct, elements) = crate::context::distinct_elements(indices);
+    let mut v = c.take_array_buffer();
+    // SAFETY: as the caller promises (`distinct` holds only indices of `indices`).
+    v.extend(
+        distinct
+            .iter()
+            .filter_map(|&i| unsafe { array_vertex(&arrays, i) }),
+    );
+    c.draw_indexed_vertices(mode, &v, &elements);
+    c.return_array_buffer(v);
+}
+
 /// Defines the vertex array.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertexPointer(
@@ -1675,7 +1698,7 @@ pub unsafe extern "C" fn glDrawElements(
         // SAFETY: the caller passes `count` indices of `type_`.
         match unsafe { read_indices(count, type_, indices) } {
             // SAFETY: the caller's arrays hold every element the indices name.
-            Some(ix) => unsafe { draw_elements_of(c, mode, ix.into_iter(), true) },
+            Some(ix) => unsafe { draw_indexed(c, mode, &ix) },
             None => c.report_invalid_enum(),
         }
     })

@@ -53,6 +53,9 @@ pub struct Draw {
 #[derive(Clone, Debug, Default)]
 pub struct Batch {
     vertices: Vec<BatchVertex>,
+    /// With an indexed draw (`push_indexed`), the vertex of each draw position: the
+    /// draws then count positions in here. Empty otherwise.
+    elements: Vec<u32>,
     draws: Vec<Draw>,
     open: Option<(PrimitiveMode, usize)>,
     /// The front and back materials as they were before the first change in the batch.
@@ -186,8 +189,55 @@ impl Batch {
         self.draws.push(Draw { mode, start, count });
     }
 
+    /// An indexed draw of `mode` into an empty batch: `vertices` once each, and the
+    /// draw's sequence of them as positions in `vertices`. Its quads are split as a
+    /// display list splits them (Mesa draws glDrawElements' quads so), a line loop is
+    /// closed by its first element.
+    pub fn push_indexed(
+        &mut self,
+        mode: PrimitiveMode,
+        vertices: impl IntoIterator<Item = BatchVertex>,
+        elements: &[u32],
+    ) {
+        debug_assert!(self.vertices.is_empty() && self.draws.is_empty());
+        self.vertices.extend(vertices);
+        self.elements.clear();
+        let mode = match mode {
+            PrimitiveMode::Quads => {
+                for q in elements.chunks_exact(4) {
+                    self.elements.extend([q[0], q[1], q[3], q[1], q[2], q[3]]);
+                }
+                PrimitiveMode::Triangles
+            }
+            PrimitiveMode::LineLoop => {
+                self.elements.extend_from_slice(elements);
+                if elements.len() >= 2 {
+                    self.elements.push(elements[0]);
+                }
+                PrimitiveMode::LineStrip
+            }
+            m => {
+                self.elements.extend_from_slice(elements);
+                m
+            }
+        };
+        if !self.elements.is_empty() {
+            self.draws.push(Draw {
+                mode,
+                start: 0,
+                count: self.elements.len(),
+            });
+        }
+    }
+
+    /// The vertex of each draw position, when the batch holds an indexed draw.
+    pub fn elements(&self) -> Option<&[u32]> {
+        (!self.elements.is_empty()).then_some(&self.elements[..])
+    }
+
     /// Forgets everything drawn (the batch has been drawn).
     pub fn clear(&mut self) {
+        self.elements.clear();
         self.vertices.clear();
         self.draws.clear();
         self.open = None;
@@ -443,5 +493,52 @@ mod tests {
                 count: 4
             }]
         );
+    }
+
+    /// The vertices of each draw of `b` written out, in draw order, by their x.
+    fn written_out(b: &Batch) -> Vec<(PrimitiveMode, Vec<f32>)> {
+        b.draws()
+            .iter()
+            .map(|d| {
+                let at = |k: usize| match b.elements() {
+                    Some(e) => b.vertices()[e[k] as usize].position.x,
+                    None => b.vertices()[k].position.x,
+                };
+                (d.mode, (d.start..d.start + d.count).map(at).collect())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn an_indexed_draw_draws_what_its_elements_written_out_draw() {
+        let v = |x: f32| BatchVertex {
+            position: Vec4::new(x, 0.0, 0.0, 1.0),
+            ..vertex()
+        };
+        let distinct = [10.0, 11.0, 12.0, 13.0, 14.0];
+        let elements = [0, 1, 2, 3, 2, 1, 4, 0, 3];
+        for mode in [
+            PrimitiveMode::Quads,
+            PrimitiveMode::LineLoop,
+            PrimitiveMode::TriangleStrip,
+            PrimitiveMode::Points,
+        ] {
+            let mut indexed = Batch::default();
+            indexed.push_indexed(mode, distinct.map(v), &elements);
+            // The same draw as glDrawElements expanded it: every element pushed, quads
+            // split as display lists do.
+            let mut expanded = Batch::default();
+            expanded.begin(mode);
+            for &e in &elements {
+                expanded.push(v(distinct[e as usize]));
+            }
+            expanded.split_quads_as_list();
+            expanded.end();
+            assert_eq!(written_out(&indexed), written_out(&expanded), "{mode:?}");
+            assert_eq!(indexed.vertices().len(), distinct.len());
+        }
+        let mut empty = Batch::default();
+        empty.push_indexed(PrimitiveMode::Triangles, distinct.map(v), &[]);
+        assert!(empty.is_empty());
     }
 }

@@ -241,6 +241,8 @@ pub struct Scratch {
     shaded: Vec<ShadedVertex>,
     /// For each batch vertex, the slot of `shaded` that holds it.
     map: Vec<u32>,
+    /// For each position of an indexed draw, the slot of `shaded` that holds it.
+    indexed_map: Vec<u32>,
 }
 
 /// How many threads draw: LITGL_THREADS if set (at least 1), else the machine's cores.
@@ -375,7 +377,18 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     } else {
         written[0] = 0..transform::shade_vertices(ds, batch, 0, shaded, map);
     }
-    let (shaded, map) = (&*shaded, &*map);
+    let (shaded, mut map) = (&*shaded, &*map);
+    // An indexed draw's positions name batch vertices; its map names their slots.
+    let positions = match batch.elements() {
+        Some(e) => {
+            let m = &mut scratch.indexed_map;
+            m.clear();
+            m.extend(e.iter().map(|&i| map.get(i as usize).copied().unwrap_or(0)));
+            map = &m[..];
+            e.len()
+        }
+        None => total,
+    };
     let draw_all = |target: &mut fragment::Target| {
         for draw in batch.draws() {
             let v = Vertices {
@@ -386,7 +399,7 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         }
     };
     let runs = || written.iter().map(|r| &shaded[r.clone()]);
-    match choose_layout(total, runs, threads) {
+    match choose_layout(positions, runs, threads) {
         Layout::Bands => {
             let bands = fragment::band_targets(fb, &ds.fragment, BAND_ROWS);
             let mut groups: Vec<Vec<fragment::Target>> = (0..threads).map(|_| Vec::new()).collect();
