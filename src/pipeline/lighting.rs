@@ -126,10 +126,41 @@ fn unit(v: DVec3) -> DVec3 {
 /// normalized) normal `n` and material `m`. For the back side the caller passes −n and
 /// the back material.
 pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -> LitColor {
-    let (m_ambient, m_diffuse, m_specular) = (d4(m.ambient), d4(m.diffuse), d4(m.specular));
-    let shininess = m.shininess as f64;
-    let mut primary = d4(m.emission) + m_ambient * setup.model_ambient;
-    let mut secondary = DVec4::ZERO;
+    let [c] = light_vertex_sides(setup, [m], eye, [n]);
+    c
+}
+
+/// Lights a vertex for `S` sides at once: side s with material `m[s]` and normal `n[s]`
+/// (two-sided lighting passes the front's and the back's, n and −n). What does not
+/// depend on the side (the direction to each light, its attenuation and spot factor,
+/// the half vector) is computed once; each side's colour is what `light_vertex` gives
+/// for it alone, operation for operation.
+#[inline]
+pub fn light_vertex_sides<const S: usize>(
+    setup: &LightingSetup,
+    m: [&Material; S],
+    eye: DVec3,
+    n: [DVec3; S],
+) -> [LitColor; S] {
+    struct Side {
+        ambient: DVec4,
+        diffuse: DVec4,
+        specular: DVec4,
+        shininess: f64,
+        primary: DVec4,
+        secondary: DVec4,
+    }
+    let mut sides = m.map(|m| {
+        let (ambient, diffuse, specular) = (d4(m.ambient), d4(m.diffuse), d4(m.specular));
+        Side {
+            ambient,
+            diffuse,
+            specular,
+            shininess: m.shininess as f64,
+            primary: d4(m.emission) + ambient * setup.model_ambient,
+            secondary: DVec4::ZERO,
+        }
+    });
     // The unit vector to a local viewer, the same for every light.
     let to_viewer = setup.local_viewer.then(|| unit(-eye));
     for l in &setup.lights {
@@ -159,41 +190,49 @@ pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -
                 }
             }
         };
-        let n_dot_vp = n.dot(vp);
         let h = match (to_viewer, l.directional) {
             (Some(to_viewer), _) => unit(vp + to_viewer),
             (None, Some((_, h))) => h,
             (None, None) => unit(vp + DVec3::Z),
         };
-        let n_dot_h = n.dot(h);
-        // The specular term is zero where the light is behind the surface (f = 0 for
-        // n·VP ≤ 0); 0^0 counts as 1.
-        let specular_factor = if n_dot_vp > 0.0 {
-            if n_dot_h > 0.0 {
-                n_dot_h.powf(shininess)
-            } else if shininess == 0.0 {
-                1.0
+        let scale = attenuation * spot;
+        for (side, n) in sides.iter_mut().zip(n) {
+            let n_dot_vp = n.dot(vp);
+            let n_dot_h = n.dot(h);
+            // The specular term is zero where the light is behind the surface (f = 0
+            // for n·VP ≤ 0); 0^0 counts as 1.
+            let specular_factor = if n_dot_vp > 0.0 {
+                if n_dot_h > 0.0 {
+                    n_dot_h.powf(side.shininess)
+                } else if side.shininess == 0.0 {
+                    1.0
+                } else {
+                    0.0
+                }
             } else {
                 0.0
+            };
+            let ambient_diffuse =
+                side.ambient * l.ambient + side.diffuse * l.diffuse * n_dot_vp.max(0.0);
+            let specular = side.specular * l.specular * specular_factor;
+            if setup.separate_specular {
+                side.primary += ambient_diffuse * scale;
+                side.secondary += specular * scale;
+            } else {
+                side.primary += (ambient_diffuse + specular) * scale;
             }
-        } else {
-            0.0
-        };
-        let scale = attenuation * spot;
-        let ambient_diffuse = m_ambient * l.ambient + m_diffuse * l.diffuse * n_dot_vp.max(0.0);
-        let specular = m_specular * l.specular * specular_factor;
-        if setup.separate_specular {
-            primary += ambient_diffuse * scale;
-            secondary += specular * scale;
-        } else {
-            primary += (ambient_diffuse + specular) * scale;
         }
     }
     // The lit alpha is the diffuse alpha (GL 1.5 §2.14.1); emission, ambient and specular
     // alphas do not enter it.
-    primary.w = m_diffuse.w;
-    secondary.w = 0.0;
-    LitColor { primary, secondary }
+    sides.map(|s| {
+        let mut primary = s.primary;
+        primary.w = s.diffuse.w;
+        LitColor {
+            primary,
+            secondary: DVec4::new(s.secondary.x, s.secondary.y, s.secondary.z, 0.0),
+        }
+    })
 }
 
 #[cfg(test)]

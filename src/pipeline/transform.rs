@@ -13,7 +13,7 @@ use glam::{DMat3, DVec3, DVec4, Mat4, Vec4};
 
 use super::DrawState;
 use super::assembly::{Batch, BatchVertex};
-use super::lighting::{LightingSetup, light_vertex};
+use super::lighting::{LightingSetup, light_vertex, light_vertex_sides};
 use super::viewport::{Attributes, MAX_ATTRS, WinVertex};
 use crate::state::lighting::{ColorMaterial, LightingState, Material};
 
@@ -326,14 +326,17 @@ pub fn shade_vertices(
             } else {
                 &materials
             };
-            let front = light_vertex(&lit.setup, &m[0], eye, n);
-            put(&mut attr, slots::FRONT, front.primary);
-            put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
-            if lit.setup.two_side {
-                let back = light_vertex(&lit.setup, &m[1], eye, -n);
+            let front = if lit.setup.two_side {
+                // The back side is lit with −n and the back material.
+                let [front, back] = light_vertex_sides(&lit.setup, [&m[0], &m[1]], eye, [n, -n]);
                 put(&mut attr, slots::BACK, back.primary);
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
-            }
+                front
+            } else {
+                light_vertex(&lit.setup, &m[0], eye, n)
+            };
+            put(&mut attr, slots::FRONT, front.primary);
+            put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
         }
         out[written] = finish(ds, clip, attr, v.position);
         map[offset] = (start + written) as u32;
