@@ -38,6 +38,8 @@ pub struct EyeLight {
     /// unit direction to the light) and the half vector for a viewer at infinity,
     /// computed once per batch with the same operations the per-vertex code would use.
     pub directional: Option<(DVec3, DVec3)>,
+    /// For a positional light, its position divided by its w (once per batch).
+    pub point: DVec3,
 }
 
 /// The lighting state of a batch, prepared for per-vertex evaluation.
@@ -85,6 +87,7 @@ impl LightingSetup {
                 ambient: d4(l.ambient),
                 diffuse: d4(l.diffuse),
                 specular: d4(l.specular),
+                point: d4(l.position).truncate() / l.position.w as f64,
                 directional: (l.position.w == 0.0).then(|| {
                     let vp = unit(d4(l.position).truncate());
                     (vp, unit(vp + DVec3::Z))
@@ -166,7 +169,7 @@ pub fn light_vertex_sides<const S: usize>(
     for l in &setup.lights {
         let (vp, attenuation) = match l.directional {
             None => {
-                let to_light = l.position.truncate() / l.position.w - eye;
+                let to_light = l.point - eye;
                 let d = to_light.length();
                 let [k0, k1, k2] = l.attenuation;
                 (unit(to_light), 1.0 / (k0 + k1 * d + k2 * d * d))
