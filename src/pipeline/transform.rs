@@ -356,12 +356,16 @@ struct VertexCache {
 }
 
 impl VertexCache {
-    /// Slots for batches of many vertices (a mesh's repeats are seldom further apart).
-    const MAX_BITS: u32 = 10;
+    /// Slots for batches of many vertices: 8192 (384 KiB). A strip of a mesh meets its
+    /// vertices again one strip later, a triangle list one row of quads later (about 800
+    /// distinct vertices on for the benchmark's sphere); with 1024 slots fewer than half
+    /// of those were still there, with 8192 about nine in ten (sphere_strip_8 did 20%
+    /// fewer instructions).
+    const MAX_BITS: u32 = 13;
     /// The index of an entry that holds no vertex.
     const EMPTY: u32 = u32::MAX;
 
-    /// A cache for a run of `len` vertices: no more slots than vertices (up to 1024), so
+    /// A cache for a run of `len` vertices: no more slots than vertices (up to 8192), so
     /// that small batches do not pay for clearing a large table.
     fn new(len: usize) -> VertexCache {
         let bits = len
