@@ -205,9 +205,15 @@ fn blend_state(state: &State) -> Option<super::blend::Blend> {
 
 /// A colour channel in [0, 1] as 8 bits: clamp, then round to nearest-even in float
 /// (Mesa llvmpipe's float-to-unorm8 conversion; NaN becomes 0).
+///
+/// Per pixel, so done without a conversion instruction: x = clamp(c)·255 lies in
+/// [0, 255], where x + 2^23 rounds x to an integer (ties to even, the FPU's mode) and
+/// holds it in the low mantissa bits, as `round_even` would. The clamp is written so
+/// that NaN fails the comparison and becomes 0.
 #[inline]
 pub fn unorm8(c: f32) -> u8 {
-    super::round_even(c.clamp(0.0, 1.0) * 255.0) as u8
+    let x = if c > 0.0 { c.min(1.0) } else { 0.0 };
+    ((x * 255.0 + 8_388_608.0).to_bits() & 0xff) as u8
 }
 
 /// An RGBA colour as 8-bit channels.
@@ -571,6 +577,36 @@ impl RowMut<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn unorm8_is_the_clamped_product_rounded_to_nearest_even() {
+        // The definition: clamp to [0, 1] (NaN to 0), times 255, ties to even.
+        let reference = |c: f32| {
+            if c.is_nan() {
+                0
+            } else {
+                (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+            }
+        };
+        // Every 97th bit pattern (all signs, exponents, NaNs and infinities), and every
+        // float near each half-way value k + 0.5 of the product.
+        let mut checked = 0;
+        for bits in (0..=u32::MAX).step_by(97) {
+            let c = f32::from_bits(bits);
+            assert_eq!(unorm8(c), reference(c), "{c:e} ({bits:#x})");
+            checked += 1;
+        }
+        for k in 0..255 {
+            let half = (k as f32 + 0.5) / 255.0;
+            for d in -64i32..=64 {
+                let c = f32::from_bits((half.to_bits() as i32 + d) as u32);
+                assert_eq!(unorm8(c), reference(c), "{c:e}");
+            }
+        }
+        assert!(checked > 40_000_000);
+        assert_eq!(unorm8(f32::NAN), 0);
+        assert_eq!(unorm8(-f32::NAN), 0);
+    }
 
     #[test]
     fn a_target_owns_the_rows_of_its_bands_only() {
