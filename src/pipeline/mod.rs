@@ -597,12 +597,19 @@ fn draw_shaded(ds: &DrawState, target: &mut fragment::Target, mode: PrimitiveMod
                     // touch no stipple, so the shadings are not even made.
                     return;
                 }
-                if filled
-                    && t[0].clip_mask | t[1].clip_mask | t[2].clip_mask == 0
-                    && !raster::triangle::may_write(target, [t[0].win.y, t[1].win.y, t[2].win.y])
-                {
-                    // A filled triangle inside the clip volume that has no pixel row
-                    // here is skipped before its shadings and setup are made.
+                if filled && t[0].clip_mask | t[1].clip_mask | t[2].clip_mask == 0 {
+                    // A filled triangle inside the clip volume goes straight to the
+                    // rasterizer (draw_polygon would pass it on unchanged), placed
+                    // before its shadings are made: one that can write no pixel of this
+                    // target (most of a fine mesh's, and those of other threads' rows)
+                    // is dropped first.
+                    let w = [&t[0].win, &t[1].win, &t[2].win];
+                    if let Some(placed) = raster::triangle::Placed::new(target, w) {
+                        let offset = ds.offset[2].as_ref();
+                        with_shadings(ds, &v.get(provoking).win, |sh| {
+                            raster::triangle::draw_placed(target, w, placed, &ds.faces, sh, offset)
+                        });
+                    }
                     return;
                 }
                 with_shadings(ds, &v.get(provoking).win, |sh| {

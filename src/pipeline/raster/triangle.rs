@@ -252,21 +252,37 @@ fn fill_offset(v: [&WinVertex; 3], o: &PolygonOffset) -> f32 {
     o.units + max * o.factor
 }
 
-/// Whether a filled triangle whose window y coordinates are `y` may write a pixel of
-/// `target`: false when the rows of pixel centres between its snapped vertices are none,
-/// or none that `target` owns (`draw_triangle` then returns without writing, from the
-/// same bounds). Always true for a target that owns every row: there the test would
-/// only repeat what `draw_triangle` does anyway.
-#[inline]
-pub fn may_write(target: &Target, y: [f32; 3]) -> bool {
-    if target.is_whole() {
-        return true;
+/// A triangle snapped to llvmpipe's fixed point whose pixel box (cut by the clip
+/// rectangle) is not empty and holds a row the target owns: the checks that drop most
+/// of a fine mesh's triangles, made before their shadings are.
+#[derive(Clone, Copy, Debug)]
+pub struct Placed {
+    x: [i64; 3],
+    y: [i64; 3],
+    bounds: (i64, i64, i64, i64),
+}
+
+impl Placed {
+    /// The placement of the triangle `v` in `target`, or None when it can write no
+    /// pixel there (a position not finite or too large, no pixel centre in its box, or
+    /// none of the box's rows owned by the target).
+    #[inline]
+    pub fn new(target: &Target, v: [&WinVertex; 3]) -> Option<Placed> {
+        if !v
+            .iter()
+            .all(|w| w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
+        {
+            return None;
+        }
+        let x = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
+        let y = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+        let bounds = pixel_bounds(&x, &y, &target.clip_rect())?;
+        (target.is_whole() || target.owns_any_row(bounds.2, bounds.3)).then_some(Placed {
+            x,
+            y,
+            bounds,
+        })
     }
-    let y = y.map(snap);
-    let clip = target.clip_rect();
-    let y0 = ((y[0].min(y[1]).min(y[2]) + 255) >> 8).max(clip.y0 as i64);
-    let y1 = (y[0].max(y[1]).max(y[2]) >> 8).min(clip.y1 as i64 - 1);
-    y0 <= y1 && target.owns_any_row(y0, y1)
 }
 
 /// Rasterizes one triangle. `shading[0]` shades it when front-facing, `shading[1]` when
@@ -278,14 +294,25 @@ pub fn draw_triangle(
     shading: [&Shading; 2],
     offset: Option<&PolygonOffset>,
 ) {
-    if !v
-        .iter()
-        .all(|w| w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
-    {
-        return;
+    if let Some(placed) = Placed::new(target, v) {
+        draw_placed(target, v, placed, faces, shading, offset);
     }
-    let mut x = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
-    let mut y = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+}
+
+/// Rasterizes the triangle `v` placed as `placed` (see `draw_triangle`).
+pub fn draw_placed(
+    target: &mut Target,
+    v: [&WinVertex; 3],
+    placed: Placed,
+    faces: &Faces,
+    shading: [&Shading; 2],
+    offset: Option<&PolygonOffset>,
+) {
+    let Placed {
+        mut x,
+        mut y,
+        bounds,
+    } = placed;
     let area = fixed_area(&x, &y);
     if area == 0 {
         return;
@@ -297,16 +324,10 @@ pub fn draw_triangle(
     let mut v = v;
     if area < 0 {
         // One orientation for the edge functions and, as in llvmpipe, for the attribute
-        // setup too.
+        // setup too (the pixel box does not depend on the order).
         x.swap(0, 1);
         y.swap(0, 1);
         v.swap(0, 1);
-    }
-    let Some(bounds) = pixel_bounds(&x, &y, &target.clip_rect()) else {
-        return;
-    };
-    if !target.owns_any_row(bounds.2, bounds.3) {
-        return;
     }
     let spans = Spans::new(
         [
