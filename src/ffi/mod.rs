@@ -53,6 +53,23 @@ pub(crate) fn boundary<R: Default>(what: &str, f: impl FnOnce() -> R) -> R {
     }
 }
 
+/// Lets the core use what this CPU offers beyond the x86-64 baseline: the triangle
+/// rasterizer compiled for fused multiply-add where the CPU has it (the pixels are the
+/// same; LITGL_NO_FMA=1 keeps the portable one, for comparing them). Once per process.
+pub(crate) fn use_cpu_features() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("fma") && std::env::var_os("LITGL_NO_FMA").is_none() {
+            crate::pipeline::raster::triangle::install_native_fma(|target, t| {
+                // SAFETY: installed only once the CPU was found to have FMA, the one
+                // feature `draw_placed_native` is compiled for.
+                unsafe { crate::pipeline::raster::triangle::draw_placed_native(target, t) }
+            });
+        }
+    });
+}
+
 /// The thread's current context pointer (null if none).
 #[inline]
 pub(crate) fn current_ptr() -> *mut osmesa_context {

@@ -226,6 +226,7 @@ pub extern "C" fn OSMesaCreateContextExt(
 
 /// A new context of a known `format` with the buffers of `config`, registered as live.
 pub(crate) fn create_context(format: GLenum, config: ContextConfig) -> OSMesaContext {
+    super::use_cpu_features();
     boundary("OSMesaCreateContextExt", || {
         let ctx = Box::new(osmesa_context {
             core: Context::new(config),

@@ -72,6 +72,33 @@ pub fn fma(a: f32, b: f32, c: f32) -> f32 {
     }
 }
 
+/// A fused multiply-add, for code generic over how it is computed.
+pub trait FusedMulAdd {
+    /// a·b + c with one rounding.
+    fn fma(a: f32, b: f32, c: f32) -> f32;
+}
+
+/// `fma` in double precision, on any CPU.
+pub struct Emulated;
+
+impl FusedMulAdd for Emulated {
+    #[inline(always)]
+    fn fma(a: f32, b: f32, c: f32) -> f32 {
+        fma(a, b, c)
+    }
+}
+
+/// The CPU's fused multiply-add: one instruction in code compiled for it (a library call
+/// elsewhere). The same result as `Emulated` for every normal f32 result.
+pub struct Native;
+
+impl FusedMulAdd for Native {
+    #[inline(always)]
+    fn fma(a: f32, b: f32, c: f32) -> f32 {
+        a.mul_add(b, c)
+    }
+}
+
 /// `x` rounded to the nearest integer, ties to even: `f32::round_ties_even`, which is a
 /// software library call on CPUs built for without SSE4.1 (the x86-64 baseline), done
 /// here with the FPU's own rounding: below 2^23 in magnitude, adding and subtracting 2^23
@@ -607,7 +634,14 @@ fn draw_shaded(ds: &DrawState, target: &mut fragment::Target, mode: PrimitiveMod
                     if let Some(placed) = raster::triangle::Placed::new(target, w) {
                         let offset = ds.offset[2].as_ref();
                         with_shadings(ds, &v.get(provoking).win, |sh| {
-                            raster::triangle::draw_placed(target, w, placed, &ds.faces, sh, offset)
+                            let t = raster::triangle::PlacedTriangle {
+                                v: w,
+                                placed,
+                                faces: &ds.faces,
+                                shading: sh,
+                                offset,
+                            };
+                            raster::triangle::draw_placed(target, &t)
                         });
                     }
                     return;

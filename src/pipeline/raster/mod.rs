@@ -139,23 +139,39 @@ impl<const N: usize> Spans<N> {
 
     /// Calls `span(py, x_first, x_last)` for each row's run of covered pixels, top row
     /// first.
+    // Always inlined, with one call of `span` (so that the closure is inlined too): a
+    // caller compiled for more CPU features (`triangle::draw_placed_native`) then has
+    // them in its per-pixel code.
+    #[inline(always)]
     pub fn for_each(&self, mut span: impl FnMut(i64, i64, i64)) {
         let (x0, x1, y0, y1) = self.bounds;
-        let Some(mut mask) = self.mask else {
-            for_each_span(&self.edges, self.bounds, span);
-            return;
-        };
-        let w = x1 - x0 + 1;
-        let row_bits = (1u32 << w) - 1;
+        // A small box's runs come from its mask; a larger one's are walked.
+        let mut mask = self.mask.unwrap_or(0);
+        let row_bits = (1u32 << (x1 - x0 + 1).min(31)) - 1;
+        let mut walks = self.mask.is_none().then(|| {
+            let walks: [EdgeWalk; N] =
+                std::array::from_fn(|i| EdgeWalk::new(&self.edges[i], x0, y0));
+            walks
+        });
         for py in y0..=y1 {
-            // A convex polygon's centres on one row are contiguous: one run per row.
-            let bits = mask & row_bits;
-            if bits != 0 {
-                let first = bits.trailing_zeros() as i64;
-                let last = 31 - bits.leading_zeros() as i64;
-                span(py, x0 + first, x0 + last);
+            let (lo, hi) = match &mut walks {
+                Some(walks) => row_run(walks, x0, x1),
+                None => {
+                    // A convex polygon's centres on one row are contiguous: one run per
+                    // row.
+                    let bits = mask & row_bits;
+                    mask >>= x1 - x0 + 1;
+                    if bits == 0 {
+                        continue;
+                    }
+                    let first = bits.trailing_zeros() as i64;
+                    let last = 31 - bits.leading_zeros() as i64;
+                    (x0 + first, x0 + last)
+                }
+            };
+            if lo <= hi {
+                span(py, lo, hi);
             }
-            mask >>= w;
         }
     }
 }
@@ -163,37 +179,29 @@ impl<const N: usize> Spans<N> {
 /// The largest box `Spans` tests centre by centre (its mask has a bit per pixel).
 const SMALL_BOX: i64 = 16;
 
-/// Calls `span(py, x_first, x_last)` for each row's run of pixels inside every edge,
-/// within the inclusive bounds. Runs are solved exactly from the edge functions: each
-/// edge's limit in a row is a floor division, carried from row to row as a quotient and
-/// a remainder (the dividend grows by the same amount every row), so no row divides.
-fn for_each_span<const N: usize>(
-    edges: &[Edge; N],
-    bounds: (i64, i64, i64, i64),
-    mut span: impl FnMut(i64, i64, i64),
-) {
-    let (x0, x1, y0, y1) = bounds;
-    let mut walks: [EdgeWalk; N] = std::array::from_fn(|i| EdgeWalk::new(&edges[i], x0, y0));
-    for py in y0..=y1 {
-        let mut lo = x0;
-        let mut hi = x1;
-        for w in &mut walks {
-            match w.side {
-                Side::Upper => hi = hi.min(x0 + w.q),
-                Side::Lower => lo = lo.max(x0 + w.q + 1),
-                // A row where the edge function is constant: all inside or all outside.
-                Side::Level => {
-                    if w.q <= 0 {
-                        hi = lo - 1;
-                    }
+/// The run of the current row inside every edge (empty when lo > hi), within columns
+/// x0..=x1, and steps the walks to the next row. Runs are solved exactly from the edge
+/// functions: each edge's limit in a row is a floor division, carried from row to row as
+/// a quotient and a remainder (the dividend grows by the same amount every row), so no
+/// row divides.
+#[inline(always)]
+fn row_run<const N: usize>(walks: &mut [EdgeWalk; N], x0: i64, x1: i64) -> (i64, i64) {
+    let mut lo = x0;
+    let mut hi = x1;
+    for w in walks {
+        match w.side {
+            Side::Upper => hi = hi.min(x0 + w.q),
+            Side::Lower => lo = lo.max(x0 + w.q + 1),
+            // A row where the edge function is constant: all inside or all outside.
+            Side::Level => {
+                if w.q <= 0 {
+                    hi = lo - 1;
                 }
             }
-            w.next_row();
         }
-        if lo <= hi {
-            span(py, lo, hi);
-        }
+        w.next_row();
     }
+    (lo, hi)
 }
 
 /// Which limit an edge puts on a row's run.
@@ -306,7 +314,12 @@ mod tests {
                 }
             };
             if walk {
-                for_each_span(edges, bounds, push);
+                let walked = Spans {
+                    edges: *edges,
+                    bounds,
+                    mask: None,
+                };
+                walked.for_each(push);
             } else {
                 Spans::new(*edges, bounds).for_each(push);
             }

@@ -17,7 +17,7 @@ use super::{Edge, MAX_COORD, Spans, pixel_bounds};
 use crate::enums::CullFaceMode;
 use crate::pipeline::fragment::{Target, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
-use crate::pipeline::{PolygonOffset, fma, round_even};
+use crate::pipeline::{Emulated, FusedMulAdd, Native, PolygonOffset, round_even};
 
 /// Snaps a window coordinate to 24.8 fixed point with the pixel centre at 0.
 #[inline]
@@ -53,7 +53,13 @@ impl FloatPlane {
     /// The value at pixel (px, py), as llvmpipe's fragment code evaluates it.
     #[inline]
     pub fn at(&self, px: f32, py: f32) -> f32 {
-        fma(self.dady, py, fma(self.dadx, px, self.a0))
+        self.at_with::<Emulated>(px, py)
+    }
+
+    /// `at` with the fused multiply-add of `F`.
+    #[inline(always)]
+    pub fn at_with<F: FusedMulAdd>(&self, px: f32, py: f32) -> f32 {
+        F::fma(self.dady, py, F::fma(self.dadx, px, self.a0))
     }
 }
 
@@ -64,9 +70,9 @@ struct DepthPlane {
 }
 
 impl DepthPlane {
-    #[inline]
-    fn at(&self, px: f32, py: f32) -> f32 {
-        self.plane.at(px, py) + self.offset
+    #[inline(always)]
+    fn at<F: FusedMulAdd>(&self, px: f32, py: f32) -> f32 {
+        self.plane.at_with::<F>(px, py) + self.offset
     }
 }
 
@@ -179,9 +185,9 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
         match *self.shading {
             Shading::Flat(_, cf) => cf,
             Shading::Smooth { secondary, .. } => {
-                let c = channels_at(&self.planes[..4], fx, fy, oow);
+                let c = channels_at::<Emulated>(&self.planes[..4], fx, fy, oow);
                 if secondary.is_some() {
-                    let s = channels_at(&self.planes[4..8], fx, fy, oow);
+                    let s = channels_at::<Emulated>(&self.planes[4..8], fx, fy, oow);
                     [c[0] + s[0], c[1] + s[1], c[2] + s[2], c[3] + s[3]]
                 } else {
                     c
@@ -201,13 +207,38 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
 /// factor `oow`; written out, as it runs per pixel and the generic array builders are
 /// not always inlined.
 #[inline(always)]
-fn channels_at(p: &[FloatPlane], fx: f32, fy: f32, oow: f32) -> [f32; 4] {
+fn channels_at<F: FusedMulAdd>(p: &[FloatPlane], fx: f32, fy: f32, oow: f32) -> [f32; 4] {
     [
-        p[0].at(fx, fy) * oow,
-        p[1].at(fx, fy) * oow,
-        p[2].at(fx, fy) * oow,
-        p[3].at(fx, fy) * oow,
+        p[0].at_with::<F>(fx, fy) * oow,
+        p[1].at_with::<F>(fx, fy) * oow,
+        p[2].at_with::<F>(fx, fy) * oow,
+        p[3].at_with::<F>(fx, fy) * oow,
     ]
+}
+
+/// A smooth triangle's colour: the planes of 1/w and of the colour channels over w.
+struct SmoothColor {
+    q: FloatPlane,
+    prim: [FloatPlane; 4],
+    sec: Option<[FloatPlane; 4]>,
+}
+
+impl SmoothColor {
+    /// The colour at pixel (fx, fy) in 8 bits, and its alpha before the conversion.
+    // Per pixel, and inlined into callers compiled for FMA (a closure was not).
+    #[inline(always)]
+    fn at<F: FusedMulAdd>(&self, fx: f32, fy: f32) -> ([u8; 4], f32) {
+        let oow = 1.0 / self.q.at_with::<F>(fx, fy);
+        let p = channels_at::<F>(&self.prim, fx, fy, oow);
+        let c = match &self.sec {
+            Some(sec) => {
+                let s = channels_at::<F>(sec, fx, fy, oow);
+                [p[0] + s[0], p[1] + s[1], p[2] + s[2], p[3] + s[3]]
+            }
+            None => p,
+        };
+        (unorm8x4(c), c[3])
+    }
 }
 
 /// What decides a triangle's facing and its fate.
@@ -295,19 +326,78 @@ pub fn draw_triangle(
     offset: Option<&PolygonOffset>,
 ) {
     if let Some(placed) = Placed::new(target, v) {
-        draw_placed(target, v, placed, faces, shading, offset);
+        draw_placed(
+            target,
+            &PlacedTriangle {
+                v,
+                placed,
+                faces,
+                shading,
+                offset,
+            },
+        );
     }
 }
 
-/// Rasterizes the triangle `v` placed as `placed` (see `draw_triangle`).
-pub fn draw_placed(
-    target: &mut Target,
-    v: [&WinVertex; 3],
-    placed: Placed,
-    faces: &Faces,
-    shading: [&Shading; 2],
-    offset: Option<&PolygonOffset>,
-) {
+/// A placed triangle and how to draw it (the arguments of `draw_triangle`).
+pub struct PlacedTriangle<'a, 's> {
+    /// The window vertices.
+    pub v: [&'a WinVertex; 3],
+    /// Their placement (`Placed::new`).
+    pub placed: Placed,
+    /// Culling and facing.
+    pub faces: &'a Faces,
+    /// The front and back shadings.
+    pub shading: [&'a Shading<'s>; 2],
+    /// GL_POLYGON_OFFSET_FILL's offset, when enabled.
+    pub offset: Option<&'a PolygonOffset>,
+}
+
+/// Rasterizes a placed triangle (see `draw_triangle`).
+pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
+    match NATIVE_FMA.get() {
+        Some(native) => native(target, t),
+        None => draw_placed_with::<Emulated>(target, t),
+    }
+}
+
+/// `draw_placed` for a CPU with fused multiply-add: the same code compiled with the
+/// instruction, whose result is the emulation's (`crate::pipeline::fma`).
+///
+/// # Safety
+/// Only on a CPU with FMA (running it elsewhere is undefined): `install_native_fma`'s
+/// caller checks before it installs it.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+pub fn draw_placed_native(target: &mut Target, t: &PlacedTriangle) {
+    draw_placed_with::<Native>(target, t)
+}
+
+/// The signature of `draw_placed`.
+pub type DrawPlaced = for<'t, 'f, 'r, 'a, 's> fn(&'t mut Target<'f>, &'r PlacedTriangle<'a, 's>);
+
+/// The rasterizer `draw_placed` uses instead of its portable one, once installed.
+static NATIVE_FMA: std::sync::OnceLock<DrawPlaced> = std::sync::OnceLock::new();
+
+/// Makes `draw_placed` use `f`, a rasterizer that draws the pixels it would draw (the
+/// C boundary installs `draw_placed_native` where the CPU has FMA). The first
+/// installation stays.
+pub fn install_native_fma(f: DrawPlaced) {
+    let _ = NATIVE_FMA.set(f);
+}
+
+/// The rasterizer of `draw_placed`, with `F`'s fused multiply-add in the per-pixel
+/// evaluation of the planes (inlined whole, so that a caller compiled for FMA has it
+/// in every loop).
+#[inline(always)]
+fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
+    let &PlacedTriangle {
+        v,
+        placed,
+        faces,
+        shading,
+        offset,
+    } = t;
     let Placed {
         mut x,
         mut y,
@@ -351,7 +441,7 @@ pub fn draw_placed(
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     // A plane with zero slopes evaluates to its a0 exactly at every pixel
     // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
-    let z_const = z.plane.is_constant().then(|| z.at(0.0, 0.0));
+    let z_const = z.plane.is_constant().then(|| z.at::<F>(0.0, 0.0));
     if target.state.fog.is_some() || matches!(shading, Shading::PerFragment(..)) {
         float_color_triangle(target, v, &setup, &z, shading, &spans);
         return;
@@ -372,18 +462,8 @@ pub fn draw_placed(
             let constant = q.is_constant()
                 && prim.iter().all(FloatPlane::is_constant)
                 && sec.iter().flatten().all(FloatPlane::is_constant);
-            let color_at = |fx: f32, fy: f32| -> ([u8; 4], f32) {
-                let oow = 1.0 / q.at(fx, fy);
-                let p = channels_at(&prim, fx, fy, oow);
-                let c = match &sec {
-                    Some(sec) => {
-                        let s = channels_at(sec, fx, fy, oow);
-                        [p[0] + s[0], p[1] + s[1], p[2] + s[2], p[3] + s[3]]
-                    }
-                    None => p,
-                };
-                (unorm8x4(c), c[3])
-            };
+            let smooth = SmoothColor { q, prim, sec };
+            let color_at = |fx: f32, fy: f32| smooth.at::<F>(fx, fy);
             if constant {
                 let (c, a) = color_at(0.0, 0.0);
                 if !target.state.alpha_passes(a) {
@@ -405,10 +485,10 @@ pub fn draw_placed(
                         }
                         if alpha_tested {
                             let (c, a) = color_at(fx, fy);
-                            if row.alpha_passes(a) && row.stencil_depth_test(x, z.at(fx, fy)) {
+                            if row.alpha_passes(a) && row.stencil_depth_test(x, z.at::<F>(fx, fy)) {
                                 row.write_color(x, c);
                             }
-                        } else if row.stencil_depth_test(x, z.at(fx, fy)) {
+                        } else if row.stencil_depth_test(x, z.at::<F>(fx, fy)) {
                             // Without the alpha test only the fragments that survive the
                             // depth test need their colour (the same value: a pure
                             // function of the pixel).
@@ -433,7 +513,7 @@ pub fn draw_placed(
                     let fy = py as f32;
                     for px in x0..=x1 {
                         if row.stipple_passes(px as usize)
-                            && row.stencil_depth_test(px as usize, z.at(px as f32, fy))
+                            && row.stencil_depth_test(px as usize, z.at::<F>(px as f32, fy))
                         {
                             row.write_color(px as usize, c);
                         }
@@ -479,7 +559,9 @@ fn float_color_triangle(
                 Some((f, p)) => f.apply(c, p.at(fx, fy) * oow),
                 None => c,
             };
-            if row.alpha_passes(c[3]) && row.stencil_depth_test(px as usize, z.at(fx, fy)) {
+            if row.alpha_passes(c[3])
+                && row.stencil_depth_test(px as usize, z.at::<Emulated>(fx, fy))
+            {
                 row.write_color(px as usize, unorm8x4(c));
             }
         }
