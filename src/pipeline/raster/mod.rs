@@ -60,6 +60,9 @@ fn div_floor(a: i64, b: i64) -> i64 {
 }
 
 /// The pixel rectangle (inclusive bounds) spanned by fixed-point coordinates, cut by `clip`.
+// Inlined: returned through memory, its four words were read back as two (perf put a
+// tenth of the triangle loop's samples on that wait).
+#[inline(always)]
 pub fn pixel_bounds<const N: usize>(
     xs: &[i64; N],
     ys: &[i64; N],
