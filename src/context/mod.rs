@@ -310,6 +310,36 @@ impl Context {
         });
     }
 
+    /// glVertex3f's common case, done without a call: a vertex between glBegin and
+    /// glEnd while no display list is compiled, with room in the batch (or any vertex
+    /// outside glBegin/glEnd, which is ignored). False, with nothing done, when the call
+    /// must take `vertex`.
+    #[inline(always)]
+    pub fn vertex3_fast(&mut self, x: f32, y: f32, z: f32) -> bool {
+        if self.lists.recording() {
+            return false;
+        }
+        if self.batch.open_mode().is_none() {
+            return true;
+        }
+        self.batch.push_within_capacity(BatchVertex {
+            position: Vec4::new(x, y, z, 1.0),
+            color: self.state.current.color,
+            normal: self.state.current.normal,
+        })
+    }
+
+    /// glNormal3f's common case (no display list compiled), done without a call; false,
+    /// with nothing done, when the call must take `normal`.
+    #[inline(always)]
+    pub fn normal_fast(&mut self, x: f32, y: f32, z: f32) -> bool {
+        if self.lists.recording() {
+            return false;
+        }
+        self.state.current.normal = Vec3A::new(x, y, z);
+        true
+    }
+
     /// glColor4f (integer forms are converted by `color_from_*` first).
     #[inline]
     pub fn color(&mut self, r: f32, g: f32, b: f32, a: f32) {

@@ -10,7 +10,7 @@
 
 use std::os::raw::{c_char, c_void};
 
-use super::{read_array, with_current, write_array};
+use super::{current_core, read_array, with_current, write_array};
 use crate::consts::*;
 use crate::context::ArrayVertex;
 use crate::context::color_conv as cc;
@@ -139,6 +139,19 @@ pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
 /// Specifies a vertex.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
+    // The call most programs make most often: its common case is taken without the
+    // panic boundary (it cannot panic: field reads and a push within capacity).
+    if let Some(c) = current_core()
+        && c.vertex3_fast(x, y, z)
+    {
+        return;
+    }
+    vertex3f_general(x, y, z)
+}
+
+#[cold]
+#[inline(never)]
+fn vertex3f_general(x: GLfloat, y: GLfloat, z: GLfloat) {
     with_current("glVertex3f", |c| c.vertex(x, y, z, 1.0))
 }
 
@@ -302,6 +315,18 @@ pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
 /// Sets the current normal.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
+    // As glVertex3f: the common case without the panic boundary.
+    if let Some(c) = current_core()
+        && c.normal_fast(nx, ny, nz)
+    {
+        return;
+    }
+    normal3f_general(nx, ny, nz)
+}
+
+#[cold]
+#[inline(never)]
+fn normal3f_general(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
     with_current("glNormal3f", |c| c.normal(nx, ny, nz))
 }
 

@@ -222,6 +222,16 @@ pub(crate) fn with_current<R: Default>(what: &str, f: impl FnOnce(&mut Context) 
     }
 }
 
+/// The current context, for an entry point's common case that cannot panic (the
+/// general case goes through `with_current`); None without one.
+#[inline(always)]
+pub(crate) fn current_core<'a>() -> Option<&'a mut Context> {
+    let p = current_ptr();
+    // SAFETY: as in `with_current`: a non-null current pointer refers to a live context,
+    // current on this thread only, and the caller holds the borrow only for the call.
+    (!p.is_null()).then(|| unsafe { &mut (*p).core })
+}
+
 /// Reads `N` values from a C array, or None for a NULL pointer.
 ///
 /// # Safety

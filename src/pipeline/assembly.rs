@@ -135,6 +135,17 @@ impl Batch {
         self.vertices.push(v);
     }
 
+    /// Adds a vertex if there is room for it without growing; false (and nothing
+    /// added) when there is not.
+    #[inline(always)]
+    pub fn push_within_capacity(&mut self, v: BatchVertex) -> bool {
+        let room = self.vertices.len() < self.vertices.capacity();
+        if room {
+            self.vertices.push(v);
+        }
+        room
+    }
+
     /// Before glEnd of a GL_QUADS primitive drawn from a display list: rewrites its quads
     /// (a, b, c, d) as the triangles (a, b, d), (b, c, d), as Mesa's display-list vertex
     /// buffers draw them. Left as it is when a glMaterial call falls inside it.
