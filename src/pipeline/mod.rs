@@ -266,7 +266,8 @@ impl DrawState {
 #[derive(Debug, Default)]
 pub struct Scratch {
     shaded: Vec<ShadedVertex>,
-    /// For each batch vertex, the slot of `shaded` that holds it.
+    /// For each batch vertex, the slot of `shaded` that holds it (a u32: a batch of 2^32
+    /// vertices would hold 192 GiB of them, far beyond what one can be given).
     map: Vec<u32>,
     /// For each position of an indexed draw, the slot of `shaded` that holds it.
     indexed_map: Vec<u32>,

@@ -255,7 +255,7 @@ pub fn shade_vertices(
     let Some(lit) = &ds.lighting else {
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
-        let mut cache = VertexCache::new(vertices.len());
+        let mut cache = VertexCache::for_batch(batch, vertices.len());
         for (offset, v) in vertices.iter().enumerate() {
             let key = VertexCache::key(v);
             if let Some(hit) = cache.get(&key) {
@@ -289,7 +289,7 @@ pub fn shade_vertices(
     // shaded once: shading is a pure function of the vertex and the materials, so a
     // small cache keyed by the vertex's exact bits changes no result. It is dropped at
     // every material change.
-    let mut cache = VertexCache::new(vertices.len());
+    let mut cache = VertexCache::for_batch(batch, vertices.len());
     for (offset, v) in vertices.iter().enumerate() {
         let index = range.start + offset;
         while next_change < changes.len() && changes[next_change].vertex <= index {
@@ -353,6 +353,9 @@ pub fn shade_vertices(
 struct VertexCache {
     entries: Vec<([u32; 11], u32)>,
     bits: u32,
+    /// False for a batch whose vertices are distinct already (an indexed draw's): then
+    /// nothing is looked up or kept.
+    on: bool,
 }
 
 impl VertexCache {
@@ -375,7 +378,21 @@ impl VertexCache {
         VertexCache {
             entries: vec![([0; 11], Self::EMPTY); 1 << bits],
             bits,
+            on: true,
         }
+    }
+
+    /// The cache for a run of `len` vertices of `batch`: none for an indexed draw, whose
+    /// distinct elements were found before (`Batch::push_indexed`).
+    fn for_batch(batch: &Batch, len: usize) -> VertexCache {
+        if batch.elements().is_some() {
+            return VertexCache {
+                entries: Vec::new(),
+                bits: 0,
+                on: false,
+            };
+        }
+        VertexCache::new(len)
     }
 
     fn key(v: &BatchVertex) -> [u32; 11] {
@@ -403,6 +420,9 @@ impl VertexCache {
     /// Where in the output a vertex with this key was shaded, if the cache holds it.
     #[inline(always)]
     fn get(&self, key: &[u32; 11]) -> Option<usize> {
+        if !self.on {
+            return None;
+        }
         let (k, at) = &self.entries[self.slot(key)];
         // All eleven words compared without a branch per word (an or of the xors).
         let differ = k.iter().zip(key).fold(0, |d, (a, b)| d | (a ^ b));
@@ -411,6 +431,9 @@ impl VertexCache {
 
     #[inline(always)]
     fn put(&mut self, key: [u32; 11], at: usize) {
+        if !self.on {
+            return;
+        }
         // An index that does not fit (never: runs are far shorter) is simply not cached.
         if let Ok(at) = u32::try_from(at) {
             let slot = self.slot(&key);
