@@ -295,24 +295,33 @@ pub struct Placed {
 
 impl Placed {
     /// The placement of the triangle `v` in `target`, or None when it can write no
-    /// pixel there (a position not finite or too large, no pixel centre in its box, or
-    /// none of the box's rows owned by the target).
+    /// pixel there (a position not finite or too large, a zero area, no pixel centre in
+    /// its box, or none of the box's rows owned by the target). The rows come first:
+    /// with several threads, most triangles are another thread's.
     #[inline]
     pub fn new(target: &Target, v: [&WinVertex; 3]) -> Option<Placed> {
-        if !v
-            .iter()
-            .all(|w| w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
-        {
+        // (NaN fails the comparison.)
+        if !v.iter().all(|w| w.y.abs() < MAX_COORD) {
+            return None;
+        }
+        let y = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+        let clip = target.clip_rect();
+        // The rows of pixel centres in the box, as `pixel_bounds` finds them.
+        let y0 = ((y[0].min(y[1]).min(y[2]) + 255) >> 8).max(clip.y0 as i64);
+        let y1 = (y[0].max(y[1]).max(y[2]) >> 8).min(clip.y1 as i64 - 1);
+        if y0 > y1 || !(target.is_whole() || target.owns_any_row(y0, y1)) {
+            return None;
+        }
+        if !v.iter().all(|w| w.is_finite() && w.x.abs() < MAX_COORD) {
             return None;
         }
         let x = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
-        let y = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
-        let bounds = pixel_bounds(&x, &y, &target.clip_rect())?;
-        (target.is_whole() || target.owns_any_row(bounds.2, bounds.3)).then_some(Placed {
-            x,
-            y,
-            bounds,
-        })
+        // Triangles of zero fixed-point area are dropped (whatever their box).
+        if fixed_area(&x, &y) == 0 {
+            return None;
+        }
+        let bounds = pixel_bounds(&x, &y, &clip)?;
+        Some(Placed { x, y, bounds })
     }
 }
 
