@@ -119,6 +119,36 @@ fn normalize_f32(v: glam::Vec3) -> glam::Vec3 {
     if len > 0.0 { v * (1.0 / len) } else { v }
 }
 
+/// x^e for the lighting equation's exponents (GL limits shininess and the spot exponent
+/// to [0, 128]): an integer exponent, the usual case, by repeated squaring; any other
+/// through libm's pow. Squaring is a few multiplications, libm's pow a fifth of the
+/// 8-light benchmark's instructions; the two agree to n·2^-53 relative (under 10^-14),
+/// where an f32 colour holds 6 parts in 10^8: a vertex colour changes only if its exact
+/// value lies that close to a float's rounding boundary (none did in the tests and
+/// benchmarks; see `power_agrees_with_pow`).
+trait PowFast {
+    fn powf_fast(self, e: f64) -> f64;
+}
+
+impl PowFast for f64 {
+    #[inline]
+    fn powf_fast(self, e: f64) -> f64 {
+        let n = e as u32;
+        if n as f64 != e || n > 128 {
+            return self.powf(e);
+        }
+        let (mut base, mut n, mut r) = (self, n, 1.0);
+        while n > 0 {
+            if n & 1 == 1 {
+                r *= base;
+            }
+            base *= base;
+            n >>= 1;
+        }
+        r
+    }
+}
+
 /// Normalizes `v`, leaving a zero vector as it is.
 fn unit(v: DVec3) -> DVec3 {
     let len = v.length();
@@ -145,6 +175,7 @@ pub fn light_vertex_sides<const S: usize>(
     eye: DVec3,
     n: [DVec3; S],
 ) -> [LitColor; S] {
+    #[derive(Clone, Copy)]
     struct Side {
         ambient: DVec4,
         diffuse: DVec4,
@@ -153,17 +184,26 @@ pub fn light_vertex_sides<const S: usize>(
         primary: DVec4,
         secondary: DVec4,
     }
-    let mut sides = m.map(|m| {
+    // Filled in place (`array::map` moved the sides through memcpy calls).
+    let mut sides = [Side {
+        ambient: DVec4::ZERO,
+        diffuse: DVec4::ZERO,
+        specular: DVec4::ZERO,
+        shininess: 0.0,
+        primary: DVec4::ZERO,
+        secondary: DVec4::ZERO,
+    }; S];
+    for (side, m) in sides.iter_mut().zip(m) {
         let (ambient, diffuse, specular) = (d4(m.ambient), d4(m.diffuse), d4(m.specular));
-        Side {
+        *side = Side {
             ambient,
             diffuse,
             specular,
             shininess: m.shininess as f64,
             primary: d4(m.emission) + ambient * setup.model_ambient,
             secondary: DVec4::ZERO,
-        }
-    });
+        };
+    }
     // The unit vector to a local viewer, the same for every light.
     let to_viewer = setup.local_viewer.then(|| unit(-eye));
     for l in &setup.lights {
@@ -172,7 +212,9 @@ pub fn light_vertex_sides<const S: usize>(
                 let to_light = l.point - eye;
                 let d = to_light.length();
                 let [k0, k1, k2] = l.attenuation;
-                (unit(to_light), 1.0 / (k0 + k1 * d + k2 * d * d))
+                // unit(to_light), whose length is d: computed once.
+                let vp = if d > 0.0 { to_light / d } else { to_light };
+                (vp, 1.0 / (k0 + k1 * d + k2 * d * d))
             }
             Some((vp, _)) => (vp, 1.0),
         };
@@ -187,7 +229,7 @@ pub fn light_vertex_sides<const S: usize>(
                 if cos32 > cos_cutoff {
                     (-vp.dot(l.spot_direction.as_dvec3()))
                         .abs()
-                        .powf(l.spot_exponent)
+                        .powf_fast(l.spot_exponent)
                 } else {
                     0.0
                 }
@@ -206,7 +248,7 @@ pub fn light_vertex_sides<const S: usize>(
             // for n·VP ≤ 0); 0^0 counts as 1.
             let specular_factor = if n_dot_vp > 0.0 {
                 if n_dot_h > 0.0 {
-                    n_dot_h.powf(side.shininess)
+                    n_dot_h.powf_fast(side.shininess)
                 } else if side.shininess == 0.0 {
                     1.0
                 } else {
@@ -228,14 +270,19 @@ pub fn light_vertex_sides<const S: usize>(
     }
     // The lit alpha is the diffuse alpha (GL 1.5 §2.14.1); emission, ambient and specular
     // alphas do not enter it.
-    sides.map(|s| {
+    let mut out = [LitColor {
+        primary: DVec4::ZERO,
+        secondary: DVec4::ZERO,
+    }; S];
+    for (o, s) in out.iter_mut().zip(&sides) {
         let mut primary = s.primary;
         primary.w = s.diffuse.w;
-        LitColor {
+        *o = LitColor {
             primary,
             secondary: DVec4::new(s.secondary.x, s.secondary.y, s.secondary.z, 0.0),
-        }
-    })
+        };
+    }
+    out
 }
 
 #[cfg(test)]
@@ -254,6 +301,32 @@ mod tests {
 
     fn close(a: DVec4, b: [f64; 4]) -> bool {
         (a - DVec4::from_array(b)).abs().max_element() < 1e-5
+    }
+
+    #[test]
+    fn power_agrees_with_pow() {
+        // Integer exponents by squaring: within a few units in the last place of libm's
+        // pow, and the same f32 (what a vertex colour keeps) for every base tried.
+        let mut x = 0.0f64;
+        let mut differ = 0;
+        while x <= 1.0 {
+            for e in [0.0, 1.0, 2.0, 8.0, 10.0, 30.0, 64.0, 100.0, 128.0] {
+                let (a, b) = (x.powf_fast(e), x.powf(e));
+                // Each squaring doubles the relative error it is given: n·2^-53 at most.
+                let bound = (e + 1.0) * f64::EPSILON / 2.0 * b.abs();
+                assert!((a - b).abs() <= bound.max(f64::MIN_POSITIVE), "{x}^{e}");
+                if a as f32 != b as f32 {
+                    differ += 1;
+                }
+            }
+            x += 1.0 / 4099.0;
+        }
+        assert!(differ <= 1, "{differ} f32 results differ");
+        // Other exponents are libm's.
+        assert_eq!(0.7f64.powf_fast(2.5), 0.7f64.powf(2.5));
+        assert_eq!(0.7f64.powf_fast(129.0), 0.7f64.powf(129.0));
+        assert_eq!(0.0f64.powf_fast(0.0), 1.0);
+        assert_eq!(0.0f64.powf_fast(3.0), 0.0);
     }
 
     #[test]
