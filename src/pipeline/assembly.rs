@@ -232,7 +232,12 @@ impl Batch {
                 m
             }
         };
-        if !self.elements.is_empty() {
+        if self.elements.is_empty() {
+            // Nothing to draw (fewer than four elements of quads): no vertex may stay
+            // behind in the batch either (the next draw's constant colour is its first
+            // vertex's).
+            self.vertices.clear();
+        } else {
             self.draws.push(Draw {
                 mode,
                 start: 0,
@@ -550,6 +555,10 @@ mod tests {
         }
         let mut empty = Batch::default();
         empty.push_indexed(PrimitiveMode::Triangles, distinct.map(v), &[]);
-        assert!(empty.is_empty());
+        assert!(empty.is_empty() && empty.vertices().is_empty());
+        // Three elements of quads make no quad, and leave no vertex behind.
+        let mut none = Batch::default();
+        none.push_indexed(PrimitiveMode::Quads, distinct.map(v), &[0, 1, 2]);
+        assert!(none.is_empty() && none.vertices().is_empty());
     }
 }
