@@ -303,11 +303,17 @@ impl Context {
         if self.batch.open_mode().is_none() {
             return;
         }
-        self.batch.push(BatchVertex {
-            position: Vec4::new(x, y, z, w),
+        self.batch.push(self.current_vertex(Vec4::new(x, y, z, w)));
+    }
+
+    /// A vertex at `position` with the current colour and normal.
+    #[inline(always)]
+    fn current_vertex(&self, position: Vec4) -> BatchVertex {
+        BatchVertex {
+            position,
             color: self.state.current.color,
             normal: self.state.current.normal,
-        });
+        }
     }
 
     /// glVertex3f's common case, done without a call: a vertex between glBegin and
@@ -322,11 +328,8 @@ impl Context {
         if self.batch.open_mode().is_none() {
             return true;
         }
-        self.batch.push_within_capacity(BatchVertex {
-            position: Vec4::new(x, y, z, 1.0),
-            color: self.state.current.color,
-            normal: self.state.current.normal,
-        })
+        let v = self.current_vertex(Vec4::new(x, y, z, 1.0));
+        self.batch.push_within_capacity(v)
     }
 
     /// glNormal3f's common case (no display list compiled), done without a call; false,
@@ -336,7 +339,7 @@ impl Context {
         if self.lists.recording() {
             return false;
         }
-        self.state.current.normal = Vec3A::new(x, y, z);
+        self.set_normal(x, y, z);
         true
     }
 
@@ -362,6 +365,11 @@ impl Context {
     #[inline]
     pub fn normal(&mut self, x: f32, y: f32, z: f32) {
         record!(self, Command::Normal([x, y, z]));
+        self.set_normal(x, y, z);
+    }
+
+    #[inline(always)]
+    fn set_normal(&mut self, x: f32, y: f32, z: f32) {
         // A 16-byte vector, written with one store: glVertex reads it back whole, and a
         // read that spans several narrower stores waits until they retire.
         self.state.current.normal = Vec3A::new(x, y, z);

@@ -596,19 +596,18 @@ fn draw_shaded(ds: &DrawState, target: &mut fragment::Target, mode: PrimitiveMod
             // (polygon mode, offset) is active: draw_pt_fetch_shade_pipeline_llvm.c.
             // Only quads are split differently on the two paths, so only their draws
             // look at every vertex's clip mask (a pass over the draw's shaded vertices).
+            let filled = !ds.needs_pipeline();
             let splits_by_path = matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
-            let path =
-                if splits_by_path && (ds.needs_pipeline() || v.iter().any(|s| s.clip_mask != 0)) {
-                    assembly::Path::Pipeline
-                } else {
-                    assembly::Path::Direct
-                };
+            let path = if splits_by_path && (!filled || v.iter().any(|s| s.clip_mask != 0)) {
+                assembly::Path::Pipeline
+            } else {
+                assembly::Path::Direct
+            };
             // The line stipple of polygon edges starts again at every triangle but the
             // second of a quad and all but the first of a polygon (Mesa's decomposition
             // flags, `draw_decompose_tmp.h`).
             let mut stipple = 0.0f32;
             let mut index = 0usize;
-            let filled = !ds.needs_pipeline();
             assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
                 let reset = match mode {
                     PrimitiveMode::Quads | PrimitiveMode::QuadStrip => index.is_multiple_of(2),

@@ -352,10 +352,9 @@ pub fn shade_vertices(
 /// rather than from fresh pages, and is cheap to clear).
 struct VertexCache {
     entries: Vec<([u32; 11], u32)>,
+    /// (No entries: the cache is off, for a batch whose vertices are distinct already,
+    /// an indexed draw's; nothing is looked up or kept.)
     bits: u32,
-    /// False for a batch whose vertices are distinct already (an indexed draw's): then
-    /// nothing is looked up or kept.
-    on: bool,
 }
 
 impl VertexCache {
@@ -378,7 +377,6 @@ impl VertexCache {
         VertexCache {
             entries: vec![([0; 11], Self::EMPTY); 1 << bits],
             bits,
-            on: true,
         }
     }
 
@@ -389,7 +387,6 @@ impl VertexCache {
             return VertexCache {
                 entries: Vec::new(),
                 bits: 0,
-                on: false,
             };
         }
         VertexCache::new(len)
@@ -420,7 +417,7 @@ impl VertexCache {
     /// Where in the output a vertex with this key was shaded, if the cache holds it.
     #[inline(always)]
     fn get(&self, key: &[u32; 11]) -> Option<usize> {
-        if !self.on {
+        if self.entries.is_empty() {
             return None;
         }
         let (k, at) = &self.entries[self.slot(key)];
@@ -431,7 +428,7 @@ impl VertexCache {
 
     #[inline(always)]
     fn put(&mut self, key: [u32; 11], at: usize) {
-        if !self.on {
+        if self.entries.is_empty() {
             return;
         }
         // An index that does not fit (never: runs are far shorter) is simply not cached.

@@ -75,14 +75,21 @@ pub fn pixel_bounds<const N: usize>(
         min_y = min_y.min(ys[i]);
         max_y = max_y.max(ys[i]);
     }
-    // Pixel centres sit at multiples of 256: the first centre at or after the minimum,
-    // ceil(min / 256), and the last at or before the maximum, floor(max / 256) (an
-    // arithmetic shift floors).
-    let x0 = ((min_x + 255) >> 8).max(clip.x0 as i64);
-    let x1 = (max_x >> 8).min(clip.x1 as i64 - 1);
-    let y0 = ((min_y + 255) >> 8).max(clip.y0 as i64);
-    let y1 = (max_y >> 8).min(clip.y1 as i64 - 1);
+    let (x0, x1) = centres(min_x, max_x, clip.x0, clip.x1);
+    let (y0, y1) = centres(min_y, max_y, clip.y0, clip.y1);
     (x0 <= x1 && y0 <= y1).then_some((x0, x1, y0, y1))
+}
+
+/// The pixel centres (inclusive; empty when first > last) from fixed-point `min` to
+/// `max`, cut to the clip range lo..hi. Centres sit at multiples of 256: the first at or
+/// after the minimum, ceil(min / 256), the last at or before the maximum,
+/// floor(max / 256) (an arithmetic shift floors).
+#[inline(always)]
+pub fn centres(min: i64, max: i64, lo: i32, hi: i32) -> (i64, i64) {
+    (
+        ((min + 255) >> 8).max(lo as i64),
+        (max >> 8).min(hi as i64 - 1),
+    )
 }
 
 /// The pixels a convex polygon covers within inclusive bounds, row by row.

@@ -13,7 +13,7 @@
 //! correct: the planes hold c/w, and the colour is (c/w)·(1/(1/w)), with the reciprocal a
 //! true division. Depth is a plane of window z, evaluated the same way.
 
-use super::{Edge, MAX_COORD, Spans, pixel_bounds};
+use super::{Edge, MAX_COORD, Spans, centres};
 use crate::enums::CullFaceMode;
 use crate::pipeline::fragment::{Target, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
@@ -306,9 +306,13 @@ impl Placed {
         }
         let y = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
         let clip = target.clip_rect();
-        // The rows of pixel centres in the box, as `pixel_bounds` finds them.
-        let y0 = ((y[0].min(y[1]).min(y[2]) + 255) >> 8).max(clip.y0 as i64);
-        let y1 = (y[0].max(y[1]).max(y[2]) >> 8).min(clip.y1 as i64 - 1);
+        // The box of `pixel_bounds`, rows first.
+        let (y0, y1) = centres(
+            y[0].min(y[1]).min(y[2]),
+            y[0].max(y[1]).max(y[2]),
+            clip.y0,
+            clip.y1,
+        );
         if y0 > y1 || !(target.is_whole() || target.owns_any_row(y0, y1)) {
             return None;
         }
@@ -320,8 +324,17 @@ impl Placed {
         if fixed_area(&x, &y) == 0 {
             return None;
         }
-        let bounds = pixel_bounds(&x, &y, &clip)?;
-        Some(Placed { x, y, bounds })
+        let (x0, x1) = centres(
+            x[0].min(x[1]).min(x[2]),
+            x[0].max(x[1]).max(x[2]),
+            clip.x0,
+            clip.x1,
+        );
+        (x0 <= x1).then_some(Placed {
+            x,
+            y,
+            bounds: (x0, x1, y0, y1),
+        })
     }
 }
 
