@@ -5,6 +5,10 @@
 //! changed, so an unchanged tree stays untouched. With CI set, include/ is never written:
 //! the header test then fails if the committed headers are stale.
 
+// Without the `header` feature (the fuzz crate's build) only the procs table is made,
+// and the headers' texts below go unused.
+#![cfg_attr(not(feature = "header"), allow(dead_code))]
+
 use std::fs;
 use std::path::{Path, PathBuf};
 
@@ -117,6 +121,7 @@ const HEADERS: &[Header] = &[
     },
 ];
 
+#[cfg(feature = "header")]
 fn generate(h: &Header, out: &Path) -> String {
     let mut config = cbindgen::Config {
         language: cbindgen::Language::C,
@@ -201,6 +206,16 @@ fn main() {
     println!("cargo:rerun-if-changed=src/glut/consts.rs");
     println!("cargo:rerun-if-env-changed=CI");
     procs_table(&out);
+    #[cfg(feature = "header")]
+    headers(&gen_dir);
+    // The soname lets programs linked with -llitgl find the library by name at run time.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,liblitgl.so");
+}
+
+/// Writes the headers into OUT_DIR/include/GL and, where their text changed (and CI is
+/// not set), into include/GL.
+#[cfg(feature = "header")]
+fn headers(gen_dir: &Path) {
     let write_include = std::env::var_os("CI").is_none();
     for (name, text) in WRAPPERS {
         fs::write(gen_dir.join(name), text).expect("write wrapper header");
@@ -208,7 +223,7 @@ fn main() {
     let wrappers = WRAPPERS.iter().map(|(n, t)| (n.to_string(), t.to_string()));
     let generated: Vec<(String, String)> = HEADERS
         .iter()
-        .map(|h| (h.name.to_string(), generate(h, &gen_dir)))
+        .map(|h| (h.name.to_string(), generate(h, gen_dir)))
         .chain(wrappers)
         .collect();
     for (name, text) in &generated {
@@ -218,6 +233,4 @@ fn main() {
             fs::write(&committed, text).expect("write include header");
         }
     }
-    // The soname lets programs linked with -llitgl find the library by name at run time.
-    println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,liblitgl.so");
 }
