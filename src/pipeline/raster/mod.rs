@@ -158,11 +158,18 @@ impl<const N: usize> Spans<N> {
         // A small box's runs come from its mask; a larger one's are walked.
         let mut mask = self.mask.unwrap_or(0);
         let row_bits = (1u32 << (x1 - x0 + 1).min(31)) - 1;
-        let mut walks = self.mask.is_none().then(|| {
-            let walks: [EdgeWalk; N] =
-                std::array::from_fn(|i| EdgeWalk::new(&self.edges[i], x0, y0));
-            walks
-        });
+        // (A loop: array::from_fn was compiled out of line, a twentieth of the lecture
+        // scene's time in its calls and copies.)
+        let mut walks = match self.edges.first() {
+            Some(first) if self.mask.is_none() => {
+                let mut walks = [EdgeWalk::new(first, x0, y0); N];
+                for (w, e) in walks.iter_mut().zip(&self.edges).skip(1) {
+                    *w = EdgeWalk::new(e, x0, y0);
+                }
+                Some(walks)
+            }
+            _ => None,
+        };
         for py in y0..=y1 {
             let (lo, hi) = match &mut walks {
                 Some(walks) => row_run(walks, x0, x1),

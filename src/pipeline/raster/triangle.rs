@@ -107,8 +107,30 @@ impl PlaneSetup {
         }
     }
 
+    /// The planes of the four attribute slots from `slot` on, each over w (`w` holds the
+    /// vertices' 1/w): a colour's perspective-correct planes.
+    #[inline(always)]
+    fn channels(&self, v: [&WinVertex; 3], w: [f32; 3], slot: usize) -> [FloatPlane; 4] {
+        [
+            self.channel(v, w, slot),
+            self.channel(v, w, slot + 1),
+            self.channel(v, w, slot + 2),
+            self.channel(v, w, slot + 3),
+        ]
+    }
+
+    /// The plane of attribute slot `s` over w.
+    #[inline(always)]
+    fn channel(&self, v: [&WinVertex; 3], w: [f32; 3], s: usize) -> FloatPlane {
+        self.plane([
+            v[0].attr[s] * w[0],
+            v[1].attr[s] * w[1],
+            v[2].attr[s] * w[2],
+        ])
+    }
+
     /// The plane through the values `a` at the three vertices.
-    #[inline]
+    #[inline(always)]
     pub fn plane(&self, a: [f32; 3]) -> FloatPlane {
         let da01 = a[0] - a[1];
         let da20 = a[2] - a[0];
@@ -477,10 +499,9 @@ fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
         }
         Shading::Smooth { primary, secondary } => {
             let q = setup.plane(w);
-            let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
-            let prim: [FloatPlane; 4] = std::array::from_fn(|k| channel(primary + k));
-            let sec: Option<[FloatPlane; 4]> =
-                secondary.map(|s| std::array::from_fn(|k| channel(s + k)));
+            // (Not array::from_fn, nor closures: those were compiled out of line.)
+            let prim = setup.channels(v, w, primary);
+            let sec = secondary.map(|s| setup.channels(v, w, s));
             let constant = q.is_constant()
                 && prim.iter().all(FloatPlane::is_constant)
                 && sec.iter().flatten().all(FloatPlane::is_constant);
@@ -558,7 +579,7 @@ fn float_color_triangle(
 ) {
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     let q = setup.plane(w);
-    let channel = |slot: usize| setup.plane([0, 1, 2].map(|i| v[i].attr[slot] * w[i]));
+    let channel = |slot: usize| setup.channel(v, w, slot);
     let fog = target
         .state
         .fog
