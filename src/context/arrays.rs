@@ -25,40 +25,60 @@ use crate::pipeline::BatchVertex;
 use crate::query::QueryValue;
 use crate::types::GLenum;
 
-/// The distinct values of `indices` in the order of their first use, and for each index
-/// its position among them: (distinct, elements) with `distinct[elements[k]] ==
-/// indices[k]`.
-pub fn distinct_elements(indices: &[u32]) -> (Vec<u32>, Vec<u32>) {
-    let mut distinct = Vec::new();
-    let max = indices.iter().copied().max().unwrap_or(0) as usize;
-    // A table over the index range when it is not much larger than the draw (at most
-    // 16 bytes per index), else a hash map.
-    let elements = if max <= 4 * indices.len() + 1024 {
-        let mut slot = vec![u32::MAX; max + 1];
-        indices
-            .iter()
-            .map(|&i| {
+/// The distinct values of an indexed draw's indices and each index's position among them
+/// (`find`), in buffers kept from draw to draw: a large draw then costs no fresh pages
+/// (and their faults) every frame.
+#[derive(Clone, Debug, Default)]
+pub struct DistinctElements {
+    /// The distinct values in the order of their first use.
+    pub distinct: Vec<u32>,
+    /// For each index, its position in `distinct`: `distinct[elements[k]] == indices[k]`.
+    pub elements: Vec<u32>,
+    /// The table over the index range.
+    slot: Vec<u32>,
+}
+
+impl DistinctElements {
+    /// Fills `distinct` and `elements` for `indices`.
+    pub fn find(&mut self, indices: &[u32]) {
+        let (distinct, elements) = (&mut self.distinct, &mut self.elements);
+        distinct.clear();
+        elements.clear();
+        let max = indices.iter().copied().max().unwrap_or(0) as usize;
+        // A table over the index range when it is not much larger than the draw (at most
+        // 16 bytes per index), else a hash map.
+        if max <= 4 * indices.len() + 1024 {
+            let slot = &mut self.slot;
+            slot.clear();
+            slot.resize(max + 1, u32::MAX);
+            elements.extend(indices.iter().map(|&i| {
                 let s = &mut slot[i as usize];
                 if *s == u32::MAX {
                     *s = distinct.len() as u32;
                     distinct.push(i);
                 }
                 *s
-            })
-            .collect()
-    } else {
-        let mut slot = std::collections::HashMap::new();
-        indices
-            .iter()
-            .map(|&i| {
+            }));
+        } else {
+            let mut slot = std::collections::HashMap::new();
+            elements.extend(indices.iter().map(|&i| {
                 *slot.entry(i).or_insert_with(|| {
                     distinct.push(i);
                     distinct.len() as u32 - 1
                 })
-            })
-            .collect()
-    };
-    (distinct, elements)
+            }));
+        }
+    }
+
+    /// Drops buffers grown past `KEPT_ARRAY_ELEMENTS` by a huge draw rather than holding
+    /// them for the context's life.
+    fn trim(&mut self) {
+        for v in [&mut self.distinct, &mut self.elements, &mut self.slot] {
+            if v.capacity() > KEPT_ARRAY_ELEMENTS {
+                *v = Vec::new();
+            }
+        }
+    }
 }
 
 /// One client array: where it is and how its elements are laid out.
@@ -449,7 +469,7 @@ impl Context {
     }
 
     /// The draw of glDrawElements with its repeated indices read once: `vertices` are
-    /// the distinct array elements the draw names (see `distinct_elements`), `elements`
+    /// the distinct array elements the draw names (see `DistinctElements`), `elements`
     /// the draw's sequence of positions in `vertices`. Each distinct element is then
     /// transformed and lit once; the pixels are those of `draw_array_vertices` with the
     /// elements written out (vertex processing is a pure function of the vertex).
@@ -493,6 +513,18 @@ impl Context {
         let mut v = std::mem::take(&mut self.array_buffer);
         v.clear();
         v
+    }
+
+    /// The buffers of the distinct elements of an indexed draw (`DistinctElements`), those
+    /// the last draw used.
+    pub fn take_distinct_elements(&mut self) -> DistinctElements {
+        std::mem::take(&mut self.distinct_elements)
+    }
+
+    /// Gives the buffers of `take_distinct_elements` back for the next draw.
+    pub fn return_distinct_elements(&mut self, mut d: DistinctElements) {
+        d.trim();
+        self.distinct_elements = d;
     }
 
     /// Gives the buffer of `take_array_buffer` back for the next draw; one grown past
@@ -569,17 +601,25 @@ mod tests {
             vec![3, 1, 3, 0, 1, 7, 3],
             vec![4_000_000_000, 5, 4_000_000_000, 9],
         ] {
-            let (distinct, elements) = distinct_elements(&indices);
+            let mut d = DistinctElements::default();
+            d.find(&indices);
+            let (distinct, elements) = (&d.distinct, &d.elements);
             let mut seen = Vec::new();
             for &i in &indices {
                 if !seen.contains(&i) {
                     seen.push(i);
                 }
             }
-            assert_eq!(distinct, seen);
+            assert_eq!(*distinct, seen);
             let back: Vec<u32> = elements.iter().map(|&e| distinct[e as usize]).collect();
             assert_eq!(back, indices);
         }
-        assert_eq!(distinct_elements(&[]), (vec![], vec![]));
+        // Buffers reused from a larger draw hold only the new draw's values.
+        let mut d = DistinctElements::default();
+        d.find(&[5, 6, 5, 7]);
+        d.find(&[2, 2]);
+        assert_eq!((&d.distinct[..], &d.elements[..]), (&[2][..], &[0, 0][..]));
+        d.find(&[]);
+        assert!(d.distinct.is_empty() && d.elements.is_empty());
     }
 }

@@ -16,7 +16,7 @@ mod lists;
 mod pixels;
 mod raster;
 
-pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays, distinct_elements};
+pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays, DistinctElements};
 pub use attrib::MAX_ATTRIB_STACK_DEPTH;
 pub use lists::MAX_LIST_NESTING;
 use lists::{Command, IndexedDraw, record};
@@ -112,6 +112,8 @@ pub struct Context {
     scratch: Scratch,
     /// The elements of the last array draw, kept for its capacity.
     array_buffer: Vec<ArrayVertex>,
+    /// The last indexed draw's distinct elements, kept for their capacity.
+    distinct_elements: DistinctElements,
     pixel_store: PixelStore,
     client_stack: Vec<raster::ClientAttribs>,
     attrib_stack: Vec<attrib::SavedAttribs>,
@@ -151,6 +153,7 @@ impl Context {
             batch: Batch::default(),
             scratch: Scratch::default(),
             array_buffer: Vec::new(),
+            distinct_elements: DistinctElements::default(),
             pixel_store: PixelStore::default(),
             client_stack: Vec::new(),
             attrib_stack: Vec::new(),

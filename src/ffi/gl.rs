@@ -1546,16 +1546,18 @@ unsafe fn draw_indexed(c: &mut crate::Context, mode: GLenum, indices: &[u32]) {
         unsafe { draw_elements_of(c, mode, std::iter::empty(), true) };
         return;
     }
-    let (distinct, elements) = crate::context::distinct_elements(indices);
+    let mut d = c.take_distinct_elements();
+    d.find(indices);
     let mut v = c.take_array_buffer();
     // SAFETY: as the caller promises (`distinct` holds only indices of `indices`).
     v.extend(
-        distinct
+        d.distinct
             .iter()
             .filter_map(|&i| unsafe { array_vertex(&arrays, i) }),
     );
-    c.draw_indexed_vertices(mode, &v, &elements);
+    c.draw_indexed_vertices(mode, &v, &d.elements);
     c.return_array_buffer(v);
+    c.return_distinct_elements(d);
 }
 
 /// Defines the vertex array.
