@@ -1,5 +1,7 @@
 //! The committed C headers are exactly what build.rs generates from the Rust sources, and
-//! they compile warning-free as C99 (pedantic) and as C++.
+//! they compile warning-free as C99 (pedantic) and as C++. (Only with the default
+//! `header` feature: without it build.rs generates none.)
+#![cfg(feature = "header")]
 
 mod common;
 
