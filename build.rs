@@ -5,13 +5,13 @@
 //! changed, so an unchanged tree stays untouched. With CI set, include/ is never written:
 //! the header test then fails if the committed headers are stale.
 
-// Without the `header` feature (the fuzz crate's build) only the procs table is made,
-// and the headers' texts below go unused.
-#![cfg_attr(not(feature = "header"), allow(dead_code))]
+// Without the `header` feature (the fuzz crate's build) only the procs table is made:
+// the headers' items are compiled with the feature only.
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
+#[cfg(feature = "header")]
 const GL_PREAMBLE: &str = "\
 /* Defined by litgl's gl.h only: programs can tell litgl's extensions are there. */
 #define LITGL_GL_H 1
@@ -31,8 +31,10 @@ const GL_PREAMBLE: &str = "\
 typedef void GLvoid;
 ";
 
+#[cfg(feature = "header")]
 const OSMESA_PREAMBLE: &str = "#include <GL/gl.h>\n";
 
+#[cfg(feature = "header")]
 const GLU_PREAMBLE: &str = "\
 #include <GL/gl.h>
 /* The generic callback type of gluQuadricCallback and friends: unprototyped in C, so
@@ -45,6 +47,7 @@ typedef void (GLAPIENTRY *_GLUfuncptr)();
 typedef struct GLUquadric GLUquadricObj;
 ";
 
+#[cfg(feature = "header")]
 const GLUT_PREAMBLE: &str = "\
 #include <GL/gl.h>
 #include <GL/glu.h>
@@ -62,6 +65,7 @@ const GLUT_PREAMBLE: &str = "\
 ";
 
 /// Headers that only include others, for the names programs include.
+#[cfg(feature = "header")]
 const WRAPPERS: &[(&str, &str)] = &[
     (
         "glut.h",
@@ -77,6 +81,7 @@ const WRAPPERS: &[(&str, &str)] = &[
     ),
 ];
 
+#[cfg(feature = "header")]
 struct Header {
     name: &'static str,
     guard: &'static str,
@@ -85,6 +90,7 @@ struct Header {
     doc: &'static str,
 }
 
+#[cfg(feature = "header")]
 const HEADERS: &[Header] = &[
     Header {
         name: "gl.h",

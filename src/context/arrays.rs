@@ -28,7 +28,7 @@ use crate::types::GLenum;
 /// The distinct values of an indexed draw's indices and each index's position among them
 /// (`find`), in buffers kept from draw to draw: a large draw then costs no fresh pages
 /// (and their faults) every frame.
-#[derive(Clone, Debug, Default)]
+#[derive(Debug, Default)]
 pub struct DistinctElements {
     /// The distinct values in the order of their first use.
     pub distinct: Vec<u32>,
@@ -70,13 +70,10 @@ impl DistinctElements {
         }
     }
 
-    /// Drops buffers grown past `KEPT_ARRAY_ELEMENTS` by a huge draw rather than holding
-    /// them for the context's life.
+    /// Drops buffers grown past `KEPT_ARRAY_ELEMENTS` (`kept`).
     fn trim(&mut self) {
         for v in [&mut self.distinct, &mut self.elements, &mut self.slot] {
-            if v.capacity() > KEPT_ARRAY_ELEMENTS {
-                *v = Vec::new();
-            }
+            *v = kept(std::mem::take(v));
         }
     }
 }
@@ -159,8 +156,19 @@ impl Default for ClientArrays {
     }
 }
 
-/// The largest element buffer a context keeps between array draws (about 100 MB).
+/// The most elements a buffer the context keeps between array draws may hold (2^21:
+/// about 100 MB of array vertices).
 const KEPT_ARRAY_ELEMENTS: usize = 1 << 21;
+
+/// A draw's buffer as the context keeps it for the next draw: whole, or empty when a huge
+/// draw grew it past KEPT_ARRAY_ELEMENTS (not held for the context's life).
+fn kept<T>(v: Vec<T>) -> Vec<T> {
+    if v.capacity() <= KEPT_ARRAY_ELEMENTS {
+        v
+    } else {
+        Vec::new()
+    }
+}
 
 /// One element of the arrays as a draw uses it: the attributes of the enabled arrays,
 /// converted to float as glVertex, glNormal and glColor convert them.
@@ -527,12 +535,9 @@ impl Context {
         self.distinct_elements = d;
     }
 
-    /// Gives the buffer of `take_array_buffer` back for the next draw; one grown past
-    /// KEPT_ARRAY_ELEMENTS by a huge draw is dropped rather than held for the context's life.
+    /// Gives the buffer of `take_array_buffer` back for the next draw (`kept`).
     pub fn return_array_buffer(&mut self, v: Vec<ArrayVertex>) {
-        if v.capacity() <= KEPT_ARRAY_ELEMENTS {
-            self.array_buffer = v;
-        }
+        self.array_buffer = kept(v);
     }
 
     /// Records GL_INVALID_ENUM (for checks the `ffi` layer makes, such as an index type).

@@ -499,7 +499,8 @@ fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
         }
         Shading::Smooth { primary, secondary } => {
             let q = setup.plane(w);
-            // (Not array::from_fn, nor closures: those were compiled out of line.)
+            // (Not array::from_fn over a closure: that was compiled out of line, outside
+            // the FMA copy, with its planes copied back through memory.)
             let prim = setup.channels(v, w, primary);
             let sec = secondary.map(|s| setup.channels(v, w, s));
             let constant = q.is_constant()
