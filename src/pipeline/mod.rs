@@ -271,6 +271,8 @@ pub struct Scratch {
     map: Vec<u32>,
     /// For each position of an indexed draw, the slot of `shaded` that holds it.
     indexed_map: Vec<u32>,
+    /// The repeated-vertex cache of each shading thread.
+    caches: Vec<transform::VertexCache>,
 }
 
 /// How many threads draw: LITGL_THREADS if set (at least 1), else the machine's cores.
@@ -379,6 +381,9 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     }
     let shaded = &mut scratch.shaded[..total];
     let map = &mut scratch.map[..total];
+    if scratch.caches.len() < threads {
+        scratch.caches.resize_with(threads, Default::default);
+    }
     // Each chunk of the batch is shaded into the same range of `shaded`, its distinct
     // vertices from the range's start on; `written` holds those runs.
     let mut written: [std::ops::Range<usize>; MAX_THREADS] = std::array::from_fn(|_| 0..0);
@@ -388,22 +393,23 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             let mut parts = shaded
                 .chunks_mut(chunk)
                 .zip(map.chunks_mut(chunk))
-                .zip(written.iter_mut())
+                .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
                 .enumerate();
             let first = parts.next();
-            for (i, ((part, m), w)) in parts {
+            for (i, ((part, m), (w, cache))) in parts {
                 s.spawn(move || {
-                    let n = transform::shade_vertices(ds, batch, i * chunk, part, m);
+                    let n = transform::shade_vertices(ds, batch, i * chunk, part, m, cache);
                     *w = i * chunk..i * chunk + n;
                 });
             }
             // The calling thread shades the first chunk: one thread fewer to start.
-            if let Some((_, ((part, m), w))) = first {
-                *w = 0..transform::shade_vertices(ds, batch, 0, part, m);
+            if let Some((_, ((part, m), (w, cache)))) = first {
+                *w = 0..transform::shade_vertices(ds, batch, 0, part, m, cache);
             }
         });
     } else {
-        written[0] = 0..transform::shade_vertices(ds, batch, 0, shaded, map);
+        let cache = &mut scratch.caches[0];
+        written[0] = 0..transform::shade_vertices(ds, batch, 0, shaded, map, cache);
     }
     let (shaded, mut map) = (&*shaded, &*map);
     // An indexed draw's positions name batch vertices; its map names their slots.
@@ -630,12 +636,17 @@ fn draw_shaded(ds: &DrawState, target: &mut fragment::Target, mode: PrimitiveMod
                     // before its shadings are made: one that can write no pixel of this
                     // target (most of a fine mesh's, and those of other threads' rows)
                     // is dropped first.
-                    let w = [&t[0].win, &t[1].win, &t[2].win];
-                    if let Some(placed) = raster::triangle::Placed::new(target, w) {
+                    let (Some(f0), Some(f1), Some(f2)) = (t[0].fixed, t[1].fixed, t[2].fixed)
+                    else {
+                        // A position that cannot be rasterized: no pixel.
+                        return;
+                    };
+                    let placed = raster::triangle::Placed::from_fixed(target, [f0, f1, f2]);
+                    if let Some(placed) = placed {
                         let offset = ds.offset[2].as_ref();
                         with_shadings(ds, &v.get(provoking).win, |sh| {
                             let t = raster::triangle::PlacedTriangle {
-                                v: w,
+                                v: [&t[0].win, &t[1].win, &t[2].win],
                                 placed,
                                 faces: &ds.faces,
                                 shading: sh,

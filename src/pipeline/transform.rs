@@ -51,6 +51,10 @@ pub struct ShadedVertex {
     pub user: [f32; 6],
     /// Window position (valid when `clip_mask` is 0) and attributes.
     pub win: WinVertex,
+    /// The window position snapped to the rasterizer's fixed point (`triangle::fixed`),
+    /// when `clip_mask` is 0 and it can be rasterized: snapped once per vertex rather
+    /// than in each of the triangles that share it (and on each thread that places them).
+    pub fixed: Option<[i32; 2]>,
 }
 
 /// `m · v` as Mesa's vertex program computes it on llvmpipe: column 0 times x, then for
@@ -221,19 +225,22 @@ fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes, position: Vec4) -> S
         user_clip(&transform_point(&ds.modelview, position), &ds.user_planes)
     };
     let clip_mask = clip_mask(&clip) | user_mask;
-    let win = if clip_mask == 0 {
-        ds.viewport.to_window(&clip, attr)
+    let (win, fixed) = if clip_mask == 0 {
+        let win = ds.viewport.to_window(&clip, attr);
+        (win, super::raster::triangle::fixed(&win))
     } else {
-        WinVertex {
+        let win = WinVertex {
             attr,
             ..WinVertex::default()
-        }
+        };
+        (win, None)
     };
     ShadedVertex {
         clip,
         clip_mask,
         user,
         win,
+        fixed,
     }
 }
 
@@ -241,13 +248,15 @@ fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes, position: Vec4) -> S
 /// slot of `map`: each distinct vertex once, into `out` from its first slot on, and
 /// `map[i]` = `start` + the slot of out that holds vertex `start + i` (so with `out` the
 /// part of a buffer that begins at `start`, `map` indexes the whole buffer). Returns the
-/// number of slots of `out` written.
+/// number of slots of `out` written. `cache` is the memory of the repeated-vertex cache
+/// (see below), kept between calls; what it held before is never used.
 pub fn shade_vertices(
     ds: &DrawState,
     batch: &Batch,
     start: usize,
     out: &mut [ShadedVertex],
     map: &mut [u32],
+    cache: &mut VertexCache,
 ) -> usize {
     let range = start..start + map.len();
     let vertices: &[BatchVertex] = &batch.vertices()[range.clone()];
@@ -255,7 +264,7 @@ pub fn shade_vertices(
     let Some(lit) = &ds.lighting else {
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
-        let mut cache = VertexCache::for_batch(batch, vertices.len());
+        cache.start(batch, vertices.len());
         for (offset, v) in vertices.iter().enumerate() {
             let key = VertexCache::key(v);
             if let Some(hit) = cache.get(&key) {
@@ -289,7 +298,7 @@ pub fn shade_vertices(
     // shaded once: shading is a pure function of the vertex and the materials, so a
     // small cache keyed by the vertex's exact bits changes no result. It is dropped at
     // every material change.
-    let mut cache = VertexCache::for_batch(batch, vertices.len());
+    cache.start(batch, vertices.len());
     for (offset, v) in vertices.iter().enumerate() {
         let index = range.start + offset;
         while next_change < changes.len() && changes[next_change].vertex <= index {
@@ -347,99 +356,118 @@ pub fn shade_vertices(
 }
 
 /// A direct-mapped cache of shaded vertices, keyed by the bits of a vertex's position,
-/// normal and colour: each entry holds a key and where in the output that vertex was
-/// shaded (an index, not a copy: the table stays small enough to come from the heap
-/// rather than from fresh pages, and is cheap to clear).
-struct VertexCache {
-    entries: Vec<([u32; 11], u32)>,
-    /// (No entries: the cache is off, for a batch whose vertices are distinct already,
-    /// an indexed draw's; nothing is looked up or kept.)
-    bits: u32,
+/// colour and normal: each entry holds a key and where in the output that vertex was
+/// shaded (an index, not a copy, so that the table stays small). The table is kept
+/// between batches (`Scratch`) and emptied by a new stamp rather than rewritten: a batch
+/// of the lecture benchmark wrote 115-230 KiB of empty entries per thread before.
+#[derive(Debug, Default)]
+pub struct VertexCache {
+    entries: Vec<Entry>,
+    /// How many of `entries` this run uses (a power of two; 0: the cache is off, for a
+    /// batch whose vertices are distinct already, an indexed draw's).
+    used: usize,
+    /// 64 − log2(used): the hash's top bits pick the entry.
+    shift: u32,
+    /// The stamp of this run's entries; an entry with another one is empty.
+    stamp: u32,
+}
+
+/// A vertex's bits: position, colour and normal, two words in each u64 (read straight
+/// from the vertex, and compared without a call to memcmp).
+type Key = [u64; 6];
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Entry {
+    key: Key,
+    /// Where in the output the vertex was shaded.
+    at: u32,
+    stamp: u32,
 }
 
 impl VertexCache {
-    /// Slots for batches of many vertices: 8192 (384 KiB). A strip of a mesh meets its
+    /// Slots for batches of many vertices: 8192 (448 KiB). A strip of a mesh meets its
     /// vertices again one strip later, a triangle list one row of quads later (about 800
     /// distinct vertices on for the benchmark's sphere); with 1024 slots fewer than half
     /// of those were still there, with 8192 about nine in ten (sphere_strip_8 did 20%
     /// fewer instructions).
     const MAX_BITS: u32 = 13;
-    /// The index of an entry that holds no vertex.
-    const EMPTY: u32 = u32::MAX;
 
-    /// A cache for a run of `len` vertices: no more slots than vertices (up to 8192), so
-    /// that small batches do not pay for clearing a large table.
-    fn new(len: usize) -> VertexCache {
+    /// Starts a run of `len` vertices of `batch`, with nothing cached: no more slots
+    /// than vertices (up to 8192), so that a small batch's entries stay close together;
+    /// none for an indexed draw, whose distinct elements were found before
+    /// (`Batch::push_indexed`).
+    fn start(&mut self, batch: &Batch, len: usize) {
+        if batch.elements().is_some() {
+            self.used = 0;
+            return;
+        }
         let bits = len
             .next_power_of_two()
             .trailing_zeros()
             .clamp(4, Self::MAX_BITS);
-        VertexCache {
-            entries: vec![([0; 11], Self::EMPTY); 1 << bits],
-            bits,
+        self.used = 1 << bits;
+        self.shift = 64 - bits;
+        if self.entries.len() < self.used {
+            self.entries.resize(self.used, Entry::default());
+        }
+        self.clear();
+    }
+
+    /// Forgets every vertex (at a material change, and at the start of a run).
+    fn clear(&mut self) {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            // Once in 2^32 runs: stamp 0 is the one no live entry may carry.
+            self.entries.iter_mut().for_each(|e| e.stamp = 0);
+            self.stamp = 1;
         }
     }
 
-    /// The cache for a run of `len` vertices of `batch`: none for an indexed draw, whose
-    /// distinct elements were found before (`Batch::push_indexed`).
-    fn for_batch(batch: &Batch, len: usize) -> VertexCache {
-        if batch.elements().is_some() {
-            return VertexCache {
-                entries: Vec::new(),
-                bits: 0,
-            };
-        }
-        VertexCache::new(len)
-    }
-
-    fn key(v: &BatchVertex) -> [u32; 11] {
-        let p = v.position.to_array().map(f32::to_bits);
-        let n = v.normal.to_array().map(f32::to_bits);
-        let c = v.color.to_array().map(f32::to_bits);
+    #[inline(always)]
+    fn key(v: &BatchVertex) -> Key {
+        let pair = |a: f32, b: f32| u64::from(a.to_bits()) | (u64::from(b.to_bits()) << 32);
+        let (p, c, n) = (&v.position, &v.color, &v.normal);
         [
-            p[0], p[1], p[2], p[3], n[0], n[1], n[2], c[0], c[1], c[2], c[3],
+            pair(p.x, p.y),
+            pair(p.z, p.w),
+            pair(c.x, c.y),
+            pair(c.z, c.w),
+            pair(n.x, n.y),
+            u64::from(n.z.to_bits()),
         ]
     }
 
-    /// The slot of a key: three independent multiply-mixes of its position, normal and
-    /// colour words (the full key is compared on a hit, so the hash only decides how
+    /// The slot of a key, or None with the cache off: one multiply-mix of the words that
+    /// tell a mesh's vertices apart, the position, the normal's x and y and the colour's
+    /// red and green (the full key is compared on a hit, so the hash only decides how
     /// often vertices are found, never what is drawn).
-    fn slot(&self, key: &[u32; 11]) -> usize {
-        let p = (key[0] ^ key[1].rotate_left(11) ^ key[2].rotate_left(22) ^ key[3])
-            .wrapping_mul(0x9E37_79B1);
-        let n = (key[4] ^ key[5].rotate_left(7) ^ key[6].rotate_left(17)).wrapping_mul(0x85EB_CA77);
-        let c = (key[7] ^ key[8].rotate_left(8) ^ key[9].rotate_left(16) ^ key[10].rotate_left(24))
-            .wrapping_mul(0xC2B2_AE3D);
-        let h = p ^ n.rotate_left(13) ^ c.rotate_left(26);
-        (h >> (32 - self.bits)) as usize
+    #[inline(always)]
+    fn slot(&self, key: &Key) -> Option<usize> {
+        if self.used == 0 {
+            return None;
+        }
+        let h = key[0] ^ key[1].rotate_left(21) ^ key[4].rotate_left(42) ^ key[2].rotate_left(11);
+        Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize)
     }
 
     /// Where in the output a vertex with this key was shaded, if the cache holds it.
     #[inline(always)]
-    fn get(&self, key: &[u32; 11]) -> Option<usize> {
-        if self.entries.is_empty() {
-            return None;
-        }
-        let (k, at) = &self.entries[self.slot(key)];
-        // All eleven words compared without a branch per word (an or of the xors).
-        let differ = k.iter().zip(key).fold(0, |d, (a, b)| d | (a ^ b));
-        (*at != Self::EMPTY && differ == 0).then_some(*at as usize)
+    fn get(&self, key: &Key) -> Option<usize> {
+        let e = self.entries.get(self.slot(key)?)?;
+        let differ = e.key.iter().zip(key).fold(0, |d, (a, b)| d | (a ^ b));
+        (e.stamp == self.stamp && differ == 0).then_some(e.at as usize)
     }
 
     #[inline(always)]
-    fn put(&mut self, key: [u32; 11], at: usize) {
-        if self.entries.is_empty() {
-            return;
+    fn put(&mut self, key: Key, at: usize) {
+        let stamp = self.stamp;
+        // An index that does not fit (never: runs are far shorter) is simply not cached;
+        // nor is anything when the cache is off.
+        if let (Ok(at), Some(slot)) = (u32::try_from(at), self.slot(&key))
+            && let Some(e) = self.entries.get_mut(slot)
+        {
+            *e = Entry { key, at, stamp };
         }
-        // An index that does not fit (never: runs are far shorter) is simply not cached.
-        if let Ok(at) = u32::try_from(at) {
-            let slot = self.slot(&key);
-            self.entries[slot] = (key, at);
-        }
-    }
-
-    fn clear(&mut self) {
-        self.entries.iter_mut().for_each(|e| e.1 = Self::EMPTY);
     }
 }
 
@@ -501,5 +529,39 @@ mod tests {
         let vl = VertexLighting::new(&l, &Mat4::from_scale(glam::Vec3::splat(2.0)));
         let n = vl.eye_normal(glam::Vec3A::Z);
         assert!((n - DVec3::Z).length() < 1e-12);
+    }
+
+    #[test]
+    fn a_kept_vertex_cache_finds_only_this_runs_vertices() {
+        let batch = Batch::default();
+        let v = |x: f32| BatchVertex {
+            position: Vec4::new(x, 2.0, 3.0, 1.0),
+            color: Vec4::ONE,
+            normal: glam::Vec3A::Z,
+        };
+        let (a, b) = (VertexCache::key(&v(1.0)), VertexCache::key(&v(-1.0)));
+        let mut cache = VertexCache::default();
+        cache.start(&batch, 100);
+        assert_eq!(cache.get(&a), None);
+        cache.put(a, 7);
+        assert_eq!(cache.get(&a), Some(7));
+        assert_eq!(cache.get(&b), None);
+        // A material change, a new run (of another size), and the stamp's wrap each
+        // forget what was kept.
+        cache.clear();
+        assert_eq!(cache.get(&a), None);
+        cache.put(a, 8);
+        cache.start(&batch, 5000);
+        assert_eq!(cache.get(&a), None);
+        cache.put(b, 9);
+        cache.stamp = u32::MAX;
+        cache.entries.iter_mut().for_each(|e| e.stamp = u32::MAX);
+        assert_eq!(cache.get(&b), Some(9));
+        cache.clear();
+        assert_eq!((cache.stamp, cache.get(&b)), (1, None));
+        // -0.0 and 0.0 are different vertices to the cache (it compares bits).
+        let (z, nz) = (VertexCache::key(&v(0.0)), VertexCache::key(&v(-0.0)));
+        cache.put(z, 1);
+        assert_eq!(cache.get(&nz), None);
     }
 }

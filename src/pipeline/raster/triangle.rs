@@ -318,15 +318,17 @@ pub struct Placed {
 impl Placed {
     /// The placement of the triangle `v` in `target`, or None when it can write no
     /// pixel there (a position not finite or too large, a zero area, no pixel centre in
-    /// its box, or none of the box's rows owned by the target). The rows come first:
-    /// with several threads, most triangles are another thread's.
+    /// its box, or none of the box's rows owned by the target).
     #[inline]
     pub fn new(target: &Target, v: [&WinVertex; 3]) -> Option<Placed> {
-        // (NaN fails the comparison.)
-        if !v.iter().all(|w| w.y.abs() < MAX_COORD) {
-            return None;
-        }
-        let y = [snap(v[0].y), snap(v[1].y), snap(v[2].y)];
+        Placed::from_fixed(target, [fixed(v[0])?, fixed(v[1])?, fixed(v[2])?])
+    }
+
+    /// `new` for vertices snapped already (by `fixed`). The rows come first: with
+    /// several threads, most triangles are another thread's.
+    #[inline(always)]
+    pub fn from_fixed(target: &Target, f: [[i32; 2]; 3]) -> Option<Placed> {
+        let y = [f[0][1] as i64, f[1][1] as i64, f[2][1] as i64];
         let clip = target.clip_rect();
         // The box of `pixel_bounds`, rows first.
         let (y0, y1) = centres(
@@ -338,10 +340,7 @@ impl Placed {
         if y0 > y1 || !(target.is_whole() || target.owns_any_row(y0, y1)) {
             return None;
         }
-        if !v.iter().all(|w| w.is_finite() && w.x.abs() < MAX_COORD) {
-            return None;
-        }
-        let x = [snap(v[0].x), snap(v[1].x), snap(v[2].x)];
+        let x = [f[0][0] as i64, f[1][0] as i64, f[2][0] as i64];
         // Triangles of zero fixed-point area are dropped (whatever their box).
         if fixed_area(&x, &y) == 0 {
             return None;
@@ -358,6 +357,16 @@ impl Placed {
             bounds: (x0, x1, y0, y1),
         })
     }
+}
+
+/// A window position snapped to llvmpipe's 24.8 fixed point (`snap`), or None when the
+/// vertex cannot be rasterized: x, y or 1/w not finite (NaN fails the comparisons), or x
+/// or y beyond MAX_COORD (which keeps the snapped values inside i32 and every
+/// fixed-point product inside 64 bits).
+#[inline]
+pub fn fixed(w: &WinVertex) -> Option<[i32; 2]> {
+    (w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
+        .then(|| [snap(w.x) as i32, snap(w.y) as i32])
 }
 
 /// Rasterizes one triangle. `shading[0]` shades it when front-facing, `shading[1]` when
