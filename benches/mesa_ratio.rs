@@ -56,6 +56,30 @@ fn build(exe: &Path, litgl: bool) -> bool {
     cmd.status().map(|s| s.success()).unwrap_or(false)
 }
 
+/// Builds bench/call_floor.c against its library half: the API scenes' floor.
+fn build_floor(dir: &Path) -> Option<PathBuf> {
+    let (lib, exe) = (dir.join("libcallfloor.so"), dir.join("call_floor"));
+    let ok = Command::new("gcc")
+        .args(["-O2", "-shared", "-fPIC"])
+        .arg(root().join("bench/call_floor_lib.c"))
+        .arg("-o")
+        .arg(&lib)
+        .status()
+        .is_ok_and(|s| s.success())
+        && Command::new("gcc")
+            .args(["-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L"])
+            .arg(root().join("bench/call_floor.c"))
+            .arg("-o")
+            .arg(&exe)
+            .arg("-L")
+            .arg(dir)
+            .arg("-lcallfloor")
+            .arg(format!("-Wl,-rpath,{}", dir.display()))
+            .status()
+            .is_ok_and(|s| s.success());
+    ok.then_some(exe)
+}
+
 /// Runs one scene; returns its time (ms per frame, or ns per call).
 fn run(exe: &Path, scene: &str, image: &Path, env: &[(&str, &str)]) -> f64 {
     let out = Command::new(exe)
@@ -196,6 +220,21 @@ fn main() {
             "-".into()
         };
         print_row(scene, &l, &m, &m2, &differing);
+    }
+    // The API scenes' floor on this machine, now: a call through the PLT that stores a
+    // vertex (the issue's 3.5 ns target was set where it took about 2.2 ns).
+    match build_floor(&dir) {
+        Some(exe) => {
+            let mut f: Vec<f64> = (0..rounds)
+                .map(|_| run(&exe, "", Path::new(""), &[]))
+                .collect();
+            println!(
+                "api_floor: {:.3} ns per call of a shared-library function that stores a vertex \
+                 (bench/call_floor.c; 2.2 ns where the 3.5 ns target was set)",
+                median(&mut f)
+            );
+        }
+        None => println!("api_floor: not built"),
     }
     // Scene 6: process start to image written for a GLUT lecture program, litgl headless
     // against freeglut and Mesa in an Xvfb window (the server started once, outside the

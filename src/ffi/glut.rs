@@ -680,7 +680,7 @@ pub extern "C" fn glutMainLoop() {
     while run_step() {}
     let left = with_state("glutMainLoop", |s| s.glut.leave);
     if !left {
-        std::process::exit(0);
+        exit_after_last_frame();
     }
 }
 
@@ -691,9 +691,16 @@ pub extern "C" fn glutMainLoopEvent() {
     if !run_step() {
         let left = with_state("glutMainLoopEvent", |s| s.glut.leave);
         if !left {
-            std::process::exit(0);
+            exit_after_last_frame();
         }
     }
+}
+
+/// Ends the process once every frame asked for is written, with litgl's drawing threads
+/// joined first (a program under valgrind then ends with no thread of litgl's alive).
+fn exit_after_last_frame() -> ! {
+    crate::pipeline::stop_drawing_threads();
+    std::process::exit(0)
 }
 
 /// Makes glutMainLoop return.

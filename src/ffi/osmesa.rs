@@ -318,6 +318,9 @@ pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
         // SAFETY: `ctx` came from Box::into_raw in OSMesaCreateContextExt, was live, and
         // is now neither registered nor current anywhere.
         drop(unsafe { Box::from_raw(ctx) });
+        if live.is_empty() {
+            crate::pipeline::stop_drawing_threads();
+        }
     })
 }
 

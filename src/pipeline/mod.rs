@@ -287,6 +287,92 @@ pub fn thread_count() -> usize {
     })
 }
 
+/// The drawing threads: a rayon pool (thread_count() − 1 threads, at least one for the
+/// unit tests' forced layouts) whose threads litgl starts itself, so that it can join
+/// them (`stop_drawing_threads`).
+struct DrawingPool {
+    pool: rayon_core::ThreadPool,
+    threads: Vec<std::thread::JoinHandle<()>>,
+}
+
+/// The pool's state: not started (None), started, or failed to start (Some(None)).
+static POOL: std::sync::Mutex<Option<Option<std::sync::Arc<DrawingPool>>>> =
+    std::sync::Mutex::new(None);
+
+impl DrawingPool {
+    fn start() -> Option<DrawingPool> {
+        let threads = std::sync::Mutex::new(Vec::new());
+        let pool = rayon_core::ThreadPoolBuilder::new()
+            .num_threads(thread_count().saturating_sub(1).max(1))
+            .spawn_handler(|t| {
+                let name = format!("litgl-draw-{}", t.index());
+                let handle = std::thread::Builder::new().name(name).spawn(|| t.run())?;
+                if let Ok(mut threads) = threads.lock() {
+                    threads.push(handle);
+                }
+                Ok(())
+            })
+            .build()
+            .ok()?;
+        let threads = threads.into_inner().unwrap_or_default();
+        Some(DrawingPool { pool, threads })
+    }
+}
+
+/// The drawing pool, started on first use and kept until `stop_drawing_threads`; None
+/// when its threads could not be started (everything is then drawn on the calling
+/// thread).
+fn drawing_pool() -> Option<std::sync::Arc<DrawingPool>> {
+    let mut state = POOL.lock().ok()?;
+    state
+        .get_or_insert_with(|| DrawingPool::start().map(std::sync::Arc::new))
+        .clone()
+}
+
+/// Ends the drawing threads and waits for them to exit (when the last context is
+/// destroyed, and before GLUT ends the process): a program that is done drawing leaves
+/// no thread of litgl's behind. The next draw starts them again.
+pub fn stop_drawing_threads() {
+    let pool = match POOL.lock() {
+        Ok(mut state) => state.take().flatten(),
+        Err(_) => None,
+    };
+    // Only the last holder joins (a draw in progress on another thread keeps its own).
+    if let Some(DrawingPool { pool, threads }) = pool.and_then(std::sync::Arc::into_inner) {
+        // Dropping the pool tells its threads to exit once idle (they are: no draw holds
+        // it).
+        drop(pool);
+        for t in threads {
+            let _ = t.join();
+        }
+    }
+}
+
+/// Runs `work` on each of `items` and returns when all are done: the first on the
+/// calling thread, the others on the drawing pool (or in turn on the calling thread when
+/// there is no pool). Which thread runs an item never changes what it computes: every
+/// split is fixed before the work starts.
+fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl Fn(T) + Sync) {
+    let mut items = items.peekable();
+    let Some(first) = items.next() else {
+        return;
+    };
+    // (One item needs no pool: it is not even started.)
+    match items.peek().and_then(|_| drawing_pool()) {
+        Some(p) => p.pool.in_place_scope(|s| {
+            let work = &work;
+            for item in items {
+                s.spawn(move |_| work(item));
+            }
+            work(first);
+        }),
+        None => {
+            work(first);
+            items.for_each(work);
+        }
+    }
+}
+
 /// The most threads that draw.
 const MAX_THREADS: usize = 64;
 /// Rows per band when threads share the framebuffer.
@@ -389,23 +475,14 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     let mut written: [std::ops::Range<usize>; MAX_THREADS] = std::array::from_fn(|_| 0..0);
     if threads > 1 && total >= PARALLEL_VERTICES {
         let chunk = total.div_ceil(threads);
-        std::thread::scope(|s| {
-            let mut parts = shaded
-                .chunks_mut(chunk)
-                .zip(map.chunks_mut(chunk))
-                .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
-                .enumerate();
-            let first = parts.next();
-            for (i, ((part, m), (w, cache))) in parts {
-                s.spawn(move || {
-                    let n = transform::shade_vertices(ds, batch, i * chunk, part, m, cache);
-                    *w = i * chunk..i * chunk + n;
-                });
-            }
-            // The calling thread shades the first chunk: one thread fewer to start.
-            if let Some((_, ((part, m), (w, cache)))) = first {
-                *w = 0..transform::shade_vertices(ds, batch, 0, part, m, cache);
-            }
+        let parts = shaded
+            .chunks_mut(chunk)
+            .zip(map.chunks_mut(chunk))
+            .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
+            .enumerate();
+        run_parallel(parts, |(i, ((part, m), (w, cache)))| {
+            let n = transform::shade_vertices(ds, batch, i * chunk, part, m, cache);
+            *w = i * chunk..i * chunk + n;
         });
     } else {
         let cache = &mut scratch.caches[0];
@@ -440,29 +517,11 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             for (i, t) in bands.into_iter().enumerate() {
                 groups[i % threads].push(t);
             }
-            std::thread::scope(|s| {
-                let mut rest = groups.iter_mut();
-                let first = rest.next();
-                for g in rest {
-                    s.spawn(move || g.iter_mut().for_each(draw_all));
-                }
-                if let Some(g) = first {
-                    g.iter_mut().for_each(draw_all);
-                }
-            });
+            run_parallel(groups.iter_mut(), |g| g.iter_mut().for_each(draw_all));
         }
         Layout::Interleaved => {
             let mut targets = fragment::split_targets(fb, &ds.fragment, threads.max(2), BAND_ROWS);
-            std::thread::scope(|s| {
-                let mut rest = targets.iter_mut();
-                let first = rest.next();
-                for t in rest {
-                    s.spawn(move || draw_all(t));
-                }
-                if let Some(t) = first {
-                    draw_all(t);
-                }
-            });
+            run_parallel(targets.iter_mut(), draw_all);
         }
         Layout::Whole => draw_all(&mut fragment::Target::new(fb, &ds.fragment)),
     }
@@ -641,14 +700,18 @@ fn draw_shaded(ds: &DrawState, target: &mut fragment::Target, mode: PrimitiveMod
                         // A position that cannot be rasterized: no pixel.
                         return;
                     };
+                    // Then its coverage: one that covers no pixel centre (most of a
+                    // fine mesh's) or is culled is dropped before its shadings are made.
                     let placed = raster::triangle::Placed::from_fixed(target, [f0, f1, f2]);
-                    if let Some(placed) = placed {
+                    if let Some(covered) = placed
+                        .as_ref()
+                        .and_then(|p| raster::triangle::Covered::new(p, &ds.faces))
+                    {
                         let offset = ds.offset[2].as_ref();
                         with_shadings(ds, &v.get(provoking).win, |sh| {
                             let t = raster::triangle::PlacedTriangle {
                                 v: [&t[0].win, &t[1].win, &t[2].win],
-                                placed,
-                                faces: &ds.faces,
+                                covered: &covered,
                                 shading: sh,
                                 offset,
                             };

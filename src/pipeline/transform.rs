@@ -214,33 +214,37 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
     }
 }
 
-/// The shaded vertex of an unlit vertex at clip position `clip` with `color`. Vertices
-/// outside the clip volume get no window position: only the clipper's new vertices,
-/// computed from clip coordinates, are ever rasterized in their place.
-#[inline]
-fn finish(ds: &DrawState, clip: [f32; 4], attr: Attributes, position: Vec4) -> ShadedVertex {
+/// Writes into `out` the shaded vertex at clip position `clip` with attributes `attr`.
+/// Vertices outside the clip volume get no window position: only the clipper's new
+/// vertices, computed from clip coordinates, are ever rasterized in their place. (Written
+/// in place: returned by value, the 140-byte vertex was copied twice on its way to the
+/// output, a tenth of the work of a lit vertex.)
+#[inline(always)]
+fn finish(
+    ds: &DrawState,
+    clip: [f32; 4],
+    attr: &Attributes,
+    position: Vec4,
+    out: &mut ShadedVertex,
+) {
     let (user, user_mask) = if ds.user_planes.is_empty() {
         ([0.0; 6], 0)
     } else {
         user_clip(&transform_point(&ds.modelview, position), &ds.user_planes)
     };
     let clip_mask = clip_mask(&clip) | user_mask;
-    let (win, fixed) = if clip_mask == 0 {
-        let win = ds.viewport.to_window(&clip, attr);
-        (win, super::raster::triangle::fixed(&win))
+    out.clip = clip;
+    out.clip_mask = clip_mask;
+    out.user = user;
+    if clip_mask == 0 {
+        out.win = ds.viewport.to_window(&clip, *attr);
+        out.fixed = super::raster::triangle::fixed(&out.win);
     } else {
-        let win = WinVertex {
-            attr,
+        out.win = WinVertex {
+            attr: *attr,
             ..WinVertex::default()
         };
-        (win, None)
-    };
-    ShadedVertex {
-        clip,
-        clip_mask,
-        user,
-        win,
-        fixed,
+        out.fixed = None;
     }
 }
 
@@ -277,7 +281,7 @@ pub fn shade_vertices(
             if ds.fog {
                 attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
             }
-            out[written] = finish(ds, clip, attr, v.position);
+            finish(ds, clip, &attr, v.position, &mut out[written]);
             map[offset] = (start + written) as u32;
             cache.put(key, written);
             written += 1;
@@ -347,7 +351,7 @@ pub fn shade_vertices(
             put(&mut attr, slots::FRONT, front.primary);
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
         }
-        out[written] = finish(ds, clip, attr, v.position);
+        finish(ds, clip, &attr, v.position, &mut out[written]);
         map[offset] = (start + written) as u32;
         cache.put(key, written);
         written += 1;

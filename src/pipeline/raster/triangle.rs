@@ -359,6 +359,54 @@ impl Placed {
     }
 }
 
+/// A placed triangle that covers at least one pixel centre (or whose coverage is only
+/// known row by row, for a large box) and survives culling: its facing, whether its
+/// first two vertices swap places (llvmpipe's order for a negative area), and its spans.
+/// Decided before the triangle's shadings are made: most triangles of a fine mesh stop
+/// here.
+pub struct Covered {
+    front: bool,
+    swap: bool,
+    spans: Spans<3>,
+}
+
+impl Covered {
+    /// The coverage of `placed` under `faces`, or None when it is culled, of zero area,
+    /// or known to cover no pixel centre.
+    #[inline]
+    pub fn new(placed: &Placed, faces: &Faces) -> Option<Covered> {
+        let Placed {
+            mut x,
+            mut y,
+            bounds,
+        } = *placed;
+        let area = fixed_area(&x, &y);
+        if area == 0 {
+            return None;
+        }
+        let (front, visible) = faces.classify(area > 0);
+        if !visible {
+            return None;
+        }
+        let swap = area < 0;
+        if swap {
+            // One orientation for the edge functions and, as in llvmpipe, for the
+            // attribute setup too (the pixel box does not depend on the order).
+            x.swap(0, 1);
+            y.swap(0, 1);
+        }
+        let spans = Spans::new(
+            [
+                Edge::new(x[0], y[0], x[1], y[1]),
+                Edge::new(x[1], y[1], x[2], y[2]),
+                Edge::new(x[2], y[2], x[0], y[0]),
+            ],
+            bounds,
+        );
+        (!spans.known_empty()).then_some(Covered { front, swap, spans })
+    }
+}
+
 /// A window position snapped to llvmpipe's 24.8 fixed point (`snap`), or None when the
 /// vertex cannot be rasterized: x, y or 1/w not finite (NaN fails the comparisons), or x
 /// or y beyond MAX_COORD (which keeps the snapped values inside i32 and every
@@ -378,13 +426,14 @@ pub fn draw_triangle(
     shading: [&Shading; 2],
     offset: Option<&PolygonOffset>,
 ) {
-    if let Some(placed) = Placed::new(target, v) {
+    if let Some(placed) = Placed::new(target, v)
+        && let Some(covered) = Covered::new(&placed, faces)
+    {
         draw_placed(
             target,
             &PlacedTriangle {
                 v,
-                placed,
-                faces,
+                covered: &covered,
                 shading,
                 offset,
             },
@@ -392,21 +441,19 @@ pub fn draw_triangle(
     }
 }
 
-/// A placed triangle and how to draw it (the arguments of `draw_triangle`).
+/// A covered triangle and how to draw it (the arguments of `draw_triangle`).
 pub struct PlacedTriangle<'a, 's> {
     /// The window vertices.
     pub v: [&'a WinVertex; 3],
-    /// Their placement (`Placed::new`).
-    pub placed: Placed,
-    /// Culling and facing.
-    pub faces: &'a Faces,
+    /// Their coverage (`Covered::new`).
+    pub covered: &'a Covered,
     /// The front and back shadings.
     pub shading: [&'a Shading<'s>; 2],
     /// GL_POLYGON_OFFSET_FILL's offset, when enabled.
     pub offset: Option<&'a PolygonOffset>,
 }
 
-/// Rasterizes a placed triangle (see `draw_triangle`).
+/// Rasterizes a covered triangle (see `draw_triangle`).
 pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
     match NATIVE_FMA.get() {
         Some(native) => native(target, t),
@@ -446,42 +493,14 @@ pub fn install_native_fma(f: DrawPlaced) {
 fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
     let &PlacedTriangle {
         v,
-        placed,
-        faces,
+        covered,
         shading,
         offset,
     } = t;
-    let Placed {
-        mut x,
-        mut y,
-        bounds,
-    } = placed;
-    let area = fixed_area(&x, &y);
-    if area == 0 {
-        return;
-    }
-    let (front, visible) = faces.classify(area > 0);
-    if !visible {
-        return;
-    }
+    let Covered { front, swap, spans } = covered;
     let mut v = v;
-    if area < 0 {
-        // One orientation for the edge functions and, as in llvmpipe, for the attribute
-        // setup too (the pixel box does not depend on the order).
-        x.swap(0, 1);
-        y.swap(0, 1);
+    if *swap {
         v.swap(0, 1);
-    }
-    let spans = Spans::new(
-        [
-            Edge::new(x[0], y[0], x[1], y[1]),
-            Edge::new(x[1], y[1], x[2], y[2]),
-            Edge::new(x[2], y[2], x[0], y[0]),
-        ],
-        bounds,
-    );
-    if spans.known_empty() {
-        return;
     }
     let setup = PlaneSetup::new(v);
     let z_plane = setup.plane([v[0].z, v[1].z, v[2].z]);
@@ -490,13 +509,13 @@ fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
         plane: z_plane,
         offset: zoffset,
     };
-    let shading = shading[if front { 0 } else { 1 }];
+    let shading = shading[if *front { 0 } else { 1 }];
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     // A plane with zero slopes evaluates to its a0 exactly at every pixel
     // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
     let z_const = z.plane.is_constant().then(|| z.at::<F>(0.0, 0.0));
     if target.state.fog.is_some() || matches!(shading, Shading::PerFragment(..)) {
-        float_color_triangle(target, v, &setup, &z, shading, &spans);
+        float_color_triangle(target, v, &setup, &z, shading, spans);
         return;
     }
     let flat_color = match *shading {
