@@ -159,54 +159,147 @@ fn unit(v: DVec3) -> DVec3 {
 /// normalized) normal `n` and material `m`. For the back side the caller passes −n and
 /// the back material.
 pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -> LitColor {
-    let [c] = light_vertex_sides(setup, [m], eye, [n]);
+    let [c] = light_sides(setup, [&VertexMaterial::new(setup, m)], eye, [n]);
     c
 }
 
-/// Lights a vertex for `S` sides at once: side s with material `m[s]` and normal `n[s]`
-/// (two-sided lighting passes the front's and the back's, n and −n). What does not
-/// depend on the side (the direction to each light, its attenuation and spot factor,
+/// What the lighting equation takes from a material: the terms that do not depend on the
+/// vertex's position or normal (`VertexMaterial` makes them for one vertex,
+/// `BatchMaterial` for a whole batch; both give the same values).
+pub trait MaterialTerms {
+    /// Emission plus ambient × the light model's ambient.
+    fn base(&self) -> DVec4;
+    /// For light `i` (`l`): material ambient × light ambient, diffuse × diffuse, and
+    /// specular × specular.
+    fn products(&self, i: usize, l: &EyeLight) -> [DVec4; 3];
+    /// The specular exponent.
+    fn shininess(&self) -> f64;
+    /// The diffuse alpha, the lit colour's alpha.
+    fn diffuse_alpha(&self) -> f64;
+}
+
+/// A material converted for one vertex (with glColorMaterial, or per fragment); the
+/// products are made per light.
+pub struct VertexMaterial {
+    ambient: DVec4,
+    diffuse: DVec4,
+    specular: DVec4,
+    shininess: f64,
+    base: DVec4,
+}
+
+impl VertexMaterial {
+    /// `m` in double precision, under `setup`'s light model.
+    #[inline]
+    pub fn new(setup: &LightingSetup, m: &Material) -> VertexMaterial {
+        let ambient = d4(m.ambient);
+        VertexMaterial {
+            ambient,
+            diffuse: d4(m.diffuse),
+            specular: d4(m.specular),
+            shininess: m.shininess as f64,
+            base: d4(m.emission) + ambient * setup.model_ambient,
+        }
+    }
+}
+
+impl MaterialTerms for VertexMaterial {
+    #[inline(always)]
+    fn base(&self) -> DVec4 {
+        self.base
+    }
+    #[inline(always)]
+    fn products(&self, _: usize, l: &EyeLight) -> [DVec4; 3] {
+        [
+            self.ambient * l.ambient,
+            self.diffuse * l.diffuse,
+            self.specular * l.specular,
+        ]
+    }
+    #[inline(always)]
+    fn shininess(&self) -> f64 {
+        self.shininess
+    }
+    #[inline(always)]
+    fn diffuse_alpha(&self) -> f64 {
+        self.diffuse.w
+    }
+}
+
+/// A material's terms for every light of a batch, made once per batch (and again at
+/// each glMaterial change inside it) instead of per vertex: the per-light terms that
+/// do not depend on the vertex. The same values as `VertexMaterial`'s.
+#[derive(Clone, Debug)]
+pub struct BatchMaterial {
+    base: DVec4,
+    shininess: f64,
+    diffuse_alpha: f64,
+    products: Vec<[DVec4; 3]>,
+}
+
+impl BatchMaterial {
+    /// The terms of `m` under `setup`'s lights.
+    pub fn new(setup: &LightingSetup, m: &Material) -> BatchMaterial {
+        let (ambient, diffuse, specular) = (d4(m.ambient), d4(m.diffuse), d4(m.specular));
+        BatchMaterial {
+            base: d4(m.emission) + ambient * setup.model_ambient,
+            shininess: m.shininess as f64,
+            diffuse_alpha: diffuse.w,
+            products: setup
+                .lights
+                .iter()
+                .map(|l| {
+                    [
+                        ambient * l.ambient,
+                        diffuse * l.diffuse,
+                        specular * l.specular,
+                    ]
+                })
+                .collect(),
+        }
+    }
+}
+
+impl MaterialTerms for BatchMaterial {
+    #[inline(always)]
+    fn base(&self) -> DVec4 {
+        self.base
+    }
+    #[inline(always)]
+    fn products(&self, i: usize, _: &EyeLight) -> [DVec4; 3] {
+        // (Made for the same setup: one entry per light.)
+        self.products.get(i).copied().unwrap_or([DVec4::ZERO; 3])
+    }
+    #[inline(always)]
+    fn shininess(&self) -> f64 {
+        self.shininess
+    }
+    #[inline(always)]
+    fn diffuse_alpha(&self) -> f64 {
+        self.diffuse_alpha
+    }
+}
+
+/// Lights a vertex for `S` sides at once: side s with material terms `m[s]` and normal
+/// `n[s]` (two-sided lighting passes the front's and the back's, n and −n). What does
+/// not depend on the side (the direction to each light, its attenuation and spot factor,
 /// the half vector) is computed once; each side's colour is what `light_vertex` gives
 /// for it alone, operation for operation.
-#[inline]
-pub fn light_vertex_sides<const S: usize>(
+#[inline(always)]
+pub fn light_sides<T: MaterialTerms, const S: usize>(
     setup: &LightingSetup,
-    m: [&Material; S],
+    m: [&T; S],
     eye: DVec3,
     n: [DVec3; S],
 ) -> [LitColor; S] {
-    #[derive(Clone, Copy)]
-    struct Side {
-        ambient: DVec4,
-        diffuse: DVec4,
-        specular: DVec4,
-        shininess: f64,
-        primary: DVec4,
-        secondary: DVec4,
-    }
-    // Filled in place (`array::map` moved the sides through memcpy calls).
-    let mut sides = [Side {
-        ambient: DVec4::ZERO,
-        diffuse: DVec4::ZERO,
-        specular: DVec4::ZERO,
-        shininess: 0.0,
-        primary: DVec4::ZERO,
-        secondary: DVec4::ZERO,
-    }; S];
+    // The accumulated colours of each side.
+    let mut sides = [(DVec4::ZERO, DVec4::ZERO); S];
     for (side, m) in sides.iter_mut().zip(m) {
-        let (ambient, diffuse, specular) = (d4(m.ambient), d4(m.diffuse), d4(m.specular));
-        *side = Side {
-            ambient,
-            diffuse,
-            specular,
-            shininess: m.shininess as f64,
-            primary: d4(m.emission) + ambient * setup.model_ambient,
-            secondary: DVec4::ZERO,
-        };
+        side.0 = m.base();
     }
     // The unit vector to a local viewer, the same for every light.
     let to_viewer = setup.local_viewer.then(|| unit(-eye));
-    for l in &setup.lights {
+    for (i, l) in setup.lights.iter().enumerate() {
         let (vp, attenuation) = match l.directional {
             None => {
                 let to_light = l.point - eye;
@@ -241,15 +334,15 @@ pub fn light_vertex_sides<const S: usize>(
             (None, None) => unit(vp + DVec3::Z),
         };
         let scale = attenuation * spot;
-        for (side, n) in sides.iter_mut().zip(n) {
+        for ((side, n), m) in sides.iter_mut().zip(n).zip(m) {
             let n_dot_vp = n.dot(vp);
             let n_dot_h = n.dot(h);
             // The specular term is zero where the light is behind the surface (f = 0
             // for n·VP ≤ 0); 0^0 counts as 1.
             let specular_factor = if n_dot_vp > 0.0 {
                 if n_dot_h > 0.0 {
-                    n_dot_h.powf_fast(side.shininess)
-                } else if side.shininess == 0.0 {
+                    n_dot_h.powf_fast(m.shininess())
+                } else if m.shininess() == 0.0 {
                     1.0
                 } else {
                     0.0
@@ -257,14 +350,16 @@ pub fn light_vertex_sides<const S: usize>(
             } else {
                 0.0
             };
-            let ambient_diffuse =
-                side.ambient * l.ambient + side.diffuse * l.diffuse * n_dot_vp.max(0.0);
-            let specular = side.specular * l.specular * specular_factor;
+            // (ambient·ambient) + (diffuse·diffuse)·n·VP and (specular·specular)·f: the
+            // products as the equation is written left to right.
+            let [ambient, diffuse, specular] = m.products(i, l);
+            let ambient_diffuse = ambient + diffuse * n_dot_vp.max(0.0);
+            let specular = specular * specular_factor;
             if setup.separate_specular {
-                side.primary += ambient_diffuse * scale;
-                side.secondary += specular * scale;
+                side.0 += ambient_diffuse * scale;
+                side.1 += specular * scale;
             } else {
-                side.primary += (ambient_diffuse + specular) * scale;
+                side.0 += (ambient_diffuse + specular) * scale;
             }
         }
     }
@@ -274,12 +369,12 @@ pub fn light_vertex_sides<const S: usize>(
         primary: DVec4::ZERO,
         secondary: DVec4::ZERO,
     }; S];
-    for (o, s) in out.iter_mut().zip(&sides) {
-        let mut primary = s.primary;
-        primary.w = s.diffuse.w;
+    for ((o, s), m) in out.iter_mut().zip(&sides).zip(m) {
+        let mut primary = s.0;
+        primary.w = m.diffuse_alpha();
         *o = LitColor {
             primary,
-            secondary: DVec4::new(s.secondary.x, s.secondary.y, s.secondary.z, 0.0),
+            secondary: DVec4::new(s.1.x, s.1.y, s.1.z, 0.0),
         };
     }
     out
@@ -463,5 +558,64 @@ mod tests {
         };
         let c = light_vertex(&LightingSetup::new(&s), &m, DVec3::ZERO, DVec3::Z);
         assert_eq!(c.primary.w, 0.25);
+    }
+
+    #[test]
+    fn batch_terms_light_exactly_as_per_vertex_materials() {
+        // Three lights (directional, positional with attenuation, a spot), both sides,
+        // both colour controls, a local viewer or not: the batch's precomputed terms
+        // must give the same bits as the per-vertex material.
+        let point = Light {
+            position: Vec4::new(-1.0, 2.0, 3.0, 1.0),
+            ambient: Vec4::new(0.1, 0.2, 0.3, 1.0),
+            specular: Vec4::new(0.9, 0.8, 0.7, 1.0),
+            linear_attenuation: 0.3,
+            quadratic_attenuation: 0.05,
+            ..Light::new(0)
+        };
+        let mut s = state_with(&[(0, Light::new(0)), (2, point), (5, spot_light())]);
+        let m = [
+            Material {
+                ambient: Vec4::new(0.3, 0.1, 0.2, 1.0),
+                diffuse: Vec4::new(0.7, 0.5, 0.2, 0.6),
+                specular: Vec4::new(0.5, 0.5, 0.5, 1.0),
+                emission: Vec4::new(0.05, 0.0, 0.1, 1.0),
+                shininess: 37.0,
+                ..Material::default()
+            },
+            Material {
+                shininess: 2.5,
+                ..diffuse_only()
+            },
+        ];
+        let mut checked = 0;
+        for (local, separate) in [(false, false), (true, false), (false, true), (true, true)] {
+            s.model.local_viewer = local;
+            s.model.color_control = if separate {
+                ColorControl::SeparateSpecular
+            } else {
+                ColorControl::SingleColor
+            };
+            let setup = LightingSetup::new(&s);
+            let t = [
+                BatchMaterial::new(&setup, &m[0]),
+                BatchMaterial::new(&setup, &m[1]),
+            ];
+            for k in 0..50 {
+                let a = k as f64 * 0.37;
+                let eye = DVec3::new(a.sin(), a.cos() * 0.5, -2.0 - a.cos());
+                let n = DVec3::new(a.cos(), (a * 1.7).sin(), (a * 0.3).cos()).normalize();
+                let v = [
+                    VertexMaterial::new(&setup, &m[0]),
+                    VertexMaterial::new(&setup, &m[1]),
+                ];
+                let per_vertex = light_sides(&setup, [&v[0], &v[1]], eye, [n, -n]);
+                let batch = light_sides(&setup, [&t[0], &t[1]], eye, [n, -n]);
+                assert_eq!(per_vertex[0], light_vertex(&setup, &m[0], eye, n));
+                assert_eq!(per_vertex, batch, "local {local}, separate {separate}, {k}");
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 200);
     }
 }

@@ -13,7 +13,9 @@ use glam::{DMat3, DVec3, DVec4, Mat4, Vec4};
 
 use super::DrawState;
 use super::assembly::{Batch, BatchVertex};
-use super::lighting::{LightingSetup, light_vertex, light_vertex_sides};
+use super::lighting::{
+    BatchMaterial, LightingSetup, LitColor, MaterialTerms, VertexMaterial, light_sides,
+};
 use super::viewport::{Attributes, MAX_ATTRS, WinVertex};
 use crate::state::lighting::{ColorMaterial, LightingState, Material};
 
@@ -302,13 +304,27 @@ pub fn shade_vertices(
     // shaded once: shading is a pure function of the vertex and the materials, so a
     // small cache keyed by the vertex's exact bits changes no result. It is dropped at
     // every material change.
+    // Without glColorMaterial, the materials' per-light terms are the same for every
+    // vertex until the next change: made once here and at each change.
+    let batch_terms = |m: &[Material; 2]| {
+        (lit.color_material.is_none() && ds.phong.is_none()).then(|| {
+            [
+                BatchMaterial::new(&lit.setup, &m[0]),
+                BatchMaterial::new(&lit.setup, &m[1]),
+            ]
+        })
+    };
+    let mut terms = batch_terms(&materials);
     cache.start(batch, vertices.len());
     for (offset, v) in vertices.iter().enumerate() {
         let index = range.start + offset;
-        while next_change < changes.len() && changes[next_change].vertex <= index {
-            apply_change(&mut materials, &changes[next_change]);
-            next_change += 1;
+        if next_change < changes.len() && changes[next_change].vertex <= index {
+            while next_change < changes.len() && changes[next_change].vertex <= index {
+                apply_change(&mut materials, &changes[next_change]);
+                next_change += 1;
+            }
             cache.clear();
+            terms = batch_terms(&materials);
         }
         let key = VertexCache::key(v);
         if let Some(hit) = cache.get(&key) {
@@ -331,22 +347,16 @@ pub fn shade_vertices(
                 attr[slots::COLOR + k] = v.color[k];
             }
         } else {
-            // Without glColorMaterial the batch's materials light the vertex as they are.
-            let tracked;
-            let m = if lit.color_material.is_some() {
-                tracked = vertex_materials(&materials, lit.color_material, v.color);
-                &tracked
-            } else {
-                &materials
-            };
-            let front = if lit.setup.two_side {
-                // The back side is lit with −n and the back material.
-                let [front, back] = light_vertex_sides(&lit.setup, [&m[0], &m[1]], eye, [n, -n]);
-                put(&mut attr, slots::BACK, back.primary);
-                put(&mut attr, slots::BACK_SECONDARY, back.secondary);
-                front
-            } else {
-                light_vertex(&lit.setup, &m[0], eye, n)
+            let two_side = lit.setup.two_side;
+            let front = match &terms {
+                // Without glColorMaterial the batch's materials light the vertex as they
+                // are, from their terms made for the batch.
+                Some(t) => light_front_back(&lit.setup, t, two_side, eye, n, &mut attr),
+                None => {
+                    let m = vertex_materials(&materials, lit.color_material, v.color);
+                    let t = m.map(|m| VertexMaterial::new(&lit.setup, &m));
+                    light_front_back(&lit.setup, &t, two_side, eye, n, &mut attr)
+                }
             };
             put(&mut attr, slots::FRONT, front.primary);
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
@@ -357,6 +367,28 @@ pub fn shade_vertices(
         written += 1;
     }
     written
+}
+
+/// Lights the front of a vertex with `t[0]`, returning its colours, and with
+/// two-sided lighting its back with −n and `t[1]`, putting those into `attr`.
+#[inline(always)]
+fn light_front_back<T: MaterialTerms>(
+    setup: &LightingSetup,
+    t: &[T; 2],
+    two_side: bool,
+    eye: DVec3,
+    n: DVec3,
+    attr: &mut Attributes,
+) -> LitColor {
+    if two_side {
+        let [front, back] = light_sides(setup, [&t[0], &t[1]], eye, [n, -n]);
+        put(attr, slots::BACK, back.primary);
+        put(attr, slots::BACK_SECONDARY, back.secondary);
+        front
+    } else {
+        let [front] = light_sides(setup, [&t[0]], eye, [n]);
+        front
+    }
 }
 
 /// A direct-mapped cache of shaded vertices, keyed by the bits of a vertex's position,
