@@ -130,12 +130,22 @@ trait PowFast {
     fn powf_fast(self, e: f64) -> f64;
 }
 
+/// libm's pow, out of line. Inlined into the lighting loops, `f64::powf` (an LLVM
+/// intrinsic without side effects) was called for integer exponents too, its result
+/// computed ahead of the exponent test and then dropped (seen with gdb: pow(x, 30) once
+/// per vertex, 8% of sphere_strip_1's instructions, once `light_sides` became generic).
+#[cold]
+#[inline(never)]
+fn libm_pow(x: f64, e: f64) -> f64 {
+    x.powf(e)
+}
+
 impl PowFast for f64 {
     #[inline]
     fn powf_fast(self, e: f64) -> f64 {
         let n = e as u32;
         if n as f64 != e || n > 128 {
-            return self.powf(e);
+            return libm_pow(self, e);
         }
         let (mut base, mut n, mut r) = (self, n, 1.0);
         while n > 0 {
