@@ -315,10 +315,14 @@ pub extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
             set_current_ptr(std::ptr::null_mut());
         }
         live.swap_remove(i);
+        let last = live.is_empty();
+        // (Released before the drawing threads are joined: other threads' OSMesa calls
+        // need it meanwhile.)
+        drop(live);
         // SAFETY: `ctx` came from Box::into_raw in OSMesaCreateContextExt, was live, and
         // is now neither registered nor current anywhere.
         drop(unsafe { Box::from_raw(ctx) });
-        if live.is_empty() {
+        if last {
             crate::pipeline::stop_drawing_threads();
         }
     })

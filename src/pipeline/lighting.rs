@@ -277,7 +277,8 @@ impl MaterialTerms for BatchMaterial {
     }
     #[inline(always)]
     fn products(&self, i: usize, _: &EyeLight) -> [DVec4; 3] {
-        // (Made for the same setup: one entry per light.)
+        // Made for the same setup: one entry per light.
+        debug_assert!(i < self.products.len(), "a BatchMaterial of another setup");
         self.products.get(i).copied().unwrap_or([DVec4::ZERO; 3])
     }
     #[inline(always)]

@@ -293,11 +293,13 @@ pub fn thread_count() -> usize {
 struct DrawingPool {
     pool: rayon_core::ThreadPool,
     threads: Vec<std::thread::JoinHandle<()>>,
+    /// The process that started the threads: a child made by fork() has none of them.
+    process: u32,
 }
 
 /// The pool's state: not started (None), started, or failed to start (Some(None)).
-static POOL: std::sync::Mutex<Option<Option<std::sync::Arc<DrawingPool>>>> =
-    std::sync::Mutex::new(None);
+type PoolState = Option<Option<std::sync::Arc<DrawingPool>>>;
+static POOL: std::sync::Mutex<PoolState> = std::sync::Mutex::new(None);
 
 impl DrawingPool {
     fn start() -> Option<DrawingPool> {
@@ -315,30 +317,49 @@ impl DrawingPool {
             .build()
             .ok()?;
         let threads = threads.into_inner().unwrap_or_default();
-        Some(DrawingPool { pool, threads })
+        Some(DrawingPool {
+            pool,
+            threads,
+            process: std::process::id(),
+        })
     }
 }
 
-/// The drawing pool, started on first use and kept until `stop_drawing_threads`; None
-/// when its threads could not be started (everything is then drawn on the calling
-/// thread).
+/// Forgets a pool inherited through fork(): its threads live only in the parent, so it
+/// can neither run work nor be joined here (waiting on it would hang, joining it panics);
+/// its memory is left as it is.
+fn forget_if_inherited(state: &mut PoolState) {
+    let inherited = matches!(state, Some(Some(p)) if p.process != std::process::id());
+    if inherited && let Some(Some(p)) = state.take() {
+        std::mem::forget(p);
+    }
+}
+
+/// The drawing pool, started on first use and kept until `stop_drawing_threads` (and
+/// started again in a child process after fork()); None when its threads could not be
+/// started (everything is then drawn on the calling thread).
 fn drawing_pool() -> Option<std::sync::Arc<DrawingPool>> {
     let mut state = POOL.lock().ok()?;
+    forget_if_inherited(&mut state);
     state
         .get_or_insert_with(|| DrawingPool::start().map(std::sync::Arc::new))
         .clone()
 }
 
-/// Ends the drawing threads and waits for them to exit (when the last context is
-/// destroyed, and before GLUT ends the process): a program that is done drawing leaves
-/// no thread of litgl's behind. The next draw starts them again.
+/// Ends the drawing threads (when the last context is destroyed, and before GLUT ends the
+/// process) and waits for them to exit, so that a program done drawing leaves no thread
+/// of litgl's behind; the next draw starts them again. If a draw on another thread still
+/// holds the pool, that draw ends it when done, and its threads then exit without being
+/// waited for.
 pub fn stop_drawing_threads() {
     let pool = match POOL.lock() {
-        Ok(mut state) => state.take().flatten(),
+        Ok(mut state) => {
+            forget_if_inherited(&mut state);
+            state.take().flatten()
+        }
         Err(_) => None,
     };
-    // Only the last holder joins (a draw in progress on another thread keeps its own).
-    if let Some(DrawingPool { pool, threads }) = pool.and_then(std::sync::Arc::into_inner) {
+    if let Some(DrawingPool { pool, threads, .. }) = pool.and_then(std::sync::Arc::into_inner) {
         // Dropping the pool tells its threads to exit once idle (they are: no draw holds
         // it).
         drop(pool);
@@ -380,12 +401,13 @@ const BAND_ROWS: usize = 16;
 /// Batches with fewer vertices are shaded on one thread.
 const PARALLEL_VERTICES: usize = 2048;
 /// Batches whose primitives cover fewer pixels than this (by their bounding box) are
-/// rasterized on one thread: starting a thread costs more than it saves. (128 x 128: the
-/// lecture benchmark's objects at 512 x 512, about 2 ms of rasterizing each, gain ~12%
-/// on two threads from here.)
+/// rasterized on one thread: handing work to a second thread costs more than it saves.
+/// (128 x 128: the lecture benchmark's objects at 512 x 512, about 2 ms of rasterizing
+/// each, gained ~12% on two threads from here, measured when every batch started its own
+/// threads; with the kept pool the break-even may lie lower, not measured again.)
 const PARALLEL_PIXELS: f32 = 16384.0;
-/// ... unless they have this many vertices: then the per-triangle work alone pays for the
-/// threads (each thread rejects the triangles outside its bands after the bounds).
+/// ... unless they have this many vertices: then the per-triangle work alone pays for a
+/// second thread (each thread rejects the triangles outside its bands after the bounds).
 const PARALLEL_RASTER_VERTICES: usize = 16384;
 /// Batches of at most this many vertices that cover PARALLEL_PIXELS are drawn band by
 /// band (`fragment::band_targets`): with so few primitives, setting each up once per

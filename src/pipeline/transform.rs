@@ -306,12 +306,11 @@ pub fn shade_vertices(
     // every material change.
     // Without glColorMaterial, the materials' per-light terms are the same for every
     // vertex until the next change: made once here and at each change.
+    let two_side = lit.setup.two_side;
     let batch_terms = |m: &[Material; 2]| {
         (lit.color_material.is_none() && ds.phong.is_none()).then(|| {
-            [
-                BatchMaterial::new(&lit.setup, &m[0]),
-                BatchMaterial::new(&lit.setup, &m[1]),
-            ]
+            let back = two_side.then(|| BatchMaterial::new(&lit.setup, &m[1]));
+            (BatchMaterial::new(&lit.setup, &m[0]), back)
         })
     };
     let mut terms = batch_terms(&materials);
@@ -347,15 +346,17 @@ pub fn shade_vertices(
                 attr[slots::COLOR + k] = v.color[k];
             }
         } else {
-            let two_side = lit.setup.two_side;
             let front = match &terms {
                 // Without glColorMaterial the batch's materials light the vertex as they
                 // are, from their terms made for the batch.
-                Some(t) => light_front_back(&lit.setup, t, two_side, eye, n, &mut attr),
+                Some((front, back)) => {
+                    light_front_back(&lit.setup, front, back.as_ref(), eye, n, &mut attr)
+                }
                 None => {
                     let m = vertex_materials(&materials, lit.color_material, v.color);
-                    let t = m.map(|m| VertexMaterial::new(&lit.setup, &m));
-                    light_front_back(&lit.setup, &t, two_side, eye, n, &mut attr)
+                    let front = VertexMaterial::new(&lit.setup, &m[0]);
+                    let back = two_side.then(|| VertexMaterial::new(&lit.setup, &m[1]));
+                    light_front_back(&lit.setup, &front, back.as_ref(), eye, n, &mut attr)
                 }
             };
             put(&mut attr, slots::FRONT, front.primary);
@@ -369,25 +370,28 @@ pub fn shade_vertices(
     written
 }
 
-/// Lights the front of a vertex with `t[0]`, returning its colours, and with
-/// two-sided lighting its back with −n and `t[1]`, putting those into `attr`.
+/// Lights the front of a vertex with `front`, returning its colours, and with two-sided
+/// lighting (a `back` material) its back with −n, putting those into `attr`.
 #[inline(always)]
 fn light_front_back<T: MaterialTerms>(
     setup: &LightingSetup,
-    t: &[T; 2],
-    two_side: bool,
+    front: &T,
+    back: Option<&T>,
     eye: DVec3,
     n: DVec3,
     attr: &mut Attributes,
 ) -> LitColor {
-    if two_side {
-        let [front, back] = light_sides(setup, [&t[0], &t[1]], eye, [n, -n]);
-        put(attr, slots::BACK, back.primary);
-        put(attr, slots::BACK_SECONDARY, back.secondary);
-        front
-    } else {
-        let [front] = light_sides(setup, [&t[0]], eye, [n]);
-        front
+    match back {
+        Some(back) => {
+            let [front, back] = light_sides(setup, [front, back], eye, [n, -n]);
+            put(attr, slots::BACK, back.primary);
+            put(attr, slots::BACK_SECONDARY, back.secondary);
+            front
+        }
+        None => {
+            let [front] = light_sides(setup, [front], eye, [n]);
+            front
+        }
     }
 }
 
@@ -395,7 +399,7 @@ fn light_front_back<T: MaterialTerms>(
 /// colour and normal: each entry holds a key and where in the output that vertex was
 /// shaded (an index, not a copy, so that the table stays small). The table is kept
 /// between batches (`Scratch`) and emptied by a new stamp rather than rewritten: a batch
-/// of the lecture benchmark wrote 115-230 KiB of empty entries per thread before.
+/// of the lecture benchmark wrote 96-192 KiB of empty entries per thread before.
 #[derive(Debug, Default)]
 pub struct VertexCache {
     entries: Vec<Entry>,

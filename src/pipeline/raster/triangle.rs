@@ -382,6 +382,8 @@ impl Covered {
         } = *placed;
         let area = fixed_area(&x, &y);
         if area == 0 {
+            // (Placed::from_fixed drops these already: checked again here, where a zero
+            // area would otherwise be taken as clockwise.)
             return None;
         }
         let (front, visible) = faces.classify(area > 0);
