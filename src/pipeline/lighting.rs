@@ -173,28 +173,35 @@ pub fn light_vertex(setup: &LightingSetup, m: &Material, eye: DVec3, n: DVec3) -
     c
 }
 
-/// What the lighting equation takes from a material: the terms that do not depend on the
-/// vertex's position or normal (`VertexMaterial` makes them for one vertex,
-/// `BatchMaterial` for a whole batch; both give the same values).
+/// What the lighting equation takes from a material: the material in double precision
+/// and, for each light, its products with the light's colours. `VertexMaterial` makes
+/// the products per vertex and light, `BatchMaterial` once per batch: the same values.
 pub trait MaterialTerms {
-    /// Emission plus ambient × the light model's ambient.
-    fn base(&self) -> DVec4;
+    /// The material.
+    fn material(&self) -> &VertexMaterial;
     /// For light `i` (`l`): material ambient × light ambient, diffuse × diffuse, and
     /// specular × specular.
-    fn products(&self, i: usize, l: &EyeLight) -> [DVec4; 3];
-    /// The specular exponent.
-    fn shininess(&self) -> f64;
-    /// The diffuse alpha, the lit colour's alpha.
-    fn diffuse_alpha(&self) -> f64;
+    #[inline(always)]
+    fn products(&self, _i: usize, l: &EyeLight) -> [DVec4; 3] {
+        let m = self.material();
+        [
+            m.ambient * l.ambient,
+            m.diffuse * l.diffuse,
+            m.specular * l.specular,
+        ]
+    }
 }
 
-/// A material converted for one vertex (with glColorMaterial, or per fragment); the
-/// products are made per light.
+/// A material in double precision, with the part of its colour that no light adds to
+/// (for one vertex with glColorMaterial or per fragment; `BatchMaterial` keeps one for a
+/// batch).
+#[derive(Clone, Debug)]
 pub struct VertexMaterial {
     ambient: DVec4,
     diffuse: DVec4,
     specular: DVec4,
     shininess: f64,
+    /// Emission plus ambient × the light model's ambient.
     base: DVec4,
 }
 
@@ -215,79 +222,40 @@ impl VertexMaterial {
 
 impl MaterialTerms for VertexMaterial {
     #[inline(always)]
-    fn base(&self) -> DVec4 {
-        self.base
-    }
-    #[inline(always)]
-    fn products(&self, _: usize, l: &EyeLight) -> [DVec4; 3] {
-        [
-            self.ambient * l.ambient,
-            self.diffuse * l.diffuse,
-            self.specular * l.specular,
-        ]
-    }
-    #[inline(always)]
-    fn shininess(&self) -> f64 {
-        self.shininess
-    }
-    #[inline(always)]
-    fn diffuse_alpha(&self) -> f64 {
-        self.diffuse.w
+    fn material(&self) -> &VertexMaterial {
+        self
     }
 }
 
-/// A material's terms for every light of a batch, made once per batch (and again at
-/// each glMaterial change inside it) instead of per vertex: the per-light terms that
-/// do not depend on the vertex. The same values as `VertexMaterial`'s.
+/// A material with its products for every light of a batch, made once per batch (and
+/// again at each glMaterial change inside it) instead of per vertex.
 #[derive(Clone, Debug)]
 pub struct BatchMaterial {
-    base: DVec4,
-    shininess: f64,
-    diffuse_alpha: f64,
+    material: VertexMaterial,
     products: Vec<[DVec4; 3]>,
 }
 
 impl BatchMaterial {
     /// The terms of `m` under `setup`'s lights.
     pub fn new(setup: &LightingSetup, m: &Material) -> BatchMaterial {
-        let (ambient, diffuse, specular) = (d4(m.ambient), d4(m.diffuse), d4(m.specular));
-        BatchMaterial {
-            base: d4(m.emission) + ambient * setup.model_ambient,
-            shininess: m.shininess as f64,
-            diffuse_alpha: diffuse.w,
-            products: setup
-                .lights
-                .iter()
-                .map(|l| {
-                    [
-                        ambient * l.ambient,
-                        diffuse * l.diffuse,
-                        specular * l.specular,
-                    ]
-                })
-                .collect(),
-        }
+        let material = VertexMaterial::new(setup, m);
+        let products = (setup.lights.iter().enumerate())
+            .map(|(i, l)| material.products(i, l))
+            .collect();
+        BatchMaterial { material, products }
     }
 }
 
 impl MaterialTerms for BatchMaterial {
     #[inline(always)]
-    fn base(&self) -> DVec4 {
-        self.base
+    fn material(&self) -> &VertexMaterial {
+        &self.material
     }
     #[inline(always)]
     fn products(&self, i: usize, _: &EyeLight) -> [DVec4; 3] {
         // Made for the same setup: one entry per light.
         debug_assert!(i < self.products.len(), "a BatchMaterial of another setup");
         self.products.get(i).copied().unwrap_or([DVec4::ZERO; 3])
-    }
-    #[inline(always)]
-    fn shininess(&self) -> f64 {
-        self.shininess
-    }
-    #[inline(always)]
-    fn diffuse_alpha(&self) -> f64 {
-        self.diffuse_alpha
     }
 }
 
@@ -306,7 +274,7 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
     // The accumulated colours of each side.
     let mut sides = [(DVec4::ZERO, DVec4::ZERO); S];
     for (side, m) in sides.iter_mut().zip(m) {
-        side.0 = m.base();
+        side.0 = m.material().base;
     }
     // The unit vector to a local viewer, the same for every light.
     let to_viewer = setup.local_viewer.then(|| unit(-eye));
@@ -352,8 +320,8 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
             // for n·VP ≤ 0); 0^0 counts as 1.
             let specular_factor = if n_dot_vp > 0.0 {
                 if n_dot_h > 0.0 {
-                    n_dot_h.powf_fast(m.shininess())
-                } else if m.shininess() == 0.0 {
+                    n_dot_h.powf_fast(m.material().shininess)
+                } else if m.material().shininess == 0.0 {
                     1.0
                 } else {
                     0.0
@@ -382,7 +350,7 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
     }; S];
     for ((o, s), m) in out.iter_mut().zip(&sides).zip(m) {
         let mut primary = s.0;
-        primary.w = m.diffuse_alpha();
+        primary.w = m.material().diffuse.w;
         *o = LitColor {
             primary,
             secondary: DVec4::new(s.1.x, s.1.y, s.1.z, 0.0),

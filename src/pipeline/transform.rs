@@ -220,7 +220,7 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
 /// Vertices outside the clip volume get no window position: only the clipper's new
 /// vertices, computed from clip coordinates, are ever rasterized in their place. (Written
 /// in place: returned by value, the 140-byte vertex was copied twice on its way to the
-/// output, a tenth of the work of a lit vertex.)
+/// output, about 50 of a lit vertex's ~700 instructions.)
 #[inline(always)]
 fn finish(
     ds: &DrawState,
