@@ -325,36 +325,47 @@ impl Framebuffer {
 
     /// The colour buffer as RGBA rows, top row first (the order of a PNG file).
     pub fn to_rgba_top_down(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.color.len() * 4);
-        for p in &self.color {
-            out.extend_from_slice(p);
-        }
-        out
+        self.color.as_flattened().to_vec()
     }
 
     /// Writes the colour buffer to a PNG file, top row first. With `opaque`, alpha is
     /// written as 255 (a window without an alpha channel).
     pub fn write_png(&self, path: &std::path::Path, opaque: bool) -> Result<(), String> {
-        let mut rgba = self.to_rgba_top_down();
-        if opaque {
-            rgba.chunks_exact_mut(4).for_each(|p| p[3] = 255);
-        }
+        let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
+        let mut encoder = png::Encoder::new(
+            std::io::BufWriter::new(file),
+            self.width as u32,
+            self.height as u32,
+        );
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.set_depth(png::BitDepth::Eight);
         // Fast deflate with the Sub filter on every row: writing the image is a sizeable
         // part of a short GLUT program's run, and trying every filter per row (the
         // default, adaptive) cost over 40% of the encoding, for files ~12% smaller.
-        use image::ImageEncoder;
-        use image::codecs::png::{CompressionType, FilterType, PngEncoder};
-        let file = std::fs::File::create(path).map_err(|e| e.to_string())?;
-        let mut out = std::io::BufWriter::new(file);
-        PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Sub)
-            .write_image(
-                &rgba,
-                self.width as u32,
-                self.height as u32,
-                image::ExtendedColorType::Rgba8,
-            )
-            .map_err(|e| e.to_string())?;
-        std::io::Write::flush(&mut out).map_err(|e| e.to_string())
+        // (set_compression picks a filter too: the filter is set after it.)
+        encoder.set_compression(png::Compression::Fast);
+        encoder.set_filter(png::Filter::Sub);
+        let err = |e: png::EncodingError| e.to_string();
+        let mut writer = encoder.write_header().map_err(err)?;
+        // Row by row from the colour buffer, which is in the file's order already: a
+        // whole-image copy was ~120 page faults of a 400 x 300 GLUT program's ~1200,
+        // each ~3 us on this VM.
+        let mut stream = writer.stream_writer().map_err(err)?;
+        let mut row = Vec::new();
+        for line in self.color.chunks_exact(self.width as usize) {
+            let bytes = line.as_flattened();
+            let bytes = if opaque {
+                row.clear();
+                row.extend_from_slice(bytes);
+                row.chunks_exact_mut(4).for_each(|p| p[3] = 255);
+                &row[..]
+            } else {
+                bytes
+            };
+            std::io::Write::write_all(&mut stream, bytes).map_err(|e| e.to_string())?;
+        }
+        stream.finish().map_err(err)?;
+        writer.finish().map_err(err)
     }
 }
 

@@ -53,9 +53,10 @@ pub(crate) fn boundary<R: Default>(what: &str, f: impl FnOnce() -> R) -> R {
     }
 }
 
-/// Lets the core use what this CPU offers beyond the x86-64 baseline: the triangle
-/// rasterizer compiled for fused multiply-add where the CPU has it (the pixels are the
-/// same; LITGL_NO_FMA=1 keeps the portable one, for comparing them). Once per process.
+/// Lets the core use what this CPU offers beyond the x86-64 baseline: the triangle and
+/// line rasterizers compiled for fused multiply-add where the CPU has it (the pixels are
+/// the same; LITGL_NO_FMA=1 keeps the portable ones, for comparing them). Once per
+/// process.
 pub(crate) fn use_cpu_features() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
@@ -65,6 +66,12 @@ pub(crate) fn use_cpu_features() {
                 // SAFETY: installed only once the CPU was found to have FMA, the one
                 // feature `draw_placed_native` is compiled for.
                 unsafe { crate::pipeline::raster::triangle::draw_placed_native(target, t) }
+            });
+            crate::pipeline::raster::line::install_native_fma(|target, a, b, width, shading| {
+                // SAFETY: as above, for `draw_line_native`.
+                unsafe {
+                    crate::pipeline::raster::line::draw_line_native(target, a, b, width, shading)
+                }
             });
         }
     });

@@ -17,6 +17,7 @@ use super::triangle::{FloatPlane, Shading, ShadingPlanes};
 use super::{Edge, MAX_COORD, Spans, pixel_bounds};
 use crate::pipeline::fragment::{Target, unorm8x4};
 use crate::pipeline::viewport::WinVertex;
+use crate::pipeline::{Emulated, FusedMulAdd, Native};
 
 /// Rounds to the nearest integer, ties away from zero, in float (Mesa's `util_iround`).
 #[inline]
@@ -41,6 +42,8 @@ fn sgn(v: f32) -> bool {
 }
 
 /// The four corners of the line's parallelogram in fixed point, in edge order.
+// Inlined, into the FMA copy too: called out of line it was ~15% of a line's cost.
+#[inline(always)]
 fn parallelogram(a: &WinVertex, b: &WinVertex, width: f32) -> Option<([i64; 4], [i64; 4])> {
     let (mut x1, mut y1, mut x2, mut y2) = (a.x, a.y, b.x, b.y);
     let dx = x1 - x2;
@@ -215,6 +218,60 @@ impl LineSetup {
 /// Rasterizes the line from `a` to `b`, `width` pixels wide, coloured by `shading`
 /// (flat or smooth; lines are always front-facing).
 pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, shading: &Shading) {
+    match NATIVE_FMA.get() {
+        Some(native) => native(target, a, b, width, shading),
+        None => draw_line_with::<Emulated>(target, a, b, width, shading),
+    }
+}
+
+/// `draw_line` for a CPU with fused multiply-add: the same code compiled with the
+/// instruction, whose result is the emulation's (`crate::pipeline::fma`). A wire
+/// teapot's lines were a third of a GLUT program's instructions with the emulation.
+///
+/// # Safety
+/// Only on a CPU with FMA (running it elsewhere is undefined): `install_native_fma`'s
+/// caller checks before it installs it.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+pub fn draw_line_native(
+    target: &mut Target,
+    a: &WinVertex,
+    b: &WinVertex,
+    width: f32,
+    shading: &Shading,
+) {
+    draw_line_with::<Native>(target, a, b, width, shading)
+}
+
+/// The signature of `draw_line`.
+pub type DrawLine = for<'t, 'f, 'v, 's, 'a> fn(
+    &'t mut Target<'f>,
+    &'v WinVertex,
+    &'v WinVertex,
+    f32,
+    &'s Shading<'a>,
+);
+
+/// The rasterizer `draw_line` uses instead of its portable one, once installed.
+static NATIVE_FMA: std::sync::OnceLock<DrawLine> = std::sync::OnceLock::new();
+
+/// Makes `draw_line` use `f`, a rasterizer that draws the pixels it would draw (the C
+/// boundary installs `draw_line_native` where the CPU has FMA). The first installation
+/// stays.
+pub fn install_native_fma(f: DrawLine) {
+    let _ = NATIVE_FMA.set(f);
+}
+
+/// The line rasterizer, with `F`'s fused multiply-add in the per-pixel evaluation of
+/// the planes.
+#[inline(always)]
+fn draw_line_with<F: FusedMulAdd>(
+    target: &mut Target,
+    a: &WinVertex,
+    b: &WinVertex,
+    width: f32,
+    shading: &Shading,
+) {
     let ok = |v: &WinVertex| v.is_finite() && v.x.abs() < MAX_COORD && v.y.abs() < MAX_COORD;
     if !ok(a) || !ok(b) || !width.is_finite() {
         return;
@@ -251,14 +308,15 @@ pub fn draw_line(target: &mut Target, a: &WinVertex, b: &WinVertex, width: f32, 
         let fy = py as f32;
         for px in x0..=x1 {
             let fx = px as f32;
-            let oow = 1.0 / q.at(fx, fy);
-            let cf = colors.color(fx, fy, oow);
+            let oow = 1.0 / q.at_with::<F>(fx, fy);
+            let cf = colors.color_with::<F>(fx, fy, oow);
             let cf = match &fog {
-                Some((f, p)) => f.apply(cf, p.at(fx, fy) * oow),
+                Some((f, p)) => f.apply(cf, p.at_with::<F>(fx, fy) * oow),
                 None => cf,
             };
             let (c, a) = (unorm8x4(cf), cf[3]);
-            if !row.alpha_passes(a) || !row.stencil_depth_test(px as usize, z.at(fx, fy) + 0.0) {
+            let z = z.at_with::<F>(fx, fy) + 0.0;
+            if !row.alpha_passes(a) || !row.stencil_depth_test(px as usize, z) {
                 continue;
             }
             row.write_color(px as usize, c);

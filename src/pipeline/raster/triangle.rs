@@ -204,12 +204,19 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
     /// The colour at pixel (fx, fy), where the perspective factor 1/(1/w) is `oow`.
     #[inline]
     pub fn color(&mut self, fx: f32, fy: f32, oow: f32) -> [f32; 4] {
+        self.color_with::<Emulated>(fx, fy, oow)
+    }
+
+    /// `color` with the fused multiply-add of `F` (inlined whole, so that a caller
+    /// compiled for FMA has it per pixel).
+    #[inline(always)]
+    pub fn color_with<F: FusedMulAdd>(&mut self, fx: f32, fy: f32, oow: f32) -> [f32; 4] {
         match *self.shading {
             Shading::Flat(_, cf) => cf,
             Shading::Smooth { secondary, .. } => {
-                let c = channels_at::<Emulated>(&self.planes[..4], fx, fy, oow);
+                let c = channels_at::<F>(&self.planes[..4], fx, fy, oow);
                 if secondary.is_some() {
-                    let s = channels_at::<Emulated>(&self.planes[4..8], fx, fy, oow);
+                    let s = channels_at::<F>(&self.planes[4..8], fx, fy, oow);
                     [c[0] + s[0], c[1] + s[1], c[2] + s[2], c[3] + s[3]]
                 } else {
                     c
@@ -217,7 +224,7 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
             }
             Shading::PerFragment(shade, _) => {
                 for (a, p) in self.attr.iter_mut().zip(&self.planes[..self.count]) {
-                    *a = p.at(fx, fy) * oow;
+                    *a = p.at_with::<F>(fx, fy) * oow;
                 }
                 shade(&self.attr)
             }
