@@ -108,31 +108,14 @@ pub struct Spans<const N: usize> {
 
 impl<const N: usize> Spans<N> {
     /// The spans of the polygon inside `edges` within `bounds`.
+    // Inlined: a triangle's spans are then built where they are kept, and one found
+    // empty drops them unbuilt (1.6% of sphere_tris_1's instructions).
+    #[inline(always)]
     pub fn new(edges: [Edge; N], bounds: (i64, i64, i64, i64)) -> Spans<N> {
         let (x0, x1, y0, y1) = bounds;
         let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
-        let mask = (w * h <= SMALL_BOX).then(|| {
-            // The edge functions stepped across the box: the same integers as `Edge::at`.
-            let mut mask = 0u32;
-            let mut bit = 0;
-            let mut row: [i64; N] = std::array::from_fn(|i| edges[i].at(x0, y0));
-            for _ in 0..h {
-                let mut f = row;
-                for _ in 0..w {
-                    if f.iter().all(|&v| v > 0) {
-                        mask |= 1 << bit;
-                    }
-                    bit += 1;
-                    for (f, e) in f.iter_mut().zip(&edges) {
-                        *f -= 256 * e.dcdx;
-                    }
-                }
-                for (r, e) in row.iter_mut().zip(&edges) {
-                    *r += 256 * e.dcdy;
-                }
-            }
-            mask
-        });
+        let mask = tiny_mask(&edges, x0, y0, w, h)
+            .or_else(|| (w * h <= SMALL_BOX).then(|| stepped_mask(&edges, x0, y0, w, h)));
         Spans {
             edges,
             bounds,
@@ -195,6 +178,58 @@ impl<const N: usize> Spans<N> {
 
 /// The largest box `Spans` tests centre by centre (its mask has a bit per pixel).
 const SMALL_BOX: i64 = 16;
+
+/// The mask of `Spans` (bit `row · w + column`) for the box of w x h pixels from
+/// (x0, y0), the edge functions stepped across it: the same integers as `Edge::at`.
+fn stepped_mask<const N: usize>(edges: &[Edge; N], x0: i64, y0: i64, w: i64, h: i64) -> u32 {
+    let mut mask = 0u32;
+    let mut bit = 0;
+    let mut row: [i64; N] = std::array::from_fn(|i| edges[i].at(x0, y0));
+    for _ in 0..h {
+        let mut f = row;
+        for _ in 0..w {
+            if f.iter().all(|&v| v > 0) {
+                mask |= 1 << bit;
+            }
+            bit += 1;
+            for (f, e) in f.iter_mut().zip(edges) {
+                *f -= 256 * e.dcdx;
+            }
+        }
+        for (r, e) in row.iter_mut().zip(edges) {
+            *r += 256 * e.dcdy;
+        }
+    }
+    mask
+}
+
+/// `stepped_mask` for a box of at most 2 x 2 pixels, the four centres' edge functions
+/// written out (None for a larger box). A fine mesh's triangles mostly have such a box
+/// (the benchmark sphere's cover 1-2 pixels): the stepped loop cost them ~160
+/// instructions a call. The same integers as `Edge::at`, so the same pixels.
+#[inline(always)]
+fn tiny_mask<const N: usize>(edges: &[Edge; N], x0: i64, y0: i64, w: i64, h: i64) -> Option<u32> {
+    if !(1..=2).contains(&w) || !(1..=2).contains(&h) {
+        return None;
+    }
+    // Centres (0, 0), (1, 0), (0, 1) and (1, 1) of the box.
+    let mut inside = [true; 4];
+    for e in edges {
+        let f = e.at(x0, y0);
+        let (sx, sy) = (256 * e.dcdx, 256 * e.dcdy);
+        inside[0] &= f > 0;
+        inside[1] &= f - sx > 0;
+        inside[2] &= f + sy > 0;
+        inside[3] &= f - sx + sy > 0;
+    }
+    let [a, b, c, d] = inside.map(u32::from);
+    Some(match (w, h) {
+        (1, 1) => a,
+        (2, 1) => a | b << 1,
+        (1, 2) => a | c << 1,
+        _ => a | b << 1 | c << 2 | d << 3,
+    })
+}
 
 /// The run of the current row inside every edge (empty when lo > hi), within columns
 /// x0..=x1, and steps the walks to the next row. Runs are solved exactly from the edge
@@ -390,10 +425,10 @@ mod tests {
 
     #[test]
     fn spans_agree_with_the_definition_on_random_polygons() {
-        // The small-box mask and the row walk with its row-to-row carry against the
-        // per-pixel test, on random triangles and (possibly non-convex) quadrilaterals:
-        // fine and coarse coordinates, axis-aligned edges (a zero step), boxes reaching
-        // past the polygon, and negative coordinates.
+        // The small-box masks (2 x 2 and stepped) and the row walk with its row-to-row
+        // carry against the per-pixel test, on random triangles and (possibly
+        // non-convex) quadrilaterals: fine and coarse coordinates, axis-aligned edges
+        // (a zero step), boxes reaching past the polygon, and negative coordinates.
         let mut seed = 0x2545_f491_4f6c_dd1du64;
         let mut next = |range: i64| {
             seed ^= seed << 13;
@@ -401,13 +436,22 @@ mod tests {
             seed ^= seed << 17;
             (seed % (2 * range as u64 + 1)) as i64 - range
         };
-        // Covering triangles seen through the mask and through the walk.
-        let (mut masked, mut walked) = (0, 0);
+        // Covering triangles seen through the 2 x 2 mask, the stepped mask and the walk.
+        let (mut tiny, mut masked, mut walked) = (0, 0, 0);
         for round in 0..8000 {
             // Boxes of one pixel to a few dozen, through the mask (up to 16 pixels,
             // mostly from the scales up to 300) and through the row walk.
             let scale = [3, 40, 150, 200, 250, 300, 700, 9000][round % 8];
             let mut p: [(i64, i64); 4] = std::array::from_fn(|_| (next(scale), next(scale)));
+            // Flat and wide (up to 8 x 1 pixels), in a box without a margin: boxes of
+            // 8 x 2 and the like, for the stepped mask.
+            let flat = round % 9 == 4;
+            if flat {
+                p = std::array::from_fn(|_| (next(1000), next(100) + 256));
+            }
+            // Every third polygon's box has no margin either: boxes of 1 or 2 pixels a
+            // side, for the 2 x 2 mask.
+            let margin = if flat || round % 3 == 1 { 0 } else { 1 };
             if round % 5 == 0 {
                 // An axis-aligned edge, horizontal or vertical.
                 p[1].1 = p[0].1;
@@ -418,14 +462,44 @@ mod tests {
                 let ys = p[..n].iter().map(|q| q.1);
                 let (lo, hi) = (xs.clone().min().unwrap(), xs.max().unwrap());
                 let (bl, bh) = (ys.clone().min().unwrap(), ys.max().unwrap());
-                ((lo >> 8) - 1, (hi >> 8) + 1, (bl >> 8) - 1, (bh >> 8) + 1)
+                (
+                    (lo >> 8) - margin,
+                    (hi >> 8) + margin,
+                    (bl >> 8) - margin,
+                    (bh >> 8) + margin,
+                )
             };
             let tri: [Edge; 3] = std::array::from_fn(|i| {
                 Edge::new(p[i].0, p[i].1, p[(i + 1) % 3].0, p[(i + 1) % 3].1)
             });
             let want = covered_by_definition(&tri, bounds(3));
+            // Both masks against the definition wherever they apply (the 2 x 2 mask takes
+            // the smallest boxes from the stepped loop, which still has the others).
+            let (x0, x1, y0, y1) = bounds(3);
+            let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
+            let bits = |m: u32| {
+                let mut v = Vec::new();
+                for k in 0..w * h {
+                    if m >> k & 1 == 1 {
+                        v.push((x0 + k % w, y0 + k / w));
+                    }
+                }
+                v
+            };
+            if w * h <= SMALL_BOX {
+                assert_eq!(
+                    bits(stepped_mask(&tri, x0, y0, w, h)),
+                    want,
+                    "stepped {p:?}"
+                );
+            }
+            let two_by_two = tiny_mask(&tri, x0, y0, w, h);
+            if let Some(m) = two_by_two {
+                assert_eq!(bits(m), want, "2 x 2 {p:?}");
+            }
             if !want.is_empty() {
                 match Spans::new(tri, bounds(3)).mask {
+                    _ if two_by_two.is_some() => tiny += 1,
                     Some(_) => masked += 1,
                     None => walked += 1,
                 }
@@ -440,8 +514,11 @@ mod tests {
                 "quad {p:?}"
             );
         }
-        // Both must have been tried on polygons that cover something.
-        // (This seed gives 662 and 966.)
-        assert!(masked > 500 && walked > 500, "{masked} {walked}");
+        // Each must have been tried on polygons that cover something.
+        // (This seed gives 150, 726 and 733.)
+        assert!(
+            tiny > 100 && masked > 500 && walked > 500,
+            "{tiny} {masked} {walked}"
+        );
     }
 }
