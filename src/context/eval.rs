@@ -928,7 +928,8 @@ impl Context {
     /// vertices the next ones connect to (the last one of a line strip, the last two of
     /// a triangle strip, whose length is even here so the facing is kept).
     fn wrap_long_primitive(&mut self, mode: PrimitiveMode) {
-        if self.batch.vertices().len() < WRAP_VERTICES {
+        let len = self.batch.len();
+        if len < WRAP_VERTICES {
             return;
         }
         let carry = match mode {
@@ -936,8 +937,9 @@ impl Context {
             PrimitiveMode::TriangleStrip => 2,
             _ => 0,
         };
-        let vertices = self.batch.vertices();
-        let tail: Vec<BatchVertex> = vertices[vertices.len() - carry..].to_vec();
+        let tail: Vec<BatchVertex> = (len - carry..len)
+            .filter_map(|i| self.batch.vertex(i).copied())
+            .collect();
         let varying = self.batch.color_varying();
         self.batch.end();
         self.flush_vertices();

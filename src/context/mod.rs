@@ -192,6 +192,7 @@ impl Context {
     /// drops the pending vertices and records GL_OUT_OF_MEMORY, the error whose meaning
     /// ("the state of the GL is undefined") fits an abandoned command.
     pub fn recover_after_panic(&mut self) {
+        self.scratch.early.reset();
         self.batch.clear();
         self.scratch = Scratch::default();
         self.error(GlError::OutOfMemory);
@@ -228,12 +229,13 @@ impl Context {
         if ds.lighting.is_none() && !self.batch.color_varying() {
             // The colour is the same current value for every vertex: Mesa's fragment
             // program reads it as a constant, so it is never interpolated.
-            ds.constant_color = self.batch.vertices().first().map(|v| {
+            ds.constant_color = self.batch.vertex(0).map(|v| {
                 let c = v.color.clamp(Vec4::ZERO, Vec4::ONE).to_array();
                 (pipeline::fragment::unorm8x4(c), c)
             });
         }
         pipeline::draw_batch(&ds, &mut self.fb, &self.batch, &mut self.scratch);
+        self.scratch.early.reset();
         self.batch.clear();
         self.dirty = true;
     }
@@ -306,7 +308,40 @@ impl Context {
         if self.batch.open_mode().is_none() {
             return;
         }
+        if self.batch.run_full() {
+            self.seal_run();
+        }
         self.batch.push(self.current_vertex(Vec4::new(x, y, z, w)));
+    }
+
+    /// Hands the batch's full run of vertices to the drawing pool to be shaded while the
+    /// application records the next (`pipeline::early`): with more than one drawing
+    /// thread, and not under a display list's semantics (which rewrite a primitive's
+    /// vertices at glEnd).
+    ///
+    /// Only in the list modes (points, lines, triangles, quads). Their meshes send each
+    /// vertex several times, so recording is a large share of the work and the cache
+    /// lets the shading keep pace with it: sphere_tris_1 took ~0.93x the time, and the
+    /// off-screen API scene ~0.88x. Strips and fans send each vertex about once: there
+    /// the overlap saved less than the runs cost (the strip spheres took 1.02-1.06x).
+    #[cold]
+    fn seal_run(&mut self) {
+        let list_mode = matches!(
+            self.batch.open_mode(),
+            Some(
+                PrimitiveMode::Points
+                    | PrimitiveMode::Lines
+                    | PrimitiveMode::Triangles
+                    | PrimitiveMode::Quads
+            )
+        );
+        if !list_mode || !pipeline::early::enabled() || self.lists.list_semantics() {
+            return;
+        }
+        if let Some((first, run)) = self.batch.seal() {
+            let early = &mut self.scratch.early;
+            early.start(&self.state, &self.fb, &self.batch, first, run);
+        }
     }
 
     /// A vertex at `position` with the current colour and normal.

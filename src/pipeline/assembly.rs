@@ -49,10 +49,23 @@ pub struct Draw {
     pub count: usize,
 }
 
+/// The vertices of a batch sealed at a time: a run this long is taken out of the batch
+/// being recorded and shaded by the drawing pool meanwhile (`Batch::seal`).
+pub const SEALED_RUN: usize = 1 << 14;
+
 /// Vertices and draws waiting to be drawn.
 #[derive(Clone, Debug, Default)]
 pub struct Batch {
+    /// The vertices after the sealed runs (all of them when none is sealed).
     vertices: Vec<BatchVertex>,
+    /// Runs of SEALED_RUN vertices each, from the batch's first vertex on, handed out to
+    /// be shaded while the batch is recorded; `vertices` continues after them.
+    sealed: Vec<std::sync::Arc<Vec<BatchVertex>>>,
+    /// Emptied vectors of sealed runs, kept for the next runs.
+    spare: Vec<Vec<BatchVertex>>,
+    /// How many vertices `vertices` may hold before `push_within_capacity` refuses: its
+    /// capacity, but first SEALED_RUN, so that a run can be sealed when it is full.
+    room: usize,
     /// With an indexed draw (`push_indexed`), the vertex of each draw position: the
     /// draws then count positions in here. Empty otherwise.
     elements: Vec<u32>,
@@ -85,9 +98,88 @@ impl Batch {
         self.draws.is_empty()
     }
 
-    /// The vertices of every draw.
+    /// The vertices of every draw, when none is sealed (the vertices after the sealed runs
+    /// otherwise).
     pub fn vertices(&self) -> &[BatchVertex] {
         &self.vertices
+    }
+
+    /// How many vertices the batch holds, sealed ones included.
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.sealed.len() * SEALED_RUN + self.vertices.len()
+    }
+
+    /// Vertex `i` of the batch (sealed or not).
+    pub fn vertex(&self, i: usize) -> Option<&BatchVertex> {
+        match self.sealed.get(i / SEALED_RUN) {
+            Some(run) => run.get(i % SEALED_RUN),
+            None => self.vertices.get(i - self.sealed.len() * SEALED_RUN),
+        }
+    }
+
+    /// The sealed runs, in order.
+    pub fn sealed(&self) -> &[std::sync::Arc<Vec<BatchVertex>>] {
+        &self.sealed
+    }
+
+    /// The batch with its sealed runs put back in place: every vertex in one vector.
+    pub fn unsealed(&self) -> Batch {
+        let mut vertices = Vec::with_capacity(self.len());
+        for run in &self.sealed {
+            vertices.extend_from_slice(run);
+        }
+        vertices.extend_from_slice(&self.vertices);
+        let mut b = Batch {
+            vertices,
+            sealed: Vec::new(),
+            spare: Vec::new(),
+            room: 0,
+            elements: self.elements.clone(),
+            draws: self.draws.clone(),
+            open: self.open,
+            materials_at_start: self.materials_at_start,
+            material_changes: self.material_changes.clone(),
+            color_varying: self.color_varying,
+        };
+        b.set_room();
+        b
+    }
+
+    /// Whether the vertices after the sealed runs make a whole run, ready to be sealed.
+    #[inline]
+    pub fn run_full(&self) -> bool {
+        self.vertices.len() == SEALED_RUN
+    }
+
+    /// Takes the full run after the sealed ones out of the batch, to be shaded while the
+    /// batch is recorded: its first vertex's index and the run (None unless `run_full`).
+    /// The batch keeps a share of it and goes on as before (indices count sealed
+    /// vertices too).
+    pub fn seal(&mut self) -> Option<(usize, std::sync::Arc<Vec<BatchVertex>>)> {
+        if !self.run_full() {
+            return None;
+        }
+        let first = self.len() - SEALED_RUN;
+        let next = self
+            .spare
+            .pop()
+            .unwrap_or_else(|| Vec::with_capacity(SEALED_RUN));
+        let run = std::sync::Arc::new(std::mem::replace(&mut self.vertices, next));
+        self.sealed.push(run.clone());
+        self.set_room();
+        Some((first, run))
+    }
+
+    /// The vertices after the sealed runs may take room up to the next full run first,
+    /// then up to their capacity.
+    fn set_room(&mut self) {
+        let cap = self.vertices.capacity();
+        self.room = if self.vertices.len() < SEALED_RUN {
+            cap.min(SEALED_RUN)
+        } else {
+            cap
+        };
     }
 
     /// The draws, in call order.
@@ -102,7 +194,7 @@ impl Batch {
 
     /// glBegin: starts collecting vertices for `mode`.
     pub fn begin(&mut self, mode: PrimitiveMode) {
-        self.open = Some((mode, self.vertices.len()));
+        self.open = Some((mode, self.len()));
     }
 
     /// glMaterial between glBegin and glEnd: `materials` are the materials before the
@@ -116,7 +208,7 @@ impl Batch {
     ) {
         self.materials_at_start.get_or_insert(materials);
         self.material_changes.push(MaterialChange {
-            vertex: self.vertices.len(),
+            vertex: self.len(),
             face,
             param,
             value,
@@ -133,13 +225,19 @@ impl Batch {
     #[inline]
     pub fn push(&mut self, v: BatchVertex) {
         self.vertices.push(v);
+        if self.vertices.len() >= self.room {
+            self.set_room();
+        }
     }
 
-    /// Adds a vertex if there is room for it without growing; false (and nothing
-    /// added) when there is not.
+    /// Adds a vertex if there is room for it without growing (and before a full run
+    /// that may be sealed); false (and nothing added) when there is not.
     #[inline(always)]
     pub fn push_within_capacity(&mut self, v: BatchVertex) -> bool {
-        let room = self.vertices.len() < self.vertices.capacity();
+        // (Against the capacity too, which `room` never exceeds: then push has no
+        // growing path, whose call made the caller keep its arguments on the stack.)
+        let len = self.vertices.len();
+        let room = len < self.room && len < self.vertices.capacity();
         if room {
             self.vertices.push(v);
         }
@@ -156,11 +254,22 @@ impl Batch {
         if self.material_changes.iter().any(|c| c.vertex > start) {
             return;
         }
+        // No run is sealed under a display list's semantics (`Context::seal_run`), so a
+        // primitive begun in the list lies after the sealed runs. (One begun outside the
+        // list, after sealed runs, and ended inside it is left unsplit: a known
+        // difference from Mesa, for a batch of over SEALED_RUN vertices only.)
+        let Some(start) = start.checked_sub(self.sealed.len() * SEALED_RUN) else {
+            return;
+        };
         let quads: Vec<BatchVertex> = self.vertices.drain(start..).collect();
         for q in quads.chunks_exact(4) {
             self.vertices.extend([q[0], q[1], q[3], q[1], q[2], q[3]]);
         }
-        self.open = Some((PrimitiveMode::Triangles, start));
+        self.set_room();
+        self.open = Some((
+            PrimitiveMode::Triangles,
+            start + self.sealed.len() * SEALED_RUN,
+        ));
     }
 
     /// glEnd: closes the open primitive and records (or merges) its draw.
@@ -168,11 +277,12 @@ impl Batch {
         let Some((mut mode, start)) = self.open.take() else {
             return;
         };
-        let mut count = self.vertices.len() - start;
+        let mut count = self.len() - start;
         if mode == PrimitiveMode::LineLoop {
-            if count >= 2 {
-                let first = self.vertices[start];
-                self.vertices.push(first);
+            if count >= 2
+                && let Some(&first) = self.vertex(start)
+            {
+                self.push(first);
                 count += 1;
             }
             mode = PrimitiveMode::LineStrip;
@@ -210,8 +320,9 @@ impl Batch {
         vertices: impl IntoIterator<Item = BatchVertex>,
         elements: &[u32],
     ) {
-        debug_assert!(self.vertices.is_empty() && self.draws.is_empty());
+        debug_assert!(self.vertices.is_empty() && self.sealed.is_empty() && self.draws.is_empty());
         self.vertices.extend(vertices);
+        self.set_room();
         self.elements.clear();
         let mode = match mode {
             PrimitiveMode::Quads => {
@@ -255,6 +366,14 @@ impl Batch {
     pub fn clear(&mut self) {
         self.elements.clear();
         self.vertices.clear();
+        for run in self.sealed.drain(..) {
+            // (Shared still only if its shading was abandoned: then it is let go.)
+            if let Ok(mut v) = std::sync::Arc::try_unwrap(run) {
+                v.clear();
+                self.spare.push(v);
+            }
+        }
+        self.set_room();
         self.draws.clear();
         self.open = None;
         self.materials_at_start = None;

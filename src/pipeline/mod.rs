@@ -17,6 +17,7 @@
 pub mod assembly;
 pub mod blend;
 pub mod clip;
+pub mod early;
 pub mod fragment;
 pub mod lighting;
 pub mod raster;
@@ -30,7 +31,7 @@ use crate::framebuffer::{Framebuffer, PixelRect};
 use crate::state::State;
 use crate::state::lighting::Material;
 
-pub use assembly::{Batch, BatchVertex, Draw};
+pub use assembly::{Batch, BatchVertex, Draw, SEALED_RUN};
 pub use fragment::FragmentState;
 pub use transform::{ShadedVertex, VertexLighting, slots};
 pub use viewport::{MAX_ATTRS, ViewportTransform, WinVertex};
@@ -269,10 +270,13 @@ pub struct Scratch {
     /// For each batch vertex, the slot of `shaded` that holds it (a u32: a batch of 2^32
     /// vertices would hold 192 GiB of them, far beyond what one can be given).
     map: Vec<u32>,
-    /// For each position of an indexed draw, the slot of `shaded` that holds it.
+    /// For each position of an indexed draw, the slot of `shaded` that holds it; for a
+    /// batch with sealed runs, each vertex's part and slot (`RunVertices`).
     indexed_map: Vec<u32>,
     /// The repeated-vertex cache of each shading thread.
     caches: Vec<transform::VertexCache>,
+    /// The runs of the batch being recorded that are shaded meanwhile.
+    pub early: early::EarlyShading,
 }
 
 /// How many threads draw: LITGL_THREADS if set (at least 1), else the machine's cores.
@@ -470,17 +474,101 @@ fn choose_layout<'a, I: Iterator<Item = &'a [ShadedVertex]>>(
 
 /// Draws every draw of `batch` into `fb`.
 ///
-/// Vertices are shaded once (in parallel chunks for large batches); then the primitives
-/// are rasterized, in order, in one of the `Layout`s: on one target, on one target per
-/// thread owning interleaved bands of rows, or band by band. Each pixel is written by
-/// one thread only and in primitive order, so the image is the same for any number of
-/// threads and any layout.
+/// Vertices are shaded once (in parallel chunks for large batches, and the runs sealed
+/// while the batch was recorded by the drawing pool meanwhile: `early`); then the
+/// primitives are rasterized, in order, in one of the `Layout`s: on one target, on one
+/// target per thread owning interleaved bands of rows, or band by band. Each pixel is
+/// written by one thread only and in primitive order, so the image is the same for any
+/// number of threads and any layout.
 pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: &mut Scratch) {
     if ds.fragment.clip_rect.is_empty() {
         return;
     }
+    if batch.sealed().is_empty() {
+        let total = batch.vertices().len();
+        let written = shade_parallel(ds, batch, batch.vertices(), 0, scratch);
+        let (shaded, mut map) = (&scratch.shaded[..total], &scratch.map[..total]);
+        // An indexed draw's positions name batch vertices; its map names their slots.
+        let positions = match batch.elements() {
+            Some(e) => {
+                let m = &mut scratch.indexed_map;
+                m.clear();
+                m.extend(e.iter().map(|&i| map.get(i as usize).copied().unwrap_or(0)));
+                map = &m[..];
+                e.len()
+            }
+            None => total,
+        };
+        let runs = || written.iter().map(|r| &shaded[r.clone()]);
+        let vertices = |d: &Draw| Vertices {
+            shaded,
+            map: &map[d.start..d.start + d.count],
+        };
+        rasterize(
+            ds,
+            fb,
+            batch,
+            choose_layout(positions, runs, thread_count()),
+            vertices,
+        );
+        return;
+    }
+    // Runs were sealed: they are looked up by index, so the vertices after them must be
+    // fewer than a run (a batch that went on past a full run without sealing it, in a
+    // strip, a fan or a display list, is drawn unsealed; so is one whose run failed to
+    // shade or cannot be had, after fork()).
+    let runs = scratch.early.finish();
+    let runs = match runs {
+        Some(runs) if batch.vertices().len() < SEALED_RUN && runs.len() == batch.sealed().len() => {
+            runs
+        }
+        other => {
+            scratch.early.recycle(other.unwrap_or_default());
+            return draw_batch(ds, fb, &batch.unsealed(), scratch);
+        }
+    };
+    let first = batch.len() - batch.vertices().len();
+    let written = shade_parallel(ds, batch, batch.vertices(), first, scratch);
+    let tail = batch.vertices().len();
+    // One map for the whole batch, each entry naming a part and a slot there (a copy of
+    // 4 bytes a vertex: looking each vertex up through its run's own map cost ~30
+    // instructions a triangle per thread). The runs' maps name them so already.
+    let map = &mut scratch.indexed_map;
+    map.clear();
+    for r in &runs {
+        map.extend_from_slice(&r.map);
+    }
+    let tag = (runs.len() as u32) << early::RUN_SHIFT;
+    map.extend(scratch.map[..tail].iter().map(|&slot| slot | tag));
+    let mut parts: Vec<&[ShadedVertex]> = runs.iter().map(|r| &r.shaded[..]).collect();
+    parts.push(&scratch.shaded[..tail]);
+    let distinct = || {
+        let sealed = runs.iter().map(|r| &r.shaded[..r.written]);
+        sealed.chain(written.iter().map(|r| &scratch.shaded[r.clone()]))
+    };
+    let layout = choose_layout(batch.len(), distinct, thread_count());
+    let map = &scratch.indexed_map[..];
+    let vertices = |d: &Draw| RunVertices {
+        parts: &parts,
+        map: &map[d.start..d.start + d.count],
+    };
+    rasterize(ds, fb, batch, layout, vertices);
+    drop(parts);
+    scratch.early.recycle(runs);
+}
+
+/// Shades `vertices`, the batch's vertices from index `first` on, into `scratch.shaded`
+/// and `scratch.map` (in parallel chunks for many); returns the runs of distinct
+/// vertices written, one per chunk.
+fn shade_parallel(
+    ds: &DrawState,
+    batch: &Batch,
+    vertices: &[BatchVertex],
+    first: usize,
+    scratch: &mut Scratch,
+) -> [std::ops::Range<usize>; MAX_THREADS] {
     let threads = thread_count();
-    let total = batch.vertices().len();
+    let total = vertices.len();
     // Shading writes what it needs of these before anything reads it, so they are only
     // grown, never cleared.
     if scratch.shaded.len() < total {
@@ -492,6 +580,16 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     if scratch.caches.len() < threads {
         scratch.caches.resize_with(threads, Default::default);
     }
+    let (materials_at_start, changes) = batch.material_changes();
+    let run = |start: usize, len: usize| transform::ShadeRun {
+        vertices: &vertices[start..start + len],
+        first: first + start,
+        base: start,
+        materials_at_start,
+        changes,
+        distinct: batch.elements().is_some(),
+        keep_cache: false,
+    };
     // Each chunk of the batch is shaded into the same range of `shaded`, its distinct
     // vertices from the range's start on; `written` holds those runs.
     let mut written: [std::ops::Range<usize>; MAX_THREADS] = std::array::from_fn(|_| 0..0);
@@ -503,36 +601,32 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
             .enumerate();
         run_parallel(parts, |(i, ((part, m), (w, cache)))| {
-            let n = transform::shade_vertices(ds, batch, i * chunk, part, m, cache);
+            let n = transform::shade_run(ds, &run(i * chunk, m.len()), part, m, cache);
             *w = i * chunk..i * chunk + n;
         });
     } else {
         let cache = &mut scratch.caches[0];
-        written[0] = 0..transform::shade_vertices(ds, batch, 0, shaded, map, cache);
+        written[0] = 0..transform::shade_run(ds, &run(0, total), shaded, map, cache);
     }
-    let (shaded, mut map) = (&*shaded, &*map);
-    // An indexed draw's positions name batch vertices; its map names their slots.
-    let positions = match batch.elements() {
-        Some(e) => {
-            let m = &mut scratch.indexed_map;
-            m.clear();
-            m.extend(e.iter().map(|&i| map.get(i as usize).copied().unwrap_or(0)));
-            map = &m[..];
-            e.len()
-        }
-        None => total,
-    };
+    written
+}
+
+/// Rasterizes every draw of `batch` in `layout`, each draw's shaded vertices given by
+/// `vertices`.
+fn rasterize<'a, V: VertexSource<'a>>(
+    ds: &DrawState,
+    fb: &mut Framebuffer,
+    batch: &Batch,
+    layout: Layout,
+    vertices: impl Fn(&Draw) -> V + Sync,
+) {
+    let threads = thread_count();
     let draw_all = |target: &mut fragment::Target| {
         for draw in batch.draws() {
-            let v = Vertices {
-                shaded,
-                map: &map[draw.start..draw.start + draw.count],
-            };
-            draw_shaded(ds, target, draw.mode, v);
+            draw_shaded(ds, target, draw.mode, vertices(draw));
         }
     };
-    let runs = || written.iter().map(|r| &shaded[r.clone()]);
-    match choose_layout(positions, runs, threads) {
+    match layout {
         Layout::Bands => {
             let bands = fragment::band_targets(fb, &ds.fragment, BAND_ROWS);
             let mut groups: Vec<Vec<fragment::Target>> = (0..threads).map(|_| Vec::new()).collect();
@@ -626,6 +720,27 @@ fn with_shadings<R>(
     f([&s[0], &s[1]])
 }
 
+/// The shaded vertices of one draw, by the draw's own index, through a map with an
+/// entry per vertex.
+trait VertexSource<'a>: Copy {
+    /// The map.
+    fn map(&self) -> &'a [u32];
+
+    /// How many.
+    #[inline(always)]
+    fn len(&self) -> usize {
+        self.map().len()
+    }
+
+    /// Vertex i.
+    fn get(&self, i: usize) -> &'a ShadedVertex;
+
+    /// All of them, in order.
+    fn iter(&self) -> impl Iterator<Item = &'a ShadedVertex> {
+        (0..self.len()).map(|i| self.get(i))
+    }
+}
+
 /// The shaded vertices of one draw: its vertex i is `shaded[map[i]]` (repeated vertices
 /// are shaded once).
 #[derive(Clone, Copy)]
@@ -634,24 +749,47 @@ struct Vertices<'a> {
     map: &'a [u32],
 }
 
-impl<'a> Vertices<'a> {
+impl<'a> VertexSource<'a> for Vertices<'a> {
     #[inline(always)]
-    fn len(&self) -> usize {
-        self.map.len()
+    fn map(&self) -> &'a [u32] {
+        self.map
     }
 
     #[inline(always)]
     fn get(&self, i: usize) -> &'a ShadedVertex {
         &self.shaded[self.map[i] as usize]
     }
+}
 
-    fn iter(&self) -> impl Iterator<Item = &'a ShadedVertex> + '_ {
-        self.map.iter().map(|&j| &self.shaded[j as usize])
+/// The shaded vertices of one draw of a batch with sealed runs, in parts (the runs, then
+/// the vertices after them): its vertex i is in part `map[i] >> RUN_SHIFT`, at the slot
+/// of the low bits.
+#[derive(Clone, Copy)]
+struct RunVertices<'a> {
+    parts: &'a [&'a [ShadedVertex]],
+    map: &'a [u32],
+}
+
+impl<'a> VertexSource<'a> for RunVertices<'a> {
+    #[inline(always)]
+    fn map(&self) -> &'a [u32] {
+        self.map
+    }
+
+    #[inline(always)]
+    fn get(&self, i: usize) -> &'a ShadedVertex {
+        let id = self.map[i] as usize;
+        &self.parts[id >> early::RUN_SHIFT][id & (SEALED_RUN - 1)]
     }
 }
 
 /// Decomposes one draw of shaded vertices and rasterizes its primitives.
-fn draw_shaded(ds: &DrawState, target: &mut fragment::Target, mode: PrimitiveMode, v: Vertices) {
+fn draw_shaded<'a>(
+    ds: &DrawState,
+    target: &mut fragment::Target,
+    mode: PrimitiveMode,
+    v: impl VertexSource<'a>,
+) {
     match mode {
         PrimitiveMode::Points => {
             for s in v.iter() {

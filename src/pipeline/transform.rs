@@ -12,7 +12,7 @@
 use glam::{DMat3, DVec3, DVec4, Mat4, Vec4};
 
 use super::DrawState;
-use super::assembly::{Batch, BatchVertex};
+use super::assembly::{BatchVertex, MaterialChange};
 use super::lighting::{
     BatchMaterial, LightingSetup, LitColor, MaterialTerms, VertexMaterial, light_sides,
 };
@@ -250,31 +250,52 @@ fn finish(
     }
 }
 
-/// Transforms and shades the vertices of `batch` from index `start` on, one for each
-/// slot of `map`: each distinct vertex once, into `out` from its first slot on, and
-/// `map[i]` = `start` + the slot of out that holds vertex `start + i` (so with `out` the
-/// part of a buffer that begins at `start`, `map` indexes the whole buffer). Returns the
-/// number of slots of `out` written. `cache` is the memory of the repeated-vertex cache
-/// (see below), kept between calls; what it held before is never used.
-pub fn shade_vertices(
+/// A run of a batch's vertices to shade, and what shading them needs of the batch.
+pub struct ShadeRun<'a> {
+    /// The vertices.
+    pub vertices: &'a [BatchVertex],
+    /// The batch index of the first (which material changes apply).
+    pub first: usize,
+    /// What `map` adds to a slot of `out`.
+    pub base: usize,
+    /// The batch's materials before its first change (`Batch::material_changes`).
+    pub materials_at_start: Option<&'a [Material; 2]>,
+    /// The batch's material changes.
+    pub changes: &'a [MaterialChange],
+    /// The vertices are distinct already (an indexed draw's): no cache.
+    pub distinct: bool,
+    /// What the cache holds may be kept: vertices of the same batch shaded with the
+    /// same materials (by an earlier call for another run), whose `map` entries stay
+    /// valid (they name slots by `base` + slot).
+    pub keep_cache: bool,
+}
+
+/// Transforms and shades the vertices of a run, one for each slot of `map`: each
+/// distinct vertex once, into `out` from its first slot on, and `map[i]` = `run.base` +
+/// the slot of out that holds `run.vertices[i]` (so with `out` the part of a buffer that
+/// begins at `run.base`, `map` indexes the whole buffer; with `keep_cache`, an entry may
+/// name a vertex shaded by an earlier call). Returns the number of slots of `out`
+/// written. `cache` is the memory of the repeated-vertex cache (see below), kept
+/// between calls; what it held before is used only with `keep_cache`.
+pub fn shade_run(
     ds: &DrawState,
-    batch: &Batch,
-    start: usize,
+    run: &ShadeRun,
     out: &mut [ShadedVertex],
     map: &mut [u32],
     cache: &mut VertexCache,
 ) -> usize {
-    let range = start..start + map.len();
-    let vertices: &[BatchVertex] = &batch.vertices()[range.clone()];
+    let start = run.base;
+    let range = run.first..run.first + run.vertices.len();
+    let vertices = run.vertices;
     let mut written = 0;
     let Some(lit) = &ds.lighting else {
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
-        cache.start(batch, vertices.len());
+        cache.start(run.distinct, run.keep_cache, vertices.len());
         for (offset, v) in vertices.iter().enumerate() {
             let key = VertexCache::key(v);
             if let Some(hit) = cache.get(&key) {
-                map[offset] = (start + hit) as u32;
+                map[offset] = hit as u32;
                 continue;
             }
             let clip = transform_point(&ds.mvp, v.position);
@@ -285,15 +306,15 @@ pub fn shade_vertices(
             }
             finish(ds, clip, &attr, v.position, &mut out[written]);
             map[offset] = (start + written) as u32;
-            cache.put(key, written);
+            cache.put(key, start + written);
             written += 1;
         }
         return written;
     };
     // Materials as they stood at this range's first vertex: the batch's starting ones
     // with every change made before it applied.
-    let (at_start, changes) = batch.material_changes();
-    let mut materials = at_start.copied().unwrap_or(ds.materials);
+    let changes = run.changes;
+    let mut materials = run.materials_at_start.copied().unwrap_or(ds.materials);
     let mut next_change = 0;
     while next_change < changes.len() && changes[next_change].vertex <= range.start {
         let c = &changes[next_change];
@@ -314,7 +335,7 @@ pub fn shade_vertices(
         })
     };
     let mut terms = batch_terms(&materials);
-    cache.start(batch, vertices.len());
+    cache.start(run.distinct, run.keep_cache, vertices.len());
     for (offset, v) in vertices.iter().enumerate() {
         let index = range.start + offset;
         if next_change < changes.len() && changes[next_change].vertex <= index {
@@ -327,7 +348,7 @@ pub fn shade_vertices(
         }
         let key = VertexCache::key(v);
         if let Some(hit) = cache.get(&key) {
-            map[offset] = (start + hit) as u32;
+            map[offset] = hit as u32;
             continue;
         }
         let clip = transform_point(&ds.mvp, v.position);
@@ -364,7 +385,7 @@ pub fn shade_vertices(
         }
         finish(ds, clip, &attr, v.position, &mut out[written]);
         map[offset] = (start + written) as u32;
-        cache.put(key, written);
+        cache.put(key, start + written);
         written += 1;
     }
     written
@@ -419,7 +440,8 @@ type Key = [u64; 6];
 #[derive(Clone, Copy, Debug, Default)]
 struct Entry {
     key: Key,
-    /// Where in the output the vertex was shaded.
+    /// What `map` holds for the vertex: where it was shaded (`ShadeRun::base` + its
+    /// slot of the output).
     at: u32,
     stamp: u32,
 }
@@ -436,8 +458,9 @@ impl VertexCache {
     /// than vertices (up to 8192), so that a small batch's entries stay close together;
     /// none for an indexed draw, whose distinct elements were found before
     /// (`Batch::push_indexed`).
-    fn start(&mut self, batch: &Batch, len: usize) {
-        if batch.elements().is_some() {
+    /// With `keep`, a table of the same size keeps its entries.
+    fn start(&mut self, distinct: bool, keep: bool, len: usize) {
+        if distinct {
             self.used = 0;
             return;
         }
@@ -445,6 +468,9 @@ impl VertexCache {
             .next_power_of_two()
             .trailing_zeros()
             .clamp(4, Self::MAX_BITS);
+        if keep && self.used == 1 << bits {
+            return;
+        }
         self.used = 1 << bits;
         self.shift = 64 - bits;
         if self.entries.len() < self.used {
@@ -490,7 +516,7 @@ impl VertexCache {
         Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize)
     }
 
-    /// Where in the output a vertex with this key was shaded, if the cache holds it.
+    /// The `map` entry of a vertex with this key (`Entry::at`), if the cache holds it.
     #[inline(always)]
     fn get(&self, key: &Key) -> Option<usize> {
         let e = self.entries.get(self.slot(key)?)?;
@@ -573,7 +599,6 @@ mod tests {
 
     #[test]
     fn a_kept_vertex_cache_finds_only_this_runs_vertices() {
-        let batch = Batch::default();
         let v = |x: f32| BatchVertex {
             position: Vec4::new(x, 2.0, 3.0, 1.0),
             color: Vec4::ONE,
@@ -581,7 +606,7 @@ mod tests {
         };
         let (a, b) = (VertexCache::key(&v(1.0)), VertexCache::key(&v(-1.0)));
         let mut cache = VertexCache::default();
-        cache.start(&batch, 100);
+        cache.start(false, false, 100);
         assert_eq!(cache.get(&a), None);
         cache.put(a, 7);
         assert_eq!(cache.get(&a), Some(7));
@@ -591,7 +616,7 @@ mod tests {
         cache.clear();
         assert_eq!(cache.get(&a), None);
         cache.put(a, 8);
-        cache.start(&batch, 5000);
+        cache.start(false, false, 5000);
         assert_eq!(cache.get(&a), None);
         cache.put(b, 9);
         cache.stamp = u32::MAX;

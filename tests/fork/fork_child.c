@@ -1,7 +1,7 @@
 /*
  * A process that forks after drawing with litgl's drawing threads: the child (which has
  * none of those threads) must draw, destroy its context, and draw with a new one; then the
- * parent draws again. Exits 0 when every drawing came out white, 1 otherwise; a child that
+ * parent draws again, then forks in the middle of a batch and both finish it. Exits 0 when every drawing came out white, 1 otherwise; a child that
  * hangs is ended by alarm() (and so exits with a signal).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -15,17 +15,20 @@
 
 static unsigned char buf[SIZE * SIZE * 4];
 
-/* A batch large enough to be shaded and rasterized on several threads; true when the
- * centre pixel came out white. */
-static int draw(void)
+/* A batch of n triangles, large enough to be shaded and rasterized on several threads;
+ * with fork_at >= 0, fork() is called before triangle fork_at, and its result stored in
+ * *child. True when the centre pixel came out white. */
+static int draw_triangles(int n, int fork_at, pid_t *child)
 {
     int i;
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glColor3f(1, 1, 1);
     glBegin(GL_TRIANGLES);
-    for (i = 0; i < 30000; i++) {
+    for (i = 0; i < n; i++) {
         float x = (float)(i % 100) / 50.0f - 1.0f, y = (float)(i / 100 % 100) / 50.0f - 1.0f;
+        if (i == fork_at && (*child = fork()) == 0)
+            alarm(30);
         glVertex3f(x, y, 0);
         glVertex3f(x + 0.5f, y, 0);
         glVertex3f(x, y + 0.5f, 0);
@@ -33,6 +36,29 @@ static int draw(void)
     glEnd();
     glFinish();
     return buf[(SIZE / 2 * SIZE + SIZE / 2) * 4] == 255;
+}
+
+static int draw(void)
+{
+    pid_t none;
+    return draw_triangles(30000, -1, &none);
+}
+
+/* Like draw(), but fork()s in the middle of the batch, while the drawing threads may be
+ * shading its first runs (litgl shades a batch's full runs while it is recorded): the
+ * child finishes the batch without those threads (shading the runs itself), the parent
+ * with them. Returns 1 in the parent when both drew white, 0 otherwise; the child exits. */
+static int draw_forking_mid_batch(void)
+{
+    int status;
+    pid_t child = -1;
+    int ok = draw_triangles(60000, 20000, &child);
+    if (child == 0)
+        _exit(ok ? 0 : 1);
+    if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+        WEXITSTATUS(status) != 0)
+        return 0;
+    return ok;
 }
 
 static OSMesaContext start(void)
@@ -64,7 +90,7 @@ int main(void)
     }
     if (waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
         return 1;
-    ok = draw();
+    ok = draw() && draw_forking_mid_batch() && draw();
     OSMesaDestroyContext(c);
     return ok ? 0 : 1;
 }

@@ -181,6 +181,8 @@ const SMALL_BOX: i64 = 16;
 
 /// The mask of `Spans` (bit `row · w + column`) for the box of w x h pixels from
 /// (x0, y0), the edge functions stepped across it: the same integers as `Edge::at`.
+// Always inlined: called, it cost the lecture scene 2% more instructions.
+#[inline(always)]
 fn stepped_mask<const N: usize>(edges: &[Edge; N], x0: i64, y0: i64, w: i64, h: i64) -> u32 {
     let mut mask = 0u32;
     let mut bit = 0;

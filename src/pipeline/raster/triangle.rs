@@ -380,7 +380,10 @@ pub struct Covered {
 impl Covered {
     /// The coverage of `placed` under `faces`, or None when it is culled, of zero area,
     /// or known to cover no pixel centre.
-    #[inline]
+    // Always inlined: left to LLVM, it was called out of line from one of the two copies
+    // of `draw_shaded`, and built its spans in memory (7% of sphere_strip_1's
+    // instructions).
+    #[inline(always)]
     pub fn new(placed: &Placed, faces: &Faces) -> Option<Covered> {
         let Placed {
             mut x,

@@ -1,0 +1,296 @@
+//! Shading while the application records: each full run of a batch being recorded
+//! (`Batch::seal`, SEALED_RUN vertices) is shaded by the drawing pool while the calling
+//! thread goes on recording the next, so that one core records and the other shades.
+//!
+//! A run's shading is a pure function of its vertices, the draw state and the materials,
+//! so where and when it is done changes nothing that is drawn. Whichever thread claims a
+//! run first shades it: a worker when it gets to it, or the drawing thread at the batch's
+//! draw when none has. No run is ever waited for unless a thread is shading it, so a
+//! missing pool (or a child process after fork(), whose pool is the parent's) only makes
+//! the drawing thread shade every run itself.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+
+use super::DrawState;
+use super::assembly::{Batch, BatchVertex, MaterialChange, SEALED_RUN};
+use super::transform::{ShadeRun, ShadedVertex, VertexCache, shade_run};
+use crate::framebuffer::Framebuffer;
+use crate::state::State;
+use crate::state::lighting::Material;
+
+/// Whether runs are sealed at all (`set_enabled`).
+static ENABLED: AtomicBool = AtomicBool::new(true);
+
+/// How many runs were sealed in this process (`runs_sealed`).
+static RUNS_SEALED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+/// Turns shading while recording on (the default, with more than one drawing thread) or
+/// off, for the whole process: what is drawn is the same either way. LITGL_EARLY=0 in the
+/// environment turns it off from the start, for comparing the two.
+pub fn set_enabled(on: bool) {
+    ENABLED.store(on, Ordering::Relaxed);
+}
+
+/// Whether a context with a full run should seal it: enabled, and more than one drawing
+/// thread to shade it meanwhile.
+pub fn enabled() -> bool {
+    static FROM_ENV: std::sync::Once = std::sync::Once::new();
+    FROM_ENV.call_once(|| {
+        if std::env::var_os("LITGL_EARLY").is_some_and(|v| v == "0") {
+            set_enabled(false);
+        }
+    });
+    ENABLED.load(Ordering::Relaxed) && super::thread_count() > 1
+}
+
+/// How many runs were sealed and shaded while recording in this process (for tests that
+/// must know the mechanism was used).
+pub fn runs_sealed() -> usize {
+    RUNS_SEALED.load(Ordering::Relaxed)
+}
+
+/// A run's shaded vertices: `map[i]` names where the run's vertex i was shaded, its part
+/// (this run's or an earlier one's of the batch) << RUN_SHIFT | its slot there; the first
+/// `written` slots of `shaded` hold the run's own distinct vertices.
+#[derive(Debug, Default)]
+pub struct ShadedRun {
+    pub(super) shaded: Vec<ShadedVertex>,
+    pub(super) map: Vec<u32>,
+    pub(super) written: usize,
+}
+
+thread_local! {
+    /// Each thread's repeated-vertex cache for the runs it shades: one kept table that
+    /// stays in the thread's cache (a table per run, cold each time, made shading twice
+    /// as slow), with the batch and part of the last run it shaded.
+    static CACHE: std::cell::RefCell<(VertexCache, Option<u64>)> =
+        std::cell::RefCell::default();
+}
+
+/// The number of the next batch that seals a run.
+static NEXT_BATCH: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// What shading a run takes, owned, so that any thread can do it.
+struct RunInput {
+    ds: Arc<DrawState>,
+    /// The batch's number (`NEXT_BATCH`), and the run's place among its runs.
+    batch: u64,
+    part: usize,
+    vertices: Arc<Vec<BatchVertex>>,
+    /// The batch index of the run's first vertex.
+    first: usize,
+    materials_at_start: Option<[Material; 2]>,
+    changes: Vec<MaterialChange>,
+    /// The buffers to shade into.
+    out: ShadedRun,
+}
+
+/// Where a run's shading stands.
+enum RunState {
+    /// Not started: what it takes.
+    Waiting(Box<RunInput>),
+    /// Shaded (None: the shading panicked, and the run is to be shaded again at the draw).
+    Done(Option<ShadedRun>),
+    /// Taken by the thread that claimed it, and not done yet.
+    Running,
+}
+
+/// One sealed run's shading, done by the first thread to claim it.
+struct RunJob {
+    claimed: AtomicBool,
+    state: Mutex<RunState>,
+    done: Condvar,
+    /// The process that made the job: a child made by fork() has none of the parent's
+    /// drawing threads, so a run one of them claimed will never be done there.
+    process: u32,
+}
+
+/// A lock that a panic elsewhere does not spoil (the state is only replaced whole).
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+impl RunJob {
+    /// Shades the run if no thread has claimed it yet; false if one had.
+    fn claim_and_run(&self) -> bool {
+        if self.claimed.swap(true, Ordering::AcqRel) {
+            return false;
+        }
+        let taken = std::mem::replace(&mut *lock(&self.state), RunState::Running);
+        let RunState::Waiting(input) = taken else {
+            return true;
+        };
+        let RunInput {
+            ds,
+            batch,
+            part,
+            vertices,
+            first,
+            materials_at_start,
+            changes,
+            mut out,
+        } = *input;
+        // A panic here would end a pool thread's process; caught, the run is shaded
+        // again on the drawing thread, inside its C boundary.
+        let shaded = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            out.shaded.resize(vertices.len(), ShadedVertex::default());
+            out.map.resize(vertices.len(), 0);
+            out.written = CACHE.with_borrow_mut(|(cache, last)| {
+                // The cache keeps the vertices of this batch's earlier runs shaded here
+                // when no material changed (a mesh's rows reach across runs; forgetting
+                // them at every run shaded a tenth of them again): its map entries
+                // name them by part and slot, and every part outlives the draw.
+                let plain = changes.is_empty();
+                let run = ShadeRun {
+                    vertices: &vertices,
+                    first,
+                    base: part << RUN_SHIFT,
+                    materials_at_start: materials_at_start.as_ref(),
+                    changes: &changes,
+                    distinct: false,
+                    keep_cache: plain && *last == Some(batch),
+                };
+                *last = plain.then_some(batch);
+                shade_run(&ds, &run, &mut out.shaded, &mut out.map, cache)
+            });
+            out
+        }))
+        .ok();
+        // The run's vertices are let go before it is done: the batch's share is then the
+        // last, and its vector is kept for the next run (`Batch::clear`).
+        drop((ds, vertices));
+        *lock(&self.state) = RunState::Done(shaded);
+        self.done.notify_all();
+        true
+    }
+
+    /// The shaded run, shading it here if no thread has started it and waiting for the
+    /// thread that has otherwise; None if its shading failed or cannot finish (claimed
+    /// by a thread of the parent process, after fork()).
+    fn finish(&self) -> Option<ShadedRun> {
+        self.claim_and_run();
+        let mut state = lock(&self.state);
+        loop {
+            if let RunState::Done(run) = &mut *state {
+                return run.take();
+            }
+            // Claimed by another thread, which is shading it or about to take it.
+            if self.process != std::process::id() {
+                return None;
+            }
+            state = self.done.wait(state).unwrap_or_else(|e| e.into_inner());
+        }
+    }
+}
+
+/// The runs of the batch being recorded that were handed out to be shaded.
+#[derive(Default)]
+pub struct EarlyShading {
+    /// The draw state of the batch, made when its first run was sealed (the batch is
+    /// drawn before any state it depends on changes), and the batch's number.
+    ds: Option<(Arc<DrawState>, u64)>,
+    /// One per sealed run, in order.
+    jobs: Vec<Arc<RunJob>>,
+    /// Buffers of shaded runs, kept for the next ones.
+    spare: Vec<ShadedRun>,
+}
+
+impl std::fmt::Debug for EarlyShading {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EarlyShading")
+            .field("runs", &self.jobs.len())
+            .field("spare", &self.spare.len())
+            .finish()
+    }
+}
+
+impl EarlyShading {
+    /// Hands the run of `batch` sealed from index `first` on (`Batch::seal`) to the
+    /// drawing pool. Without a pool it waits for the draw.
+    pub fn start(
+        &mut self,
+        state: &State,
+        fb: &Framebuffer,
+        batch: &Batch,
+        first: usize,
+        vertices: Arc<Vec<BatchVertex>>,
+    ) {
+        let (ds, number) = self
+            .ds
+            .get_or_insert_with(|| {
+                let number = NEXT_BATCH.fetch_add(1, Ordering::Relaxed);
+                (Arc::new(DrawState::new(state, fb)), number)
+            })
+            .clone();
+        let (at_start, changes) = batch.material_changes();
+        let input = RunInput {
+            ds,
+            batch: number,
+            part: self.jobs.len(),
+            vertices,
+            first,
+            materials_at_start: at_start.copied(),
+            changes: changes.to_vec(),
+            out: self.spare.pop().unwrap_or_default(),
+        };
+        let job = Arc::new(RunJob {
+            claimed: AtomicBool::new(false),
+            state: Mutex::new(RunState::Waiting(Box::new(input))),
+            done: Condvar::new(),
+            process: std::process::id(),
+        });
+        self.jobs.push(job.clone());
+        RUNS_SEALED.fetch_add(1, Ordering::Relaxed);
+        if let Some(pool) = super::drawing_pool() {
+            pool.pool.spawn(move || {
+                job.claim_and_run();
+            });
+        }
+    }
+
+    /// Whether runs were handed out.
+    pub fn is_empty(&self) -> bool {
+        self.jobs.is_empty()
+    }
+
+    /// The shaded runs, in order, once all are done (None if one failed; `reset` then
+    /// lets them go). The runs not started yet are shaded on this thread, from the last
+    /// back, while the pool works forward from the first (taken in order, each next run
+    /// was claimed by the pool while this thread woke from waiting for the one before).
+    pub(super) fn finish(&mut self) -> Option<Vec<ShadedRun>> {
+        for job in self.jobs.iter().rev() {
+            job.claim_and_run();
+        }
+        let runs: Vec<Option<ShadedRun>> = self.jobs.iter().map(|j| j.finish()).collect();
+        self.jobs.clear();
+        runs.into_iter().collect()
+    }
+
+    /// Keeps the buffers of drawn runs for the next ones.
+    pub(super) fn recycle(&mut self, runs: Vec<ShadedRun>) {
+        self.spare.extend(runs);
+    }
+
+    /// Forgets the batch's runs (it was drawn or dropped): those not started are never
+    /// shaded, those being shaded are waited for, so that the batch gets its vectors
+    /// back.
+    pub fn reset(&mut self) {
+        for job in self.jobs.drain(..) {
+            if !job.claimed.swap(true, Ordering::AcqRel) {
+                if let RunState::Waiting(input) =
+                    std::mem::replace(&mut *lock(&job.state), RunState::Done(None))
+                {
+                    self.spare.push(input.out);
+                }
+            } else if let Some(run) = job.finish() {
+                self.spare.push(run);
+            }
+        }
+        self.ds = None;
+    }
+}
+
+/// A batch index's run is the index >> RUN_SHIFT, its place in the run the low bits.
+pub(super) const RUN_SHIFT: u32 = SEALED_RUN.trailing_zeros();
+const _: () = assert!(SEALED_RUN.is_power_of_two());
