@@ -1,10 +1,14 @@
 //! Shading while recording (`litgl::pipeline::early`): a batch whose full runs of
 //! vertices are shaded by the drawing pool while the application records the rest must
-//! draw exactly what the same batch shaded at its draw does. The scenes put what a run
-//! boundary could break across one: glMaterial changes (one on the boundary itself),
-//! quads that straddle runs, a strip and a line loop after sealed runs, per-vertex
-//! colours, a display list called inside glBegin/glEnd (whose semantics stop the
-//! sealing, so the batch is drawn unsealed), and a glFlush in the middle.
+//! draw exactly what the same batch shaded at its draw does. Each scene is drawn on a
+//! cleared window and compared whole; together they put across a run boundary what it
+//! could break: glMaterial changes (one on the boundary itself) with the same vertices
+//! coming again under other materials, meshes whose repeated vertices the cache finds
+//! again in a later run (lit and unlit), quads that straddle runs, a strip and a line
+//! loop after sealed runs, per-vertex colours, display lists called inside glBegin/glEnd
+//! (points whose batch goes on past a run unsealed, and quads ended inside the list,
+//! which take the batch's runs back), and a glFlush in the middle. The counts of runs
+//! sealed and drawn sealed show which path each took.
 
 mod common;
 
@@ -80,64 +84,130 @@ fn coloured_quads_and_strip(quads: usize, strip: usize) {
     glEnd();
 }
 
-/// Draws every scene into a fresh context; its pixels.
-fn draw_all() -> Vec<u8> {
+/// A grid mesh of `quads` quads as GL_TRIANGLES, each vertex sent by every triangle
+/// that has it (as a lecture mesh does), with normals: the repeated-vertex cache finds
+/// vertices of one run again in the next.
+fn shared_mesh(quads: usize) {
+    let cols = 120;
+    let v = |i: usize, j: usize| {
+        let (x, y) = (i as f32 / cols as f32 * 1.9 - 0.95, j as f32 / 70.0 - 0.95);
+        glNormal3f(x * 0.5, y * 0.5, 1.0);
+        glVertex3f(x, y, 0.3 * x * y);
+    };
+    glBegin(GL_TRIANGLES);
+    for q in 0..quads {
+        let (i, j) = (q % cols, q / cols);
+        for (a, b) in [(0, 0), (1, 0), (1, 1), (0, 0), (1, 1), (0, 1)] {
+            v(i + a, j + b);
+        }
+    }
+    glEnd();
+}
+
+/// Draws each scene into a fresh context, each on a cleared window; their pixels.
+fn draw_all() -> Vec<Vec<u8>> {
     let c = Current::new(W, H);
-    glClearColor(0.05, 0.05, 0.1, 1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    let mut shots = Vec::new();
+    let mut shot = |draw: &mut dyn FnMut()| {
+        glClearColor(0.05, 0.05, 0.1, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw();
+        glFinish();
+        shots.push(c.buf.clone());
+    };
     glEnable(GL_DEPTH_TEST);
     let run = SEALED_RUN;
-    lit_triangles(3 * run + 777, &[100, run, 2 * run + 1, 3 * run + 5]);
+    // (No depth test: the grid's triangles come again, with other materials, and the
+    // later ones must show.)
+    shot(&mut || {
+        glDisable(GL_DEPTH_TEST);
+        lit_triangles(3 * run + 777, &[100, run, 2 * run + 1, 3 * run + 5]);
+        glEnable(GL_DEPTH_TEST);
+    });
+    // A mesh of shared vertices, lit and then unlit, over several runs.
+    shot(&mut || {
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        shared_mesh(8000);
+        glDisable(GL_LIGHTING);
+    });
+    shot(&mut || {
+        glColor3f(0.3, 0.9, 0.6);
+        shared_mesh(8000);
+    });
     // (A line loop is not sealed: a batch of its own, drawn as before.)
-    glFlush();
-    line_loop(2 * run + 123);
+    shot(&mut || line_loop(2 * run + 123));
     // Quads over two runs, then a strip and a line loop after them in the same batch.
-    glFlush();
-    coloured_quads_and_strip(run / 2 + 99, 1000);
-    line_loop(500);
-    // A display list called between glBegin and glEnd after a sealed run: its vertices
-    // come under list semantics, the run after the sealed one grows past a run, and the
-    // batch is drawn unsealed.
-    let list = glGenLists(1);
-    glNewList(list, GL_COMPILE);
-    for i in 0..(run + 50) {
-        glVertex2f(
-            (i % 300) as f32 / 150.0 - 1.0,
-            (i / 300) as f32 / 60.0 - 0.5,
-        );
-    }
-    glEndList();
-    glPointSize(1.0);
-    glColor3f(0.9, 0.9, 0.9);
-    glBegin(GL_POINTS);
-    for i in 0..run + 10 {
-        glVertex2f(
-            (i % 250) as f32 / 125.0 - 1.0,
-            (i / 250) as f32 / 80.0 + 0.1,
-        );
-    }
-    glCallList(list);
-    glEnd();
-    // A flush in the middle of a batch of runs (a batch of its own after the flush that
-    // ends the one before): the batch drawn so far, then the rest.
-    glFlush();
-    glBegin(GL_LINES);
-    for i in 0..2 * run + 2 {
-        if i == run + 6 {
-            glEnd();
-            glFlush();
-            glBegin(GL_LINES);
+    shot(&mut || {
+        coloured_quads_and_strip(run / 2 + 99, 1000);
+        line_loop(500);
+    });
+    // Display lists called between glBegin and glEnd after a sealed run. Points: the
+    // list's vertices come under list semantics, the vertices after the sealed run grow
+    // past a run, and the batch is drawn unsealed. Quads ended inside the list: the
+    // batch takes its runs back to split them as a list does.
+    shot(&mut || {
+        let list = glGenLists(2);
+        glNewList(list, GL_COMPILE);
+        for i in 0..(run + 50) {
+            glVertex2f(
+                (i % 300) as f32 / 150.0 - 1.0,
+                (i / 300) as f32 / 60.0 - 0.5,
+            );
         }
-        glColor3f(0.1, 1.0, (i % 9) as f32 / 9.0);
-        glVertex2f(
-            (i % 400) as f32 / 200.0 - 1.0,
-            (i / 400) as f32 / 70.0 - 0.95,
-        );
-    }
-    glEnd();
-    glFinish();
+        glEndList();
+        glColor3f(0.9, 0.9, 0.9);
+        glBegin(GL_POINTS);
+        for i in 0..run + 10 {
+            glVertex2f(
+                (i % 250) as f32 / 125.0 - 1.0,
+                (i / 250) as f32 / 80.0 + 0.1,
+            );
+        }
+        glCallList(list);
+        glEnd();
+    });
+    shot(&mut || {
+        let list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        glColor3f(1.0, 0.2, 0.2);
+        for (x, y) in [(-0.9, -0.9), (0.9, -0.8), (0.8, 0.9), (-0.9, 0.7)] {
+            glVertex2f(x, y);
+        }
+        glEnd();
+        glEndList();
+        glShadeModel(GL_SMOOTH);
+        glBegin(GL_QUADS);
+        for i in 0..(run + 100) * 4 {
+            glColor3f((i % 4) as f32 / 3.0, 0.2, 1.0 - (i % 4) as f32 / 3.0);
+            let (x, y) = (
+                (i / 4 % 40) as f32 / 20.0 - 1.0,
+                (i / 160) as f32 / 410.0 - 1.0,
+            );
+            let (dx, dy) = [(0.0, 0.0), (0.05, 0.0), (0.05, 0.004), (0.0, 0.004)][i % 4];
+            glVertex2f(x + dx, y + dy);
+        }
+        glCallList(list);
+    });
+    // A flush in the middle of a batch of runs: the batch drawn so far, then the rest.
+    shot(&mut || {
+        glBegin(GL_LINES);
+        for i in 0..2 * run + 2 {
+            if i == run + 6 {
+                glEnd();
+                glFlush();
+                glBegin(GL_LINES);
+            }
+            glColor3f(0.1, 1.0, (i % 9) as f32 / 9.0);
+            glVertex2f(
+                (i % 400) as f32 / 200.0 - 1.0,
+                (i / 400) as f32 / 70.0 - 0.95,
+            );
+        }
+        glEnd();
+    });
     assert_eq!(glGetError(), GL_NO_ERROR);
-    c.buf.clone()
+    shots
 }
 
 #[test]
@@ -151,19 +221,22 @@ fn shading_while_recording_draws_what_shading_at_the_draw_does() {
     assert_eq!(early::runs_sealed(), before, "sealed while turned off");
     early::set_enabled(true);
     let sealed = draw_all();
-    // 3 runs of lit triangles, none of the line loop, 2 of quads, 1 of points before the
-    // display list (none of its vertices), 1 of lines before the flush and none after it.
-    assert_eq!(early::runs_sealed() - before, 7);
-    let differing = unsealed
-        .chunks_exact(4)
-        .zip(sealed.chunks_exact(4))
-        .filter(|(a, b)| a != b)
-        .count();
-    assert_eq!(differing, 0, "{differing} pixels differ");
-    // The scenes drew something in every part of the window.
-    let lit = unsealed
-        .chunks_exact(4)
-        .filter(|p| p[..3] != [13, 13, 26])
-        .count();
-    assert!(lit > (W * H) as usize / 2, "{lit} pixels drawn");
+    let (runs, drawn) = early::runs_sealed();
+    // Sealed: 3 runs of lit triangles, 2 and 2 of the meshes, none of the line loop, 2
+    // of quads, 1 of points before the display list, 4 of quads before theirs, 1 of
+    // lines before the flush. Drawn so: all but the 5 before the lists.
+    assert_eq!((runs - before.0, drawn - before.1), (15, 10));
+    for (k, (a, b)) in unsealed.iter().zip(&sealed).enumerate() {
+        let differing = a
+            .chunks_exact(4)
+            .zip(b.chunks_exact(4))
+            .filter(|(p, q)| p != q);
+        assert_eq!(differing.count(), 0, "scene {k}: pixels differ");
+        // Each scene drew over much of the window.
+        let drawn = a.chunks_exact(4).filter(|p| p[..3] != [13, 13, 26]).count();
+        assert!(
+            drawn > (W * H) as usize / 8,
+            "scene {k}: {drawn} pixels drawn"
+        );
+    }
 }

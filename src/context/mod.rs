@@ -295,6 +295,12 @@ impl Context {
             return;
         }
         if self.lists.list_semantics() {
+            if self.batch.open_primitive_sealed() {
+                // A primitive begun outside the list, sealed in part, ended inside it:
+                // its quads are rewritten, so the batch takes its runs back.
+                self.scratch.early.reset();
+                self.batch.unseal();
+            }
             self.batch.split_quads_as_list();
         }
         self.batch.end();
@@ -463,6 +469,12 @@ impl Context {
             }
         }
         if self.lists.list_semantics() {
+            if self.batch.open_primitive_sealed() {
+                // A primitive begun outside the list, sealed in part, ended inside it:
+                // its quads are rewritten, so the batch takes its runs back.
+                self.scratch.early.reset();
+                self.batch.unseal();
+            }
             self.batch.split_quads_as_list();
         }
         self.batch.end();

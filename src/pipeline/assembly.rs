@@ -123,27 +123,35 @@ impl Batch {
         &self.sealed
     }
 
-    /// The batch with its sealed runs put back in place: every vertex in one vector.
-    pub fn unsealed(&self) -> Batch {
+    /// Puts the sealed runs back in place: every vertex in one vector again (the runs'
+    /// shadings must be let go: `EarlyShading::reset`). No run is sealed again in this
+    /// batch.
+    pub fn unseal(&mut self) {
+        if self.sealed.is_empty() {
+            return;
+        }
         let mut vertices = Vec::with_capacity(self.len());
-        for run in &self.sealed {
-            vertices.extend_from_slice(run);
+        for run in self.sealed.drain(..) {
+            vertices.extend_from_slice(&run);
         }
         vertices.extend_from_slice(&self.vertices);
-        let mut b = Batch {
-            vertices,
-            sealed: Vec::new(),
-            spare: Vec::new(),
-            room: 0,
-            elements: self.elements.clone(),
-            draws: self.draws.clone(),
-            open: self.open,
-            materials_at_start: self.materials_at_start,
-            material_changes: self.material_changes.clone(),
-            color_varying: self.color_varying,
-        };
-        b.set_room();
+        self.vertices = vertices;
+        self.set_room();
+    }
+
+    /// A copy of the batch with its sealed runs put back in place (`unseal`).
+    pub fn unsealed(&self) -> Batch {
+        let mut b = self.clone();
+        b.spare = Vec::new();
+        b.unseal();
         b
+    }
+
+    /// Whether a run sealed so far holds a vertex of the open primitive (begun at
+    /// `start`).
+    pub fn open_primitive_sealed(&self) -> bool {
+        self.open
+            .is_some_and(|(_, start)| start < self.sealed.len() * SEALED_RUN)
     }
 
     /// Whether the vertices after the sealed runs make a whole run, ready to be sealed.
@@ -171,11 +179,12 @@ impl Batch {
         Some((first, run))
     }
 
-    /// The vertices after the sealed runs may take room up to the next full run first,
-    /// then up to their capacity.
+    /// The vertices after the sealed runs may take room up to a full run first (where
+    /// `push_within_capacity` refuses once, so that the run can be sealed), then up to
+    /// their capacity.
     fn set_room(&mut self) {
         let cap = self.vertices.capacity();
-        self.room = if self.vertices.len() < SEALED_RUN {
+        self.room = if self.vertices.len() <= SEALED_RUN {
             cap.min(SEALED_RUN)
         } else {
             cap
@@ -254,10 +263,8 @@ impl Batch {
         if self.material_changes.iter().any(|c| c.vertex > start) {
             return;
         }
-        // No run is sealed under a display list's semantics (`Context::seal_run`), so a
-        // primitive begun in the list lies after the sealed runs. (One begun outside the
-        // list, after sealed runs, and ended inside it is left unsplit: a known
-        // difference from Mesa, for a batch of over SEALED_RUN vertices only.)
+        // The primitive lies after the sealed runs (`Context::end` unseals the batch
+        // when a run was sealed during it).
         let Some(start) = start.checked_sub(self.sealed.len() * SEALED_RUN) else {
             return;
         };
@@ -348,6 +355,7 @@ impl Batch {
             // behind in the batch either (the next draw's constant colour is its first
             // vertex's).
             self.vertices.clear();
+            self.set_room();
         } else {
             self.draws.push(Draw {
                 mode,

@@ -5,9 +5,10 @@
 //! A run's shading is a pure function of its vertices, the draw state and the materials,
 //! so where and when it is done changes nothing that is drawn. Whichever thread claims a
 //! run first shades it: a worker when it gets to it, or the drawing thread at the batch's
-//! draw when none has. No run is ever waited for unless a thread is shading it, so a
-//! missing pool (or a child process after fork(), whose pool is the parent's) only makes
-//! the drawing thread shade every run itself.
+//! draw when none has. No run is waited for unless a thread of this process is shading
+//! it: without a pool the drawing thread shades every run itself, and a child made by
+//! fork() in the middle of a batch draws that batch unsealed when a thread of the parent
+//! had claimed one of its runs.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
@@ -22,8 +23,9 @@ use crate::state::lighting::Material;
 /// Whether runs are sealed at all (`set_enabled`).
 static ENABLED: AtomicBool = AtomicBool::new(true);
 
-/// How many runs were sealed in this process (`runs_sealed`).
+/// How many runs were sealed in this process, and drawn so (`runs_sealed`).
 static RUNS_SEALED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+static RUNS_DRAWN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// Turns shading while recording on (the default, with more than one drawing thread) or
 /// off, for the whole process: what is drawn is the same either way. LITGL_EARLY=0 in the
@@ -44,10 +46,14 @@ pub fn enabled() -> bool {
     ENABLED.load(Ordering::Relaxed) && super::thread_count() > 1
 }
 
-/// How many runs were sealed and shaded while recording in this process (for tests that
-/// must know the mechanism was used).
-pub fn runs_sealed() -> usize {
-    RUNS_SEALED.load(Ordering::Relaxed)
+/// How many runs were sealed in this process, and how many of those were drawn as
+/// shaded while recording (the others were drawn from a batch unsealed again): for tests
+/// that must know the mechanism was used.
+pub fn runs_sealed() -> (usize, usize) {
+    (
+        RUNS_SEALED.load(Ordering::Relaxed),
+        RUNS_DRAWN.load(Ordering::Relaxed),
+    )
 }
 
 /// A run's shaded vertices: `map[i]` names where the run's vertex i was shaded, its part
@@ -63,7 +69,8 @@ pub struct ShadedRun {
 thread_local! {
     /// Each thread's repeated-vertex cache for the runs it shades: one kept table that
     /// stays in the thread's cache (a table per run, cold each time, made shading twice
-    /// as slow), with the batch and part of the last run it shaded.
+    /// as slow), with the number of the batch whose run it shaded last (when no material
+    /// changed in that batch).
     static CACHE: std::cell::RefCell<(VertexCache, Option<u64>)> =
         std::cell::RefCell::default();
 }
@@ -77,6 +84,8 @@ struct RunInput {
     /// The batch's number (`NEXT_BATCH`), and the run's place among its runs.
     batch: u64,
     part: usize,
+    /// No material changed in the batch up to the run's end.
+    plain: bool,
     vertices: Arc<Vec<BatchVertex>>,
     /// The batch index of the run's first vertex.
     first: usize,
@@ -125,6 +134,7 @@ impl RunJob {
             ds,
             batch,
             part,
+            plain,
             vertices,
             first,
             materials_at_start,
@@ -141,7 +151,6 @@ impl RunJob {
                 // when no material changed (a mesh's rows reach across runs; forgetting
                 // them at every run shaded a tenth of them again): its map entries
                 // name them by part and slot, and every part outlives the draw.
-                let plain = changes.is_empty();
                 let run = ShadeRun {
                     vertices: &vertices,
                     first,
@@ -169,16 +178,17 @@ impl RunJob {
     /// thread that has otherwise; None if its shading failed or cannot finish (claimed
     /// by a thread of the parent process, after fork()).
     fn finish(&self) -> Option<ShadedRun> {
-        self.claim_and_run();
+        // Claimed by a thread of the parent process (after fork()), the run can never be
+        // done here, and that thread may even have held the lock at the fork.
+        if !self.claim_and_run() && self.process != std::process::id() {
+            return None;
+        }
         let mut state = lock(&self.state);
         loop {
             if let RunState::Done(run) = &mut *state {
                 return run.take();
             }
             // Claimed by another thread, which is shading it or about to take it.
-            if self.process != std::process::id() {
-                return None;
-            }
             state = self.done.wait(state).unwrap_or_else(|e| e.into_inner());
         }
     }
@@ -192,6 +202,10 @@ pub struct EarlyShading {
     ds: Option<(Arc<DrawState>, u64)>,
     /// One per sealed run, in order.
     jobs: Vec<Arc<RunJob>>,
+    /// The materials at the start of the next run (None: the batch's own, no change
+    /// yet), and how many of the batch's material changes they take in.
+    materials: Option<[Material; 2]>,
+    changes_applied: usize,
     /// Buffers of shaded runs, kept for the next ones.
     spare: Vec<ShadedRun>,
 }
@@ -223,16 +237,31 @@ impl EarlyShading {
                 (Arc::new(DrawState::new(state, fb)), number)
             })
             .clone();
+        // The run gets the materials as they stand at its first vertex and the changes
+        // within it only (a copy of every change at each run was quadratic in a batch
+        // with a glMaterial per vertex).
         let (at_start, changes) = batch.material_changes();
+        let end = first + vertices.len();
+        let mut next = self.changes_applied;
+        while let Some(c) = changes.get(next).filter(|c| c.vertex <= first) {
+            let m = self
+                .materials
+                .get_or_insert(at_start.copied().unwrap_or(ds.materials));
+            super::transform::apply_change(m, c);
+            next += 1;
+        }
+        self.changes_applied = next;
+        let within = changes[next..].iter().take_while(|c| c.vertex < end);
         let input = RunInput {
-            ds,
             batch: number,
             part: self.jobs.len(),
+            plain: changes.is_empty(),
             vertices,
             first,
-            materials_at_start: at_start.copied(),
-            changes: changes.to_vec(),
+            materials_at_start: self.materials.or(at_start.copied()),
+            changes: within.copied().collect(),
             out: self.spare.pop().unwrap_or_default(),
+            ds,
         };
         let job = Arc::new(RunJob {
             claimed: AtomicBool::new(false),
@@ -255,16 +284,21 @@ impl EarlyShading {
     }
 
     /// The shaded runs, in order, once all are done (None if one failed; `reset` then
-    /// lets them go). The runs not started yet are shaded on this thread, from the last
-    /// back, while the pool works forward from the first (taken in order, each next run
-    /// was claimed by the pool while this thread woke from waiting for the one before).
+    /// lets them go). This thread first shades every run not claimed yet, from the last
+    /// back, while the pool works forward from the first, and then waits for the pool's.
+    /// (Waiting for each run in turn instead, this thread found every next run claimed
+    /// by the pool while it woke, and shaded none.)
     pub(super) fn finish(&mut self) -> Option<Vec<ShadedRun>> {
         for job in self.jobs.iter().rev() {
             job.claim_and_run();
         }
         let runs: Vec<Option<ShadedRun>> = self.jobs.iter().map(|j| j.finish()).collect();
         self.jobs.clear();
-        runs.into_iter().collect()
+        let runs: Option<Vec<ShadedRun>> = runs.into_iter().collect();
+        if let Some(r) = &runs {
+            RUNS_DRAWN.fetch_add(r.len(), Ordering::Relaxed);
+        }
+        runs
     }
 
     /// Keeps the buffers of drawn runs for the next ones.
@@ -288,6 +322,8 @@ impl EarlyShading {
             }
         }
         self.ds = None;
+        self.materials = None;
+        self.changes_applied = 0;
     }
 }
 

@@ -364,8 +364,9 @@ pub fn stop_drawing_threads() {
         Err(_) => None,
     };
     if let Some(DrawingPool { pool, threads, .. }) = pool.and_then(std::sync::Arc::into_inner) {
-        // Dropping the pool tells its threads to exit once idle (they are: no draw holds
-        // it).
+        // Dropping the pool tells its threads to exit once out of work (no draw holds
+        // it; a run some thread is shading while its batch is recorded is finished
+        // first, and one never started is shaded at its batch's draw).
         drop(pool);
         for t in threads {
             let _ = t.join();
@@ -517,12 +518,15 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     // fewer than a run (a batch that went on past a full run without sealing it, in a
     // strip, a fan or a display list, is drawn unsealed; so is one whose run failed to
     // shade or cannot be had, after fork()).
-    let runs = scratch.early.finish();
+    let runs = if batch.vertices().len() < SEALED_RUN {
+        scratch.early.finish()
+    } else {
+        None
+    };
     let runs = match runs {
-        Some(runs) if batch.vertices().len() < SEALED_RUN && runs.len() == batch.sealed().len() => {
-            runs
-        }
+        Some(runs) if runs.len() == batch.sealed().len() => runs,
         other => {
+            // (The runs not shaded yet are let go by `EarlyShading::reset`.)
             scratch.early.recycle(other.unwrap_or_default());
             return draw_batch(ds, fb, &batch.unsealed(), scratch);
         }

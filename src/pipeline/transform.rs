@@ -454,7 +454,7 @@ impl VertexCache {
     /// fewer instructions).
     const MAX_BITS: u32 = 13;
 
-    /// Starts a run of `len` vertices of `batch`, with nothing cached: no more slots
+    /// Starts a run of `len` vertices, with nothing cached: no more slots
     /// than vertices (up to 8192), so that a small batch's entries stay close together;
     /// none for an indexed draw, whose distinct elements were found before
     /// (`Batch::push_indexed`).
@@ -537,7 +537,7 @@ impl VertexCache {
     }
 }
 
-fn apply_change(materials: &mut [Material; 2], c: &super::assembly::MaterialChange) {
+pub(crate) fn apply_change(materials: &mut [Material; 2], c: &super::assembly::MaterialChange) {
     for (side, m) in materials.iter_mut().enumerate() {
         if c.face.includes(side) {
             m.set_color(c.param, c.value);

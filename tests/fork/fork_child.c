@@ -38,6 +38,16 @@ static int draw_triangles(int n, int fork_at, pid_t *child)
     return buf[(SIZE / 2 * SIZE + SIZE / 2) * 4] == 255;
 }
 
+/* A checksum of the whole image, 1 to 250 (a child's exit status). */
+static int checksum(void)
+{
+    unsigned long h = 0;
+    int i;
+    for (i = 0; i < SIZE * SIZE * 4; i++)
+        h = h * 31 + buf[i];
+    return (int)(h % 250) + 1;
+}
+
 static int draw(void)
 {
     pid_t none;
@@ -46,17 +56,18 @@ static int draw(void)
 
 /* Like draw(), but fork()s in the middle of the batch, while the drawing threads may be
  * shading its first runs (litgl shades a batch's full runs while it is recorded): the
- * child finishes the batch without those threads (shading the runs itself), the parent
- * with them. Returns 1 in the parent when both drew white, 0 otherwise; the child exits. */
+ * child finishes the batch without those threads, the parent with them. Returns 1 in
+ * the parent when both drew white and the same image, 0 otherwise; the child exits with
+ * its image's checksum (0 if not white). */
 static int draw_forking_mid_batch(void)
 {
     int status;
     pid_t child = -1;
     int ok = draw_triangles(60000, 20000, &child);
     if (child == 0)
-        _exit(ok ? 0 : 1);
+        _exit(ok ? checksum() : 0);
     if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
-        WEXITSTATUS(status) != 0)
+        WEXITSTATUS(status) != checksum())
         return 0;
     return ok;
 }
