@@ -454,17 +454,19 @@ impl VertexCache {
     /// fewer instructions).
     const MAX_BITS: u32 = 13;
 
-    /// Starts a run of `len` vertices, with nothing cached: no more slots
-    /// than vertices (up to 8192), so that a small batch's entries stay close together;
-    /// none for an indexed draw, whose distinct elements were found before
-    /// (`Batch::push_indexed`).
-    /// With `keep`, a table of the same size keeps its entries.
+    /// Starts a run of `len` vertices, with nothing cached: no more slots than half the
+    /// vertices (up to 8192), so that a small batch's entries stay close together (and
+    /// a short program touches fewer pages: a table as large as the vertices cost a GLUT
+    /// teapot program ~110 more page faults, 0.3 ms, and the lecture scene shaded only
+    /// 1.5% fewer vertices with it); none for an indexed draw, whose distinct elements
+    /// were found before (`Batch::push_indexed`). With `keep`, a table of the same size
+    /// keeps its entries.
     fn start(&mut self, distinct: bool, keep: bool, len: usize) {
         if distinct {
             self.used = 0;
             return;
         }
-        let bits = len
+        let bits = (len / 2)
             .next_power_of_two()
             .trailing_zeros()
             .clamp(4, Self::MAX_BITS);
