@@ -124,8 +124,7 @@ impl Batch {
     }
 
     /// Puts the sealed runs back in place: every vertex in one vector again (the runs'
-    /// shadings must be let go: `EarlyShading::reset`). No run is sealed again in this
-    /// batch.
+    /// shadings must be let go: `EarlyShading::reset`).
     pub fn unseal(&mut self) {
         if self.sealed.is_empty() {
             return;

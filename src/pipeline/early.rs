@@ -278,11 +278,6 @@ impl EarlyShading {
         }
     }
 
-    /// Whether runs were handed out.
-    pub fn is_empty(&self) -> bool {
-        self.jobs.is_empty()
-    }
-
     /// The shaded runs, in order, once all are done (None if one failed; `reset` then
     /// lets them go). This thread first shades every run not claimed yet, from the last
     /// back, while the pool works forward from the first, and then waits for the pool's.
