@@ -294,6 +294,12 @@ impl Context {
             self.error(GlError::InvalidOperation);
             return;
         }
+        self.close_primitive();
+    }
+
+    /// Closes the open primitive; under a display list's semantics its quads are split
+    /// first, as Mesa's display-list vertex buffers split them.
+    fn close_primitive(&mut self) {
         if self.lists.list_semantics() {
             if self.batch.open_primitive_sealed() {
                 // A primitive begun outside the list, sealed in part, ended inside it:
@@ -327,9 +333,10 @@ impl Context {
     ///
     /// Only in the list modes (points, lines, triangles, quads). Their meshes send each
     /// vertex several times, so recording is a large share of the work and the cache
-    /// lets the shading keep pace with it: sphere_tris_1 took ~0.93x the time, and the
-    /// off-screen API scene ~0.88x. Strips and fans send each vertex about once: there
-    /// the overlap saved less than the runs cost (the strip spheres took 1.02-1.06x).
+    /// lets the shading keep pace with it: sphere_tris_1 took 0.91x the time,
+    /// sphere_tris_8 0.84x and the off-screen API scene 0.90x. Strips and fans send each
+    /// vertex about once: there the overlap saved less than the runs cost (the strip
+    /// spheres took 1.02-1.06x).
     #[cold]
     fn seal_run(&mut self) {
         let list_mode = matches!(
@@ -468,16 +475,7 @@ impl Context {
                 });
             }
         }
-        if self.lists.list_semantics() {
-            if self.batch.open_primitive_sealed() {
-                // A primitive begun outside the list, sealed in part, ended inside it:
-                // its quads are rewritten, so the batch takes its runs back.
-                self.scratch.early.reset();
-                self.batch.unseal();
-            }
-            self.batch.split_quads_as_list();
-        }
-        self.batch.end();
+        self.close_primitive();
     }
 
     /// glLineStipple: the repeat factor is clamped to [1, 256].
