@@ -323,11 +323,6 @@ impl Framebuffer {
         }
     }
 
-    /// The colour buffer as RGBA rows, top row first (the order of a PNG file).
-    pub fn to_rgba_top_down(&self) -> Vec<u8> {
-        self.color.as_flattened().to_vec()
-    }
-
     /// Writes the colour buffer to a PNG file, top row first. With `opaque`, alpha is
     /// written as 255 (a window without an alpha channel).
     pub fn write_png(&self, path: &std::path::Path, opaque: bool) -> Result<(), String> {
