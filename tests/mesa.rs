@@ -11,10 +11,11 @@
 //! same image as litgl's headers (ABI compatibility). With LITGL_REQUIRE_OSMESA=1 (CI) a
 //! missing OSMesa is a failure, never a skip.
 //!
-//! Every litgl image is also drawn again with LITGL_THREADS=1 and LITGL_NO_FMA=1 and must
-//! be identical to the one drawn with the default thread count and, where the CPU has
-//! fused multiply-add, the rasterizer compiled for it (one thread and the portable
-//! rasterizer at once: either difference fails the scene).
+//! Every litgl image is also drawn again with LITGL_THREADS=1, LITGL_NO_FMA=1 and
+//! LITGL_NO_AVX2=1 and must be identical to the one drawn with the default thread count
+//! and, where the CPU has them, the rasterizer compiled for fused multiply-add and the
+//! vertex shading compiled for AVX2 (one thread and the portable code at once: any of
+//! the differences fails the scene).
 //!
 //! Tolerance (the core issue's target): a scene passes when at most 0.1% of its pixels
 //! differ and none by more than 1 in any channel. One level of difference is the
@@ -121,14 +122,18 @@ fn render(scene: &Scene, build: Build, out: &Path) -> Image {
 }
 
 /// Runs the litgl build of `scene` (made by `render`) again on one thread, with the
-/// portable rasterizer.
+/// portable rasterizer and vertex shading.
 fn rerun_single_threaded(scene: &Scene, out: &Path) -> Image {
     let exe = out.join(format!("{}.litgl", scene.name));
     let pam = out.join(format!("{}.litgl1.pam", scene.name));
     run_env(
         &exe,
         &[&pam],
-        &[("LITGL_THREADS", "1"), ("LITGL_NO_FMA", "1")],
+        &[
+            ("LITGL_THREADS", "1"),
+            ("LITGL_NO_FMA", "1"),
+            ("LITGL_NO_AVX2", "1"),
+        ],
     );
     read_pam(&pam)
 }

@@ -54,9 +54,9 @@ pub(crate) fn boundary<R: Default>(what: &str, f: impl FnOnce() -> R) -> R {
 }
 
 /// Lets the core use what this CPU offers beyond the x86-64 baseline: the triangle and
-/// line rasterizers compiled for fused multiply-add where the CPU has it (the pixels are
-/// the same; LITGL_NO_FMA=1 keeps the portable ones, for comparing them). Once per
-/// process.
+/// line rasterizers compiled for fused multiply-add and the vertex shading compiled for
+/// AVX2, where the CPU has them (the pixels are the same; LITGL_NO_FMA=1 and
+/// LITGL_NO_AVX2=1 keep the portable ones, for comparing them). Once per process.
 pub(crate) fn use_cpu_features() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
@@ -72,6 +72,14 @@ pub(crate) fn use_cpu_features() {
                 unsafe {
                     crate::pipeline::raster::line::draw_line_native(target, a, b, width, shading)
                 }
+            });
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") && std::env::var_os("LITGL_NO_AVX2").is_none() {
+            crate::pipeline::transform::install_native_avx2(|ds, run, out, map, cache| {
+                // SAFETY: installed only once the CPU was found to have AVX2, the one
+                // feature `shade_run_native` is compiled for.
+                unsafe { crate::pipeline::transform::shade_run_native(ds, run, out, map, cache) }
             });
         }
     });

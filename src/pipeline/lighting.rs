@@ -259,6 +259,29 @@ impl MaterialTerms for BatchMaterial {
     }
 }
 
+/// The specular factor of a light: (n·h)^shininess, given as `power`, where the light
+/// falls on the surface; zero where it is behind it (f = 0 for n·VP ≤ 0); 0^0 counts
+/// as 1.
+#[inline(always)]
+fn specular_factor(
+    n_dot_vp: f64,
+    n_dot_h: f64,
+    shininess: f64,
+    power: impl FnOnce() -> f64,
+) -> f64 {
+    if n_dot_vp > 0.0 {
+        if n_dot_h > 0.0 {
+            power()
+        } else if shininess == 0.0 {
+            1.0
+        } else {
+            0.0
+        }
+    } else {
+        0.0
+    }
+}
+
 /// Lights a vertex for `S` sides at once: side s with material terms `m[s]` and normal
 /// `n[s]` (two-sided lighting passes the front's and the back's, n and −n). What does
 /// not depend on the side (the direction to each light, its attenuation and spot factor,
@@ -316,19 +339,10 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
         for ((side, n), m) in sides.iter_mut().zip(n).zip(m) {
             let n_dot_vp = n.dot(vp);
             let n_dot_h = n.dot(h);
-            // The specular term is zero where the light is behind the surface (f = 0
-            // for n·VP ≤ 0); 0^0 counts as 1.
-            let specular_factor = if n_dot_vp > 0.0 {
-                if n_dot_h > 0.0 {
-                    n_dot_h.powf_fast(m.material().shininess)
-                } else if m.material().shininess == 0.0 {
-                    1.0
-                } else {
-                    0.0
-                }
-            } else {
-                0.0
-            };
+            let shininess = m.material().shininess;
+            let specular_factor = specular_factor(n_dot_vp, n_dot_h, shininess, || {
+                n_dot_h.powf_fast(shininess)
+            });
             // (ambient·ambient) + (diffuse·diffuse)·n·VP and (specular·specular)·f: the
             // products as the equation is written left to right.
             let [ambient, diffuse, specular] = m.products(i, l);
@@ -359,6 +373,210 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
     out
 }
 
+/// How many vertices `light_lanes` lights at once: four f64 lanes, one AVX register.
+pub const LANES: usize = 4;
+
+/// One value for each of `LANES` vertices.
+type Lane = [f64; LANES];
+
+/// A lane value from a function of the lane index (unrolled, so that LLVM makes one
+/// vector operation of the four).
+#[inline(always)]
+fn lane(f: impl Fn(usize) -> f64) -> Lane {
+    std::array::from_fn(f)
+}
+
+/// `x^e` in every lane, as `powf_fast` computes it for each: the exponent is the same
+/// for all, so are the squarings.
+#[inline(always)]
+fn pow_lanes(x: Lane, e: f64) -> Lane {
+    let n = e as u32;
+    if n as f64 != e || n > 128 {
+        return lane(|k| libm_pow(x[k], e));
+    }
+    let (mut base, mut n, mut r) = (x, n, [1.0; LANES]);
+    while n > 0 {
+        if n & 1 == 1 {
+            r = lane(|k| r[k] * base[k]);
+        }
+        base = lane(|k| base[k] * base[k]);
+        n >>= 1;
+    }
+    r
+}
+
+/// The dot product of two vectors given by lanes, in `DVec3::dot`'s order.
+#[inline(always)]
+fn dot_lanes(a: &[Lane; 3], b: &[Lane; 3]) -> Lane {
+    lane(|k| (a[0][k] * b[0][k]) + (a[1][k] * b[1][k]) + (a[2][k] * b[2][k]))
+}
+
+/// `unit` in every lane: divided by the length, a zero vector left as it is.
+#[inline(always)]
+fn unit_lanes(v: &[Lane; 3]) -> [Lane; 3] {
+    let len = lane(|k| dot_lanes(v, v)[k].sqrt());
+    std::array::from_fn(|c| {
+        lane(|k| {
+            if len[k] > 0.0 {
+                v[c][k] / len[k]
+            } else {
+                v[c][k]
+            }
+        })
+    })
+}
+
+/// The spot factor in every lane, as `light_sides` computes it for one vertex: the cone
+/// test in float on VP normalized in float, the factor in double.
+#[inline(always)]
+fn spot_lanes(l: &EyeLight, cos_cutoff: f32, vp: &[Lane; 3]) -> Lane {
+    let d = l.spot_direction;
+    let inside: [bool; LANES] = std::array::from_fn(|k| {
+        let v = glam::Vec3::new(vp[0][k] as f32, vp[1][k] as f32, vp[2][k] as f32);
+        -normalize_f32(v).dot(d) > cos_cutoff
+    });
+    let d64 = d.as_dvec3();
+    let cos = lane(|k| (-((vp[0][k] * d64.x) + (vp[1][k] * d64.y) + (vp[2][k] * d64.z))).abs());
+    let factor = pow_lanes(cos, l.spot_exponent);
+    lane(|k| if inside[k] { factor[k] } else { 0.0 })
+}
+
+/// What `light_lanes` gives for each lane: per side, the primary and secondary colours'
+/// red, green and blue, each as lanes (alpha is the material's; see `LitLanes::color`).
+pub struct LitLanes<const S: usize> {
+    sides: [([Lane; 3], [Lane; 3]); S],
+    alpha: [f64; S],
+}
+
+impl<const S: usize> LitLanes<S> {
+    /// Side `s` of lane `k`, as `light_sides` returns it.
+    #[inline(always)]
+    pub fn color(&self, s: usize, k: usize) -> LitColor {
+        let (p, q) = &self.sides[s];
+        LitColor {
+            primary: DVec4::new(p[0][k], p[1][k], p[2][k], self.alpha[s]),
+            secondary: DVec4::new(q[0][k], q[1][k], q[2][k], 0.0),
+        }
+    }
+}
+
+/// `light_sides` for `LANES` vertices at once, with a batch's material terms: side s of
+/// lane k is what `light_sides(setup, m, eye[k], n[s][k])` gives for side s, bit for bit.
+/// Each lane runs the same operations in the same order; a branch of the one-vertex code
+/// that depends on the vertex becomes a choice between both outcomes, computed for every
+/// lane. Only red, green and blue are summed: the lit alpha is the diffuse alpha.
+#[inline(always)]
+pub fn light_lanes<const S: usize>(
+    setup: &LightingSetup,
+    m: [&BatchMaterial; S],
+    eye: &[Lane; 3],
+    n: &[[Lane; 3]; S],
+) -> LitLanes<S> {
+    let mut sides: [([Lane; 3], [Lane; 3]); S] = [([[0.0; LANES]; 3], [[0.0; LANES]; 3]); S];
+    for (side, m) in sides.iter_mut().zip(m) {
+        let base = m.material().base;
+        side.0 = std::array::from_fn(|c| [base[c]; LANES]);
+    }
+    let to_viewer = setup.local_viewer.then(|| {
+        let minus: [Lane; 3] = std::array::from_fn(|c| lane(|k| -eye[c][k]));
+        unit_lanes(&minus)
+    });
+    for (i, l) in setup.lights.iter().enumerate() {
+        let (vp, attenuation) = match l.directional {
+            None => {
+                let to_light: [Lane; 3] = std::array::from_fn(|c| lane(|k| l.point[c] - eye[c][k]));
+                let d = lane(|k| dot_lanes(&to_light, &to_light)[k].sqrt());
+                let [k0, k1, k2] = l.attenuation;
+                let vp = std::array::from_fn(|c| {
+                    lane(|k| {
+                        if d[k] > 0.0 {
+                            to_light[c][k] / d[k]
+                        } else {
+                            to_light[c][k]
+                        }
+                    })
+                });
+                (vp, lane(|k| 1.0 / (k0 + k1 * d[k] + k2 * d[k] * d[k])))
+            }
+            Some((vp, _)) => (std::array::from_fn(|c| [vp[c]; LANES]), [1.0; LANES]),
+        };
+        let spot = match l.cos_cutoff {
+            None => [1.0; LANES],
+            Some(cos_cutoff) => spot_lanes(l, cos_cutoff, &vp),
+        };
+        let h: [Lane; 3] = match (&to_viewer, l.directional) {
+            (Some(to_viewer), _) => unit_lanes(&std::array::from_fn(|c| {
+                lane(|k| vp[c][k] + to_viewer[c][k])
+            })),
+            (None, Some((_, h))) => std::array::from_fn(|c| [h[c]; LANES]),
+            (None, None) => {
+                let z = DVec3::Z;
+                unit_lanes(&std::array::from_fn(|c| lane(|k| vp[c][k] + z[c])))
+            }
+        };
+        let scale = lane(|k| attenuation[k] * spot[k]);
+        for ((side, n), m) in sides.iter_mut().zip(n).zip(m) {
+            let n_dot_vp = dot_lanes(n, &vp);
+            let n_dot_h = dot_lanes(n, &h);
+            let shininess = m.material().shininess;
+            let power = pow_lanes(n_dot_h, shininess);
+            let specular_factor =
+                lane(|k| specular_factor(n_dot_vp[k], n_dot_h[k], shininess, || power[k]));
+            let [ambient, diffuse, specular] = m.products(i, l);
+            let lambert = lane(|k| n_dot_vp[k].max(0.0));
+            for c in 0..3 {
+                let ambient_diffuse = lane(|k| ambient[c] + diffuse[c] * lambert[k]);
+                let specular = lane(|k| specular[c] * specular_factor[k]);
+                if setup.separate_specular {
+                    side.0[c] = lane(|k| side.0[c][k] + ambient_diffuse[k] * scale[k]);
+                    side.1[c] = lane(|k| side.1[c][k] + specular[k] * scale[k]);
+                } else {
+                    side.0[c] =
+                        lane(|k| side.0[c][k] + (ambient_diffuse[k] + specular[k]) * scale[k]);
+                }
+            }
+        }
+    }
+    LitLanes {
+        sides,
+        alpha: std::array::from_fn(|s| m[s].material().diffuse.w),
+    }
+}
+
+/// Two sides' colours for each of `LANES` vertices (the back's zero with one side).
+pub type LitBatch = [[LitColor; 2]; LANES];
+
+/// Lights `LANES` vertices at eye positions `eye` with normals `n` and a batch's
+/// materials: the front with `front`, and with a `back` material the back with −n.
+/// Each colour is `light_sides`'s for that vertex. (Inlined whole, so that a caller
+/// compiled for AVX2, `transform::shade_run_native`, has it in four-lane registers.)
+#[inline(always)]
+pub fn light_batch(
+    setup: &LightingSetup,
+    front: &BatchMaterial,
+    back: Option<&BatchMaterial>,
+    eye: &[DVec3; LANES],
+    n: &[DVec3; LANES],
+) -> LitBatch {
+    let eye: [Lane; 3] = std::array::from_fn(|c| lane(|k| eye[k][c]));
+    let n: [Lane; 3] = std::array::from_fn(|c| lane(|k| n[k][c]));
+    let zero = LitColor {
+        primary: DVec4::ZERO,
+        secondary: DVec4::ZERO,
+    };
+    match back {
+        Some(back) => {
+            let minus = std::array::from_fn(|c| lane(|k| -n[c][k]));
+            let lit = light_lanes(setup, [front, back], &eye, &[n, minus]);
+            std::array::from_fn(|k| [lit.color(0, k), lit.color(1, k)])
+        }
+        None => {
+            let lit = light_lanes(setup, [front], &eye, &[n]);
+            std::array::from_fn(|k| [lit.color(0, k), zero])
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -371,6 +589,16 @@ mod tests {
             s.light_enabled[i] = true;
         }
         s
+    }
+
+    /// A local viewer or not, separate specular colour or not.
+    fn set_model(s: &mut LightingState, local: bool, separate: bool) {
+        s.model.local_viewer = local;
+        s.model.color_control = if separate {
+            ColorControl::SeparateSpecular
+        } else {
+            ColorControl::SingleColor
+        };
     }
 
     fn close(a: DVec4, b: [f64; 4]) -> bool {
@@ -569,12 +797,7 @@ mod tests {
         ];
         let mut checked = 0;
         for (local, separate) in [(false, false), (true, false), (false, true), (true, true)] {
-            s.model.local_viewer = local;
-            s.model.color_control = if separate {
-                ColorControl::SeparateSpecular
-            } else {
-                ColorControl::SingleColor
-            };
+            set_model(&mut s, local, separate);
             let setup = LightingSetup::new(&s);
             let t = [
                 BatchMaterial::new(&setup, &m[0]),
@@ -596,5 +819,96 @@ mod tests {
             }
         }
         assert_eq!(checked, 200);
+    }
+
+    #[test]
+    fn four_lanes_light_as_one_vertex_does() {
+        // `light_batch` against `light_sides`, bit for bit, on varied vertices: lights
+        // of every kind (spot exponents integer and not), shininess 0, integer and not,
+        // one side and two, both colour controls, a local viewer or not; among the
+        // vertices one at a light's position, one at the eye, a zero normal and a NaN.
+        let spot = |exponent: f32| Light {
+            spot_exponent: exponent,
+            spot_cutoff: 60.0,
+            position: Vec4::new(0.5, -1.0, 2.0, 1.0),
+            spot_direction: glam::Vec3::new(0.0, 0.3, -1.0),
+            linear_attenuation: 0.2,
+            ..spot_light()
+        };
+        let point = Light {
+            position: Vec4::new(-1.0, 2.0, 3.0, 1.0),
+            specular: Vec4::new(0.9, 0.8, 0.7, 1.0),
+            quadratic_attenuation: 0.05,
+            ..Light::new(0)
+        };
+        let directional = Light {
+            position: Vec4::new(1.0, 1.0, 1.0, 0.0),
+            ..Light::new(0)
+        };
+        let mut s = state_with(&[(0, directional), (1, point), (2, spot(3.0)), (3, spot(2.5))]);
+        let mut seed = 12345u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
+        };
+        let mut checked = 0;
+        for shininess in [0.0, 20.0, 50.5] {
+            for (local, separate) in [(false, false), (true, false), (false, true), (true, true)] {
+                set_model(&mut s, local, separate);
+                let setup = LightingSetup::new(&s);
+                let m = Material {
+                    specular: Vec4::new(0.5, 0.6, 0.7, 1.0),
+                    shininess,
+                    ..Material::default()
+                };
+                let t = [
+                    BatchMaterial::new(&setup, &m),
+                    BatchMaterial::new(&setup, &diffuse_only()),
+                ];
+                for round in 0..40 {
+                    let mut eye = [DVec3::ZERO; LANES];
+                    let mut n = [DVec3::ZERO; LANES];
+                    for k in 0..LANES {
+                        eye[k] = DVec3::new(next(), next(), next() - 2.0);
+                        n[k] = DVec3::new(next(), next(), next()).normalize();
+                    }
+                    match round {
+                        0 => eye[1] = DVec3::new(-1.0, 2.0, 3.0),
+                        1 => eye[2] = DVec3::ZERO,
+                        2 => n[3] = DVec3::ZERO,
+                        3 => n[0] = DVec3::new(f64::NAN, 0.0, 1.0),
+                        _ => {}
+                    }
+                    for back in [None, Some(&t[1])] {
+                        let lanes = light_batch(&setup, &t[0], back, &eye, &n);
+                        for k in 0..LANES {
+                            let one = match back {
+                                Some(b) => light_sides(&setup, [&t[0], b], eye[k], [n[k], -n[k]]),
+                                None => {
+                                    [light_sides(&setup, [&t[0]], eye[k], [n[k]])[0], lanes[k][1]]
+                                }
+                            };
+                            for side in 0..2 {
+                                let bits = |c: LitColor| {
+                                    (
+                                        c.primary.to_array().map(f64::to_bits),
+                                        c.secondary.to_array().map(f64::to_bits),
+                                    )
+                                };
+                                assert_eq!(
+                                    bits(lanes[k][side]),
+                                    bits(one[side]),
+                                    "shininess {shininess}, local {local}, separate {separate}, round {round}, lane {k}, side {side}"
+                                );
+                            }
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 3 * 4 * 40 * 2 * LANES);
     }
 }

@@ -14,7 +14,8 @@ use glam::{DMat3, DVec3, DVec4, Mat4, Vec4};
 use super::DrawState;
 use super::assembly::{BatchVertex, MaterialChange};
 use super::lighting::{
-    BatchMaterial, LightingSetup, LitColor, MaterialTerms, VertexMaterial, light_sides,
+    BatchMaterial, LANES, LightingSetup, LitColor, MaterialTerms, VertexMaterial, light_batch,
+    light_sides,
 };
 use super::viewport::{Attributes, MAX_ATTRS, WinVertex};
 use crate::state::lighting::{ColorMaterial, LightingState, Material};
@@ -284,6 +285,57 @@ pub fn shade_run(
     map: &mut [u32],
     cache: &mut VertexCache,
 ) -> usize {
+    match NATIVE_AVX2.get() {
+        Some(native) => native(ds, run, out, map, cache),
+        None => shade_run_with(ds, run, out, map, cache),
+    }
+}
+
+/// `shade_run` for a CPU with AVX2: the same code, compiled so that the lighting of
+/// four vertices at once (`light_batch`) has its four f64 lanes in one register. The
+/// same operations on each lane, so the same results.
+///
+/// # Safety
+/// Only on a CPU with AVX2 (running it elsewhere is undefined): `install_native_avx2`'s
+/// caller checks before it installs it.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+pub fn shade_run_native(
+    ds: &DrawState,
+    run: &ShadeRun,
+    out: &mut [ShadedVertex],
+    map: &mut [u32],
+    cache: &mut VertexCache,
+) -> usize {
+    shade_run_with(ds, run, out, map, cache)
+}
+
+/// The signature of `shade_run`.
+pub type ShadeRunFn = for<'d, 'r, 'v, 'o, 'm, 'c> fn(
+    &'d DrawState,
+    &'r ShadeRun<'v>,
+    &'o mut [ShadedVertex],
+    &'m mut [u32],
+    &'c mut VertexCache,
+) -> usize;
+
+/// The vertex shading `shade_run` uses instead of its portable one, once installed.
+static NATIVE_AVX2: std::sync::OnceLock<ShadeRunFn> = std::sync::OnceLock::new();
+
+/// Makes `shade_run` use `f`, which shades as it does (the C boundary installs
+/// `shade_run_native` where the CPU has AVX2). The first installation stays.
+pub fn install_native_avx2(f: ShadeRunFn) {
+    let _ = NATIVE_AVX2.set(f);
+}
+
+#[inline(always)]
+fn shade_run_with(
+    ds: &DrawState,
+    run: &ShadeRun,
+    out: &mut [ShadedVertex],
+    map: &mut [u32],
+    cache: &mut VertexCache,
+) -> usize {
     let start = run.base;
     let range = run.first..run.first + run.vertices.len();
     let vertices = run.vertices;
@@ -335,10 +387,17 @@ pub fn shade_run(
         })
     };
     let mut terms = batch_terms(&materials);
+    // Vertices lit with the batch's terms wait in `group` until LANES of them are lit
+    // at once (`light_batch`); their slots are taken when they are met, so that the
+    // output is laid out as if each were shaded there.
+    let mut group = LitGroup::default();
     cache.start(run.distinct, run.keep_cache, vertices.len());
     for (offset, v) in vertices.iter().enumerate() {
         let index = range.start + offset;
         if next_change < changes.len() && changes[next_change].vertex <= index {
+            if let Some(terms) = &terms {
+                group.light(ds, lit, terms, out);
+            }
             while next_change < changes.len() && changes[next_change].vertex <= index {
                 apply_change(&mut materials, &changes[next_change]);
                 next_change += 1;
@@ -354,6 +413,16 @@ pub fn shade_run(
         let clip = transform_point(&ds.mvp, v.position);
         let eye = lit.eye_position(v.position);
         let n = lit.eye_normal(v.normal);
+        if let Some(terms) = &terms {
+            group.push(written, clip, eye, n, v.position);
+            if group.len == LANES {
+                group.light(ds, lit, terms, out);
+            }
+            map[offset] = (start + written) as u32;
+            cache.put(key, start + written);
+            written += 1;
+            continue;
+        }
         let mut attr = [0.0; MAX_ATTRS];
         if ds.fog {
             attr[slots::FOG] = eye[2] as f32;
@@ -367,19 +436,11 @@ pub fn shade_run(
                 attr[slots::COLOR + k] = v.color[k];
             }
         } else {
-            let front = match &terms {
-                // Without glColorMaterial the batch's materials light the vertex as they
-                // are, from their terms made for the batch.
-                Some((front, back)) => {
-                    light_front_back(&lit.setup, front, back.as_ref(), eye, n, &mut attr)
-                }
-                None => {
-                    let m = vertex_materials(&materials, lit.color_material, v.color);
-                    let front = VertexMaterial::new(&lit.setup, &m[0]);
-                    let back = two_side.then(|| VertexMaterial::new(&lit.setup, &m[1]));
-                    light_front_back(&lit.setup, &front, back.as_ref(), eye, n, &mut attr)
-                }
-            };
+            // With glColorMaterial each vertex has its own materials.
+            let m = vertex_materials(&materials, lit.color_material, v.color);
+            let front = VertexMaterial::new(&lit.setup, &m[0]);
+            let back = two_side.then(|| VertexMaterial::new(&lit.setup, &m[1]));
+            let front = light_front_back(&lit.setup, &front, back.as_ref(), eye, n, &mut attr);
             put(&mut attr, slots::FRONT, front.primary);
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
         }
@@ -388,7 +449,72 @@ pub fn shade_run(
         cache.put(key, start + written);
         written += 1;
     }
+    if let Some(terms) = &terms {
+        group.light(ds, lit, terms, out);
+    }
     written
+}
+
+/// Up to `LANES` vertices waiting to be lit with a batch's material terms: where each
+/// goes in the output, and what was computed of it.
+#[derive(Default)]
+struct LitGroup {
+    len: usize,
+    slot: [usize; LANES],
+    clip: [[f32; 4]; LANES],
+    eye: [DVec3; LANES],
+    n: [DVec3; LANES],
+    position: [Vec4; LANES],
+}
+
+impl LitGroup {
+    #[inline(always)]
+    fn push(&mut self, slot: usize, clip: [f32; 4], eye: DVec3, n: DVec3, position: Vec4) {
+        let k = self.len;
+        self.slot[k] = slot;
+        self.clip[k] = clip;
+        self.eye[k] = eye;
+        self.n[k] = n;
+        self.position[k] = position;
+        self.len += 1;
+    }
+
+    /// Lights the waiting vertices with `terms` (front, and back with two-sided
+    /// lighting) and writes them to their slots of `out`.
+    #[inline(always)]
+    fn light(
+        &mut self,
+        ds: &DrawState,
+        lit: &VertexLighting,
+        terms: &(BatchMaterial, Option<BatchMaterial>),
+        out: &mut [ShadedVertex],
+    ) {
+        if self.len == 0 {
+            return;
+        }
+        // Lanes left over are given the first vertex again; their colours are dropped.
+        for k in self.len..LANES {
+            self.eye[k] = self.eye[0];
+            self.n[k] = self.n[0];
+        }
+        let colors = light_batch(&lit.setup, &terms.0, terms.1.as_ref(), &self.eye, &self.n);
+        for (k, [front, back]) in colors.iter().enumerate().take(self.len) {
+            let mut attr = [0.0; MAX_ATTRS];
+            if ds.fog {
+                attr[slots::FOG] = self.eye[k][2] as f32;
+            }
+            put(&mut attr, slots::FRONT, front.primary);
+            put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
+            if terms.1.is_some() {
+                put(&mut attr, slots::BACK, back.primary);
+                put(&mut attr, slots::BACK_SECONDARY, back.secondary);
+            }
+            if let Some(o) = out.get_mut(self.slot[k]) {
+                finish(ds, self.clip[k], &attr, self.position[k], o);
+            }
+        }
+        self.len = 0;
+    }
 }
 
 /// Lights the front of a vertex with `front`, returning its colours, and with two-sided
