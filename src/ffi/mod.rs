@@ -75,10 +75,13 @@ pub(crate) fn use_cpu_features() {
             });
         }
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") && std::env::var_os("LITGL_NO_AVX2").is_none() {
+        if std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
+            && std::env::var_os("LITGL_NO_AVX2").is_none()
+        {
             crate::pipeline::transform::install_native_avx2(|ds, run, out, map, cache| {
-                // SAFETY: installed only once the CPU was found to have AVX2, the one
-                // feature `shade_run_native` is compiled for.
+                // SAFETY: installed only once the CPU was found to have AVX2 and FMA,
+                // the features `shade_run_native` is compiled for.
                 unsafe { crate::pipeline::transform::shade_run_native(ds, run, out, map, cache) }
             });
         }

@@ -11,13 +11,13 @@
 
 use glam::{DMat3, DVec3, DVec4, Mat4, Vec4};
 
-use super::DrawState;
 use super::assembly::{BatchVertex, MaterialChange};
 use super::lighting::{
     BatchMaterial, LANES, LightingSetup, LitColor, MaterialTerms, VertexMaterial, light_batch,
     light_sides,
 };
 use super::viewport::{Attributes, MAX_ATTRS, WinVertex};
+use super::{DrawState, Emulated, FusedMulAdd};
 use crate::state::lighting::{ColorMaterial, LightingState, Material};
 
 /// Where each attribute lives in `WinVertex::attr`.
@@ -223,7 +223,7 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
 /// in place: returned by value, the 140-byte vertex was copied twice on its way to the
 /// output, about 50 of a lit vertex's ~700 instructions.)
 #[inline(always)]
-fn finish(
+fn finish<F: FusedMulAdd>(
     ds: &DrawState,
     clip: [f32; 4],
     attr: &Attributes,
@@ -240,7 +240,7 @@ fn finish(
     out.clip_mask = clip_mask;
     out.user = user;
     if clip_mask == 0 {
-        out.win = ds.viewport.to_window(&clip, *attr);
+        out.win = ds.viewport.to_window_with::<F>(&clip, *attr);
         out.fixed = super::raster::triangle::fixed(&out.win);
     } else {
         out.win = WinVertex {
@@ -287,19 +287,21 @@ pub fn shade_run(
 ) -> usize {
     match NATIVE_AVX2.get() {
         Some(native) => native(ds, run, out, map, cache),
-        None => shade_run_with(ds, run, out, map, cache),
+        None => shade_run_with::<Emulated>(ds, run, out, map, cache),
     }
 }
 
-/// `shade_run` for a CPU with AVX2: the same code, compiled so that the lighting of
-/// four vertices at once (`light_batch`) has its four f64 lanes in one register. The
-/// same operations on each lane, so the same results.
+/// `shade_run` for a CPU with AVX2 and FMA: the same code, compiled so that the lighting
+/// of four vertices at once (`light_batch`) has its four f64 lanes in one register, and
+/// the viewport mapping's fused multiply-adds are the instruction. The same operations
+/// on each lane, so the same results (the fused multiply-add's too, but for a window
+/// coordinate within 2^-126 of zero, which rounds to the same pixel and depth).
 ///
 /// # Safety
-/// Only on a CPU with AVX2 (running it elsewhere is undefined): `install_native_avx2`'s
-/// caller checks before it installs it.
+/// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
+/// `install_native_avx2`'s caller checks before it installs it.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 pub fn shade_run_native(
     ds: &DrawState,
     run: &ShadeRun,
@@ -307,7 +309,7 @@ pub fn shade_run_native(
     map: &mut [u32],
     cache: &mut VertexCache,
 ) -> usize {
-    shade_run_with(ds, run, out, map, cache)
+    shade_run_with::<super::Native>(ds, run, out, map, cache)
 }
 
 /// The signature of `shade_run`.
@@ -329,7 +331,7 @@ pub fn install_native_avx2(f: ShadeRunFn) {
 }
 
 #[inline(always)]
-fn shade_run_with(
+fn shade_run_with<F: FusedMulAdd>(
     ds: &DrawState,
     run: &ShadeRun,
     out: &mut [ShadedVertex],
@@ -356,7 +358,7 @@ fn shade_run_with(
             if ds.fog {
                 attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
             }
-            finish(ds, clip, &attr, v.position, &mut out[written]);
+            finish::<F>(ds, clip, &attr, v.position, &mut out[written]);
             map[offset] = (start + written) as u32;
             cache.put(key, start + written);
             written += 1;
@@ -396,7 +398,7 @@ fn shade_run_with(
         let index = range.start + offset;
         if next_change < changes.len() && changes[next_change].vertex <= index {
             if let Some(terms) = &terms {
-                group.light(ds, lit, terms, out);
+                group.light::<F>(ds, lit, terms, out);
             }
             while next_change < changes.len() && changes[next_change].vertex <= index {
                 apply_change(&mut materials, &changes[next_change]);
@@ -416,7 +418,7 @@ fn shade_run_with(
         if let Some(terms) = &terms {
             group.push(written, clip, eye, n, v.position);
             if group.len == LANES {
-                group.light(ds, lit, terms, out);
+                group.light::<F>(ds, lit, terms, out);
             }
             map[offset] = (start + written) as u32;
             cache.put(key, start + written);
@@ -444,13 +446,13 @@ fn shade_run_with(
             put(&mut attr, slots::FRONT, front.primary);
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
         }
-        finish(ds, clip, &attr, v.position, &mut out[written]);
+        finish::<F>(ds, clip, &attr, v.position, &mut out[written]);
         map[offset] = (start + written) as u32;
         cache.put(key, start + written);
         written += 1;
     }
     if let Some(terms) = &terms {
-        group.light(ds, lit, terms, out);
+        group.light::<F>(ds, lit, terms, out);
     }
     written
 }
@@ -482,7 +484,7 @@ impl LitGroup {
     /// Lights the waiting vertices with `terms` (front, and back with two-sided
     /// lighting) and writes them to their slots of `out`.
     #[inline(always)]
-    fn light(
+    fn light<F: FusedMulAdd>(
         &mut self,
         ds: &DrawState,
         lit: &VertexLighting,
@@ -510,7 +512,7 @@ impl LitGroup {
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
             }
             if let Some(o) = out.get_mut(self.slot[k]) {
-                finish(ds, self.clip[k], &attr, self.position[k], o);
+                finish::<F>(ds, self.clip[k], &attr, self.position[k], o);
             }
         }
         self.len = 0;

@@ -70,11 +70,21 @@ impl ViewportTransform {
     /// fused multiply-add, as llvmpipe's generated vertex code does (`draw_llvm.c`).
     #[inline]
     pub fn to_window(&self, clip: &[f32; 4], attr: Attributes) -> WinVertex {
+        self.to_window_with::<super::Emulated>(clip, attr)
+    }
+
+    /// `to_window` with `F`'s fused multiply-add.
+    #[inline(always)]
+    pub fn to_window_with<F: super::FusedMulAdd>(
+        &self,
+        clip: &[f32; 4],
+        attr: Attributes,
+    ) -> WinVertex {
         let oow = 1.0 / clip[3];
         WinVertex {
-            x: super::fma(clip[0] * oow, self.scale[0], self.translate[0]),
-            y: super::fma(clip[1] * oow, self.scale[1], self.translate[1]),
-            z: super::fma(clip[2] * oow, self.scale[2], self.translate[2]),
+            x: F::fma(clip[0] * oow, self.scale[0], self.translate[0]),
+            y: F::fma(clip[1] * oow, self.scale[1], self.translate[1]),
+            z: F::fma(clip[2] * oow, self.scale[2], self.translate[2]),
             inv_w: oow,
             attr,
         }
