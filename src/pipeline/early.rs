@@ -63,6 +63,8 @@ pub fn runs_sealed() -> (usize, usize) {
 pub struct ShadedRun {
     pub(super) shaded: Vec<ShadedVertex>,
     pub(super) map: Vec<u32>,
+    /// The clip mask of each vertex of the run (`Scratch::masks`).
+    pub(super) masks: Vec<u16>,
     pub(super) written: usize,
 }
 
@@ -146,6 +148,7 @@ impl RunJob {
         let shaded = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             out.shaded.resize(vertices.len(), ShadedVertex::default());
             out.map.resize(vertices.len(), 0);
+            out.masks.resize(vertices.len(), 0);
             out.written = CACHE.with_borrow_mut(|(cache, last)| {
                 // The cache keeps the vertices of this batch's earlier runs shaded here
                 // when no material changed (a mesh's rows reach across runs; forgetting
@@ -161,7 +164,8 @@ impl RunJob {
                     keep_cache: plain && *last == Some(batch),
                 };
                 *last = plain.then_some(batch);
-                shade_run(&ds, &run, &mut out.shaded, &mut out.map, cache)
+                let (shaded, map, masks) = (&mut out.shaded, &mut out.map, &mut out.masks);
+                shade_run(&ds, &run, shaded, map, masks, cache)
             });
             out
         }))

@@ -273,6 +273,12 @@ pub struct Scratch {
     /// For each position of an indexed draw, the slot of `shaded` that holds it; for a
     /// batch with sealed runs, each vertex's part and slot (`RunVertices`).
     indexed_map: Vec<u32>,
+    /// Beside `map`, each batch vertex's clip mask against the view volume (the user
+    /// planes left out): read with the map, it lets a triangle wholly outside one plane
+    /// be dropped without a look at its vertices. Beside `indexed_map`, the same for
+    /// its positions: `indexed_masks`.
+    masks: Vec<u16>,
+    indexed_masks: Vec<u16>,
     /// The repeated-vertex cache of each shading thread.
     caches: Vec<transform::VertexCache>,
     /// The runs of the batch being recorded that are shaded meanwhile.
@@ -434,6 +440,33 @@ pub(crate) enum Layout {
     Bands,
 }
 
+/// The unit tests' random numbers: xorshift64, from a non-zero seed.
+#[cfg(test)]
+pub(crate) struct TestRng(pub(crate) u64);
+
+#[cfg(test)]
+impl TestRng {
+    pub(crate) fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    pub(crate) fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+
+    /// In [lo, hi), in steps of (hi − lo)/2^20.
+    pub(crate) fn f(&mut self, lo: f32, hi: f32) -> f32 {
+        lo + (hi - lo) * (self.below(1 << 20) as f32 / (1 << 20) as f32)
+    }
+
+    pub(crate) fn pick(&mut self, v: &[u32]) -> u32 {
+        v[self.below(v.len() as u64) as usize]
+    }
+}
+
 #[cfg(test)]
 thread_local! {
     /// A layout the unit tests impose on this thread's draws.
@@ -489,13 +522,19 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         let total = batch.vertices().len();
         let written = shade_parallel(ds, batch, batch.vertices(), 0, scratch);
         let (shaded, mut map) = (&scratch.shaded[..total], &scratch.map[..total]);
+        let mut masks = &scratch.masks[..total];
         // An indexed draw's positions name batch vertices; its map names their slots.
         let positions = match batch.elements() {
             Some(e) => {
-                let m = &mut scratch.indexed_map;
+                let (m, k) = (&mut scratch.indexed_map, &mut scratch.indexed_masks);
                 m.clear();
                 m.extend(e.iter().map(|&i| map.get(i as usize).copied().unwrap_or(0)));
-                map = &m[..];
+                k.clear();
+                k.extend(
+                    e.iter()
+                        .map(|&i| masks.get(i as usize).copied().unwrap_or(0)),
+                );
+                (map, masks) = (&m[..], &k[..]);
                 e.len()
             }
             None => total,
@@ -504,6 +543,7 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         let vertices = |d: &Draw| Vertices {
             shaded,
             map: &map[d.start..d.start + d.count],
+            masks: &masks[d.start..d.start + d.count],
         };
         rasterize(
             ds,
@@ -544,6 +584,12 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     }
     let tag = (runs.len() as u32) << early::RUN_SHIFT;
     map.extend(scratch.map[..tail].iter().map(|&slot| slot | tag));
+    let masks = &mut scratch.indexed_masks;
+    masks.clear();
+    for r in &runs {
+        masks.extend_from_slice(&r.masks);
+    }
+    masks.extend_from_slice(&scratch.masks[..tail]);
     let mut parts: Vec<&[ShadedVertex]> = runs.iter().map(|r| &r.shaded[..]).collect();
     parts.push(&scratch.shaded[..tail]);
     let distinct = || {
@@ -551,10 +597,11 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         sealed.chain(written.iter().map(|r| &scratch.shaded[r.clone()]))
     };
     let layout = choose_layout(batch.len(), distinct, thread_count());
-    let map = &scratch.indexed_map[..];
+    let (map, masks) = (&scratch.indexed_map[..], &scratch.indexed_masks[..]);
     let vertices = |d: &Draw| RunVertices {
         parts: &parts,
         map: &map[d.start..d.start + d.count],
+        masks: &masks[d.start..d.start + d.count],
     };
     rasterize(ds, fb, batch, layout, vertices);
     drop(parts);
@@ -578,9 +625,11 @@ fn shade_parallel(
     if scratch.shaded.len() < total {
         scratch.shaded.resize(total, ShadedVertex::default());
         scratch.map.resize(total, 0);
+        scratch.masks.resize(total, 0);
     }
     let shaded = &mut scratch.shaded[..total];
     let map = &mut scratch.map[..total];
+    let masks = &mut scratch.masks[..total];
     if scratch.caches.len() < threads {
         scratch.caches.resize_with(threads, Default::default);
     }
@@ -601,16 +650,17 @@ fn shade_parallel(
         let chunk = total.div_ceil(threads);
         let parts = shaded
             .chunks_mut(chunk)
-            .zip(map.chunks_mut(chunk))
+            .zip(map.chunks_mut(chunk).zip(masks.chunks_mut(chunk)))
             .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
             .enumerate();
-        run_parallel(parts, |(i, ((part, m), (w, cache)))| {
-            let n = transform::shade_run(ds, &run(i * chunk, m.len()), part, m, cache);
+        run_parallel(parts, |(i, ((part, (m, k)), (w, cache)))| {
+            let n = transform::shade_run(ds, &run(i * chunk, m.len()), part, m, k, cache);
             *w = i * chunk..i * chunk + n;
         });
     } else {
         let cache = &mut scratch.caches[0];
-        written[0] = 0..transform::shade_run(ds, &run(0, total), shaded, map, cache);
+        let n = transform::shade_run(ds, &run(0, total), shaded, map, masks, cache);
+        written[0] = 0..n;
     }
     written
 }
@@ -730,6 +780,9 @@ trait VertexSource<'a>: Copy {
     /// The map.
     fn map(&self) -> &'a [u32];
 
+    /// Each vertex's clip mask against the view volume (`Scratch::masks`).
+    fn masks(&self) -> &'a [u16];
+
     /// How many.
     #[inline(always)]
     fn len(&self) -> usize {
@@ -751,12 +804,18 @@ trait VertexSource<'a>: Copy {
 struct Vertices<'a> {
     shaded: &'a [ShadedVertex],
     map: &'a [u32],
+    masks: &'a [u16],
 }
 
 impl<'a> VertexSource<'a> for Vertices<'a> {
     #[inline(always)]
     fn map(&self) -> &'a [u32] {
         self.map
+    }
+
+    #[inline(always)]
+    fn masks(&self) -> &'a [u16] {
+        self.masks
     }
 
     #[inline(always)]
@@ -772,12 +831,18 @@ impl<'a> VertexSource<'a> for Vertices<'a> {
 struct RunVertices<'a> {
     parts: &'a [&'a [ShadedVertex]],
     map: &'a [u32],
+    masks: &'a [u16],
 }
 
 impl<'a> VertexSource<'a> for RunVertices<'a> {
     #[inline(always)]
     fn map(&self) -> &'a [u32] {
         self.map
+    }
+
+    #[inline(always)]
+    fn masks(&self) -> &'a [u16] {
+        self.masks
     }
 
     #[inline(always)]
@@ -836,21 +901,26 @@ fn draw_shaded<'a>(
             // second of a quad and all but the first of a polygon (Mesa's decomposition
             // flags, `draw_decompose_tmp.h`).
             let mut stipple = 0.0f32;
-            let mut index = 0usize;
-            assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
-                let reset = match mode {
-                    PrimitiveMode::Quads | PrimitiveMode::QuadStrip => index.is_multiple_of(2),
-                    PrimitiveMode::Polygon => index == 0,
-                    _ => true,
-                };
-                index += 1;
-                if reset {
-                    stipple = 0.0;
-                }
+            // A list of triangles is first sifted by what the map and the masks alone
+            // tell, before a look at the vertices: one wholly outside one plane of the
+            // view volume draws nothing and touches no stipple (draw_polygon would draw
+            // nothing), and a filled one inside the volume (no user plane) with a vertex
+            // twice (a repeated vertex is shaded once: equal map entries) has zero area.
+            // (The API benchmark's triangles are all one or the other; this took their
+            // walk from ~80 instructions a triangle, on each drawing thread, to ~15. The
+            // other modes go without: a strip's triangles share vertices, and on screen
+            // the sifting cost a lit sphere's strip ~6%.)
+            let inside_only = filled && ds.user_planes.is_empty();
+            let dropped = |m: &[u32], k: &[u16]| {
+                k[0] & k[1] & k[2] != 0
+                    || (inside_only
+                        && k[0] | k[1] | k[2] == 0
+                        && (m[0] == m[1] || m[1] == m[2] || m[0] == m[2]))
+            };
+            let mut draw = |tri: [usize; 3], provoking: usize, edges, stipple: &mut f32| {
                 let t = [v.get(tri[0]), v.get(tri[1]), v.get(tri[2])];
                 if t[0].clip_mask & t[1].clip_mask & t[2].clip_mask != 0 {
-                    // Wholly outside one clip plane: draw_polygon would draw nothing and
-                    // touch no stipple, so the shadings are not even made.
+                    // Wholly outside one (user) clip plane: as above.
                     return;
                 }
                 if filled && t[0].clip_mask | t[1].clip_mask | t[2].clip_mask == 0 {
@@ -885,8 +955,34 @@ fn draw_shaded<'a>(
                     return;
                 }
                 with_shadings(ds, &v.get(provoking).win, |sh| {
-                    draw_polygon(ds, target, t, edges, sh, &mut stipple)
+                    draw_polygon(ds, target, t, edges, sh, stipple)
                 });
+            };
+            if mode == PrimitiveMode::Triangles {
+                // (for_each_triangle's order, with the stipple reset at every triangle.)
+                let (map, masks) = (v.map(), v.masks());
+                debug_assert_eq!(map.len(), masks.len());
+                let triangles = map.chunks_exact(3).zip(masks.chunks_exact(3));
+                for (i, (m, k)) in triangles.enumerate().map(|(t, mk)| (3 * t, mk)) {
+                    if !dropped(m, k) {
+                        stipple = 0.0;
+                        draw([i, i + 1, i + 2], i + 2, assembly::ALL_EDGES, &mut stipple);
+                    }
+                }
+                return;
+            }
+            let mut index = 0usize;
+            assembly::for_each_triangle(mode, v.len(), path, ds.flat, |tri, provoking, edges| {
+                let reset = match mode {
+                    PrimitiveMode::Quads | PrimitiveMode::QuadStrip => index.is_multiple_of(2),
+                    PrimitiveMode::Polygon => index == 0,
+                    _ => true,
+                };
+                index += 1;
+                if reset {
+                    stipple = 0.0;
+                }
+                draw(tri, provoking, edges, &mut stipple);
             });
         }
     }
@@ -1167,27 +1263,9 @@ mod tests {
     fn every_layout_draws_the_same_pixels() {
         use crate::consts::*;
         use crate::context::{Context, ContextConfig};
-        struct Rng(u64);
-        impl Rng {
-            fn next(&mut self) -> u64 {
-                self.0 ^= self.0 << 13;
-                self.0 ^= self.0 >> 7;
-                self.0 ^= self.0 << 17;
-                self.0
-            }
-            fn below(&mut self, n: u64) -> u64 {
-                self.next() % n
-            }
-            fn f(&mut self, lo: f32, hi: f32) -> f32 {
-                lo + (hi - lo) * (self.below(1 << 20) as f32 / (1 << 20) as f32)
-            }
-            fn pick(&mut self, v: &[u32]) -> u32 {
-                v[self.below(v.len() as u64) as usize]
-            }
-        }
         let (w, h) = (150, 110);
         let draw = |seed: u64| {
-            let mut r = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+            let mut r = super::TestRng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
             let config = ContextConfig {
                 depth_bits: 24,
                 stencil_bits: 8,
@@ -1272,6 +1350,45 @@ mod tests {
         }
     }
 
+    /// The triangles `draw_shaded` drops from the map and the masks alone are those that
+    /// draw nothing: wholly outside one plane, or filled with a vertex twice; the same
+    /// vertex twice still draws its edges in GL_LINE mode, and a triangle with a vertex
+    /// outside still draws its part inside.
+    #[test]
+    fn triangles_dropped_unseen_are_those_that_draw_nothing() {
+        use crate::consts::*;
+        use crate::context::{Context, ContextConfig};
+        let drawn = |mode: u32, tri: [[f32; 2]; 3]| {
+            let mut c = Context::new(ContextConfig::default());
+            c.bind_framebuffer(32, 32).unwrap();
+            c.clear(GL_COLOR_BUFFER_BIT);
+            c.polygon_mode(GL_FRONT_AND_BACK, mode);
+            c.begin(GL_TRIANGLES);
+            // The degenerate triangle first and last, so that the batch repeats it.
+            for [x, y] in tri
+                .iter()
+                .chain(&[[0.9, 0.9], [0.8, 0.9], [0.9, 0.8]])
+                .chain(&tri)
+            {
+                c.vertex(*x, *y, 0.0, 1.0);
+            }
+            c.end();
+            c.finish();
+            let fb = c.framebuffer().color();
+            // (Storage row 0 is the top: the small triangle at the top right, in rows
+            // 3 to 6, always draws and is not counted.)
+            (8 * 32..32 * 32).filter(|&i| fb[i] != [0, 0, 0, 0]).count()
+        };
+        let twice = [[-0.5, -0.5], [0.5, -0.5], [-0.5, -0.5]];
+        assert_eq!(drawn(GL_FILL, twice), 0);
+        assert!(drawn(GL_LINE, twice) > 10);
+        let crossing = [[0.0, -0.5], [3.0, -0.5], [0.0, -0.2]];
+        assert!(drawn(GL_FILL, crossing) > 10);
+        let outside = [[2.0, -0.5], [3.0, -0.5], [2.0, -0.2]];
+        assert_eq!(drawn(GL_FILL, outside), 0);
+        assert_eq!(drawn(GL_LINE, outside), 0);
+    }
+
     #[test]
     fn round_even_equals_round_ties_even() {
         let same = |x: f32| {
@@ -1309,25 +1426,17 @@ mod tests {
             assert!(same(x), "{x}");
         }
         // Random bit patterns.
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut r = super::TestRng(0x9e37_79b9_7f4a_7c15);
         for _ in 0..1_000_000 {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            let x = f32::from_bits(state as u32);
+            let x = f32::from_bits(r.next() as u32);
             assert!(same(x), "{x:e}");
         }
     }
 
     #[test]
     fn fma_equals_the_fused_operation() {
-        let mut state = 0x1234_5678_9abc_def0u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = super::TestRng(0x1234_5678_9abc_def0);
+        let mut next = || rng.next();
         let mut checked = 0;
         for i in 0..2_000_000 {
             let r = next();

@@ -79,15 +79,19 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> [f32; 4] {
 /// The clip test of Mesa's draw module: bit i set when the vertex is outside plane i of
 /// `clip::PLANES` (right, left, top, bottom, near, far). NaN compares false, so a NaN
 /// coordinate sets no bit; such vertices are dropped later, at rasterization.
-#[inline]
+///
+/// Four and two lanes compared at once: `0 > x + w` is `-x > w` (a rounded sum has the
+/// sign of the exact one, and NaN is false both ways). (Twelve scalar compares and
+/// shifts were ~30 instructions; every shaded vertex takes one.)
+#[inline(always)]
 pub fn clip_mask(c: &[f32; 4]) -> u16 {
     let [x, y, z, w] = *c;
-    (x > w) as u16
-        | ((0.0 > x + w) as u16) << 1
-        | ((y > w) as u16) << 2
-        | ((0.0 > y + w) as u16) << 3
-        | ((0.0 > z + w) as u16) << 4
-        | ((z > w) as u16) << 5
+    let w4 = Vec4::splat(w);
+    let xy = Vec4::new(x, -x, y, -y).cmpgt(w4).bitmask();
+    let zz = Vec4::new(-z, z, f32::NEG_INFINITY, f32::NEG_INFINITY)
+        .cmpgt(w4)
+        .bitmask();
+    (xy | zz << 4) as u16
 }
 
 /// The distances of position `c` to the user clip planes (given in the same space), as
@@ -217,7 +221,8 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
     }
 }
 
-/// Writes into `out` the shaded vertex at clip position `clip` with attributes `attr`.
+/// Writes into `out` the shaded vertex at clip position `clip` (of view-volume clip mask
+/// `mask`, `clip_mask(&clip)`) with attributes `attr`.
 /// Vertices outside the clip volume get no window position: only the clipper's new
 /// vertices, computed from clip coordinates, are ever rasterized in their place. (Written
 /// in place: returned by value, the 140-byte vertex was copied twice on its way to the
@@ -226,6 +231,7 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
 fn finish<F: FusedMulAdd>(
     ds: &DrawState,
     clip: [f32; 4],
+    mask: u16,
     attr: &Attributes,
     position: Vec4,
     out: &mut ShadedVertex,
@@ -235,7 +241,7 @@ fn finish<F: FusedMulAdd>(
     } else {
         user_clip(&transform_point(&ds.modelview, position), &ds.user_planes)
     };
-    let clip_mask = clip_mask(&clip) | user_mask;
+    let clip_mask = mask | user_mask;
     out.clip = clip;
     out.clip_mask = clip_mask;
     out.user = user;
@@ -283,11 +289,12 @@ pub fn shade_run(
     run: &ShadeRun,
     out: &mut [ShadedVertex],
     map: &mut [u32],
+    masks: &mut [u16],
     cache: &mut VertexCache,
 ) -> usize {
     match NATIVE_AVX2.get() {
-        Some(native) => native(ds, run, out, map, cache),
-        None => shade_run_with::<Emulated>(ds, run, out, map, cache),
+        Some(native) => native(ds, run, out, map, masks, cache),
+        None => shade_run_with::<Emulated>(ds, run, out, map, masks, cache),
     }
 }
 
@@ -307,17 +314,19 @@ pub fn shade_run_native(
     run: &ShadeRun,
     out: &mut [ShadedVertex],
     map: &mut [u32],
+    masks: &mut [u16],
     cache: &mut VertexCache,
 ) -> usize {
-    shade_run_with::<super::Native>(ds, run, out, map, cache)
+    shade_run_with::<super::Native>(ds, run, out, map, masks, cache)
 }
 
 /// The signature of `shade_run`.
-pub type ShadeRunFn = for<'d, 'r, 'v, 'o, 'm, 'c> fn(
+pub type ShadeRunFn = for<'d, 'r, 'v, 'o, 'm, 'k, 'c> fn(
     &'d DrawState,
     &'r ShadeRun<'v>,
     &'o mut [ShadedVertex],
     &'m mut [u32],
+    &'k mut [u16],
     &'c mut VertexCache,
 ) -> usize;
 
@@ -336,6 +345,7 @@ fn shade_run_with<F: FusedMulAdd>(
     run: &ShadeRun,
     out: &mut [ShadedVertex],
     map: &mut [u32],
+    masks: &mut [u16],
     cache: &mut VertexCache,
 ) -> usize {
     let start = run.base;
@@ -348,8 +358,9 @@ fn shade_run_with<F: FusedMulAdd>(
         cache.start(run.distinct, run.keep_cache, vertices.len());
         for (offset, v) in vertices.iter().enumerate() {
             let key = VertexCache::key(v);
-            if let Some(hit) = cache.get(&key) {
+            if let Some((hit, mask)) = cache.get(&key) {
                 map[offset] = hit as u32;
+                masks[offset] = mask;
                 continue;
             }
             let clip = transform_point(&ds.mvp, v.position);
@@ -358,9 +369,11 @@ fn shade_run_with<F: FusedMulAdd>(
             if ds.fog {
                 attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
             }
-            finish::<F>(ds, clip, &attr, v.position, &mut out[written]);
+            let mask = clip_mask(&clip);
+            finish::<F>(ds, clip, mask, &attr, v.position, &mut out[written]);
             map[offset] = (start + written) as u32;
-            cache.put(key, start + written);
+            masks[offset] = mask;
+            cache.put(key, start + written, mask);
             written += 1;
         }
         return written;
@@ -408,20 +421,23 @@ fn shade_run_with<F: FusedMulAdd>(
             terms = batch_terms(&materials);
         }
         let key = VertexCache::key(v);
-        if let Some(hit) = cache.get(&key) {
+        if let Some((hit, mask)) = cache.get(&key) {
             map[offset] = hit as u32;
+            masks[offset] = mask;
             continue;
         }
         let clip = transform_point(&ds.mvp, v.position);
         let eye = lit.eye_position(v.position);
         let n = lit.eye_normal(v.normal);
         if let Some(terms) = &terms {
-            group.push(written, clip, eye, n, v.position);
+            let mask = clip_mask(&clip);
+            group.push(written, clip, mask, eye, n, v.position);
             if group.len == LANES {
                 group.light::<F>(ds, lit, terms, out);
             }
             map[offset] = (start + written) as u32;
-            cache.put(key, start + written);
+            masks[offset] = mask;
+            cache.put(key, start + written, mask);
             written += 1;
             continue;
         }
@@ -446,9 +462,11 @@ fn shade_run_with<F: FusedMulAdd>(
             put(&mut attr, slots::FRONT, front.primary);
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
         }
-        finish::<F>(ds, clip, &attr, v.position, &mut out[written]);
+        let mask = clip_mask(&clip);
+        finish::<F>(ds, clip, mask, &attr, v.position, &mut out[written]);
         map[offset] = (start + written) as u32;
-        cache.put(key, start + written);
+        masks[offset] = mask;
+        cache.put(key, start + written, mask);
         written += 1;
     }
     if let Some(terms) = &terms {
@@ -464,6 +482,7 @@ struct LitGroup {
     len: usize,
     slot: [usize; LANES],
     clip: [[f32; 4]; LANES],
+    mask: [u16; LANES],
     eye: [DVec3; LANES],
     n: [DVec3; LANES],
     position: [Vec4; LANES],
@@ -471,10 +490,19 @@ struct LitGroup {
 
 impl LitGroup {
     #[inline(always)]
-    fn push(&mut self, slot: usize, clip: [f32; 4], eye: DVec3, n: DVec3, position: Vec4) {
+    fn push(
+        &mut self,
+        slot: usize,
+        clip: [f32; 4],
+        mask: u16,
+        eye: DVec3,
+        n: DVec3,
+        position: Vec4,
+    ) {
         let k = self.len;
         self.slot[k] = slot;
         self.clip[k] = clip;
+        self.mask[k] = mask;
         self.eye[k] = eye;
         self.n[k] = n;
         self.position[k] = position;
@@ -512,7 +540,7 @@ impl LitGroup {
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
             }
             if let Some(o) = out.get_mut(self.slot[k]) {
-                finish::<F>(ds, self.clip[k], &attr, self.position[k], o);
+                finish::<F>(ds, self.clip[k], self.mask[k], &attr, self.position[k], o);
             }
         }
         self.len = 0;
@@ -558,7 +586,7 @@ pub struct VertexCache {
     /// 64 − log2(used): the hash's top bits pick the entry.
     shift: u32,
     /// The stamp of this run's entries; an entry with another one is empty.
-    stamp: u32,
+    stamp: u16,
 }
 
 /// A vertex's bits: position, colour and normal, two words in each u64 (read straight
@@ -571,7 +599,10 @@ struct Entry {
     /// What `map` holds for the vertex: where it was shaded (`ShadeRun::base` + its
     /// slot of the output).
     at: u32,
-    stamp: u32,
+    /// What `masks` holds for it (its clip mask against the view volume).
+    mask: u16,
+    /// (16 bits, so that an entry stays 56 bytes with `mask`.)
+    stamp: u16,
 }
 
 impl VertexCache {
@@ -613,7 +644,7 @@ impl VertexCache {
     fn clear(&mut self) {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
-            // Once in 2^32 runs: stamp 0 is the one no live entry may carry.
+            // Once in 2^16 runs: stamp 0 is the one no live entry may carry.
             self.entries.iter_mut().for_each(|e| e.stamp = 0);
             self.stamp = 1;
         }
@@ -646,23 +677,29 @@ impl VertexCache {
         Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize)
     }
 
-    /// The `map` entry of a vertex with this key (`Entry::at`), if the cache holds it.
+    /// The `map` and `masks` entries of a vertex with this key (`Entry::at`,
+    /// `Entry::mask`), if the cache holds it.
     #[inline(always)]
-    fn get(&self, key: &Key) -> Option<usize> {
+    fn get(&self, key: &Key) -> Option<(usize, u16)> {
         let e = self.entries.get(self.slot(key)?)?;
         let differ = e.key.iter().zip(key).fold(0, |d, (a, b)| d | (a ^ b));
-        (e.stamp == self.stamp && differ == 0).then_some(e.at as usize)
+        (e.stamp == self.stamp && differ == 0).then_some((e.at as usize, e.mask))
     }
 
     #[inline(always)]
-    fn put(&mut self, key: Key, at: usize) {
+    fn put(&mut self, key: Key, at: usize, mask: u16) {
         let stamp = self.stamp;
         // An index that does not fit (never: runs are far shorter) is simply not cached;
         // nor is anything when the cache is off.
         if let (Ok(at), Some(slot)) = (u32::try_from(at), self.slot(&key))
             && let Some(e) = self.entries.get_mut(slot)
         {
-            *e = Entry { key, at, stamp };
+            *e = Entry {
+                key,
+                at,
+                mask,
+                stamp,
+            };
         }
     }
 }
@@ -692,6 +729,54 @@ mod tests {
         assert_eq!(clip_mask(&[1.0, -1.0, 1.0, 1.0]), 0);
         // Behind the eye (w < 0) the point at the origin is outside every plane pair.
         assert_eq!(clip_mask(&[0.0, 0.0, 0.0, -1.0]), 63);
+    }
+
+    #[test]
+    fn clip_mask_is_the_twelve_compares() {
+        // Mesa's form of the test, one compare a plane, with sums where it has them.
+        let plain = |[x, y, z, w]: [f32; 4]| {
+            (x > w) as u16
+                | ((0.0 > x + w) as u16) << 1
+                | ((y > w) as u16) << 2
+                | ((0.0 > y + w) as u16) << 3
+                | ((0.0 > z + w) as u16) << 4
+                | ((z > w) as u16) << 5
+        };
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            1e-45,
+        ];
+        for &a in &specials {
+            for &b in &specials {
+                for c in [[a, b, a, b], [b, a, b, a], [a, a, b, b], [-a, b, a, b]] {
+                    assert_eq!(clip_mask(&c), plain(c), "{c:?}");
+                }
+            }
+        }
+        let mut r = crate::pipeline::TestRng(0x2545_f491_4f6c_dd1d);
+        for _ in 0..200_000 {
+            // Random bits, and nearby values (where x + w rounds to zero or not).
+            let bits = r.next();
+            let w = f32::from_bits(bits as u32);
+            let near = |d: u64| f32::from_bits((w.to_bits() as u64 ^ (d & 0xff)) as u32 ^ 1 << 31);
+            let c = [
+                near(bits >> 32),
+                f32::from_bits((bits >> 32) as u32),
+                near(bits >> 40),
+                w,
+            ];
+            assert_eq!(clip_mask(&c), plain(c), "{c:?}");
+        }
     }
 
     #[test]
@@ -738,25 +823,25 @@ mod tests {
         let mut cache = VertexCache::default();
         cache.start(false, false, 100);
         assert_eq!(cache.get(&a), None);
-        cache.put(a, 7);
-        assert_eq!(cache.get(&a), Some(7));
+        cache.put(a, 7, 0b10);
+        assert_eq!(cache.get(&a), Some((7, 0b10)));
         assert_eq!(cache.get(&b), None);
         // A material change, a new run (of another size), and the stamp's wrap each
         // forget what was kept.
         cache.clear();
         assert_eq!(cache.get(&a), None);
-        cache.put(a, 8);
+        cache.put(a, 8, 0);
         cache.start(false, false, 5000);
         assert_eq!(cache.get(&a), None);
-        cache.put(b, 9);
-        cache.stamp = u32::MAX;
-        cache.entries.iter_mut().for_each(|e| e.stamp = u32::MAX);
-        assert_eq!(cache.get(&b), Some(9));
+        cache.put(b, 9, 0);
+        cache.stamp = u16::MAX;
+        cache.entries.iter_mut().for_each(|e| e.stamp = u16::MAX);
+        assert_eq!(cache.get(&b), Some((9, 0)));
         cache.clear();
         assert_eq!((cache.stamp, cache.get(&b)), (1, None));
         // -0.0 and 0.0 are different vertices to the cache (it compares bits).
         let (z, nz) = (VertexCache::key(&v(0.0)), VertexCache::key(&v(-0.0)));
-        cache.put(z, 1);
+        cache.put(z, 1, 0);
         assert_eq!(cache.get(&nz), None);
     }
 }
