@@ -250,6 +250,10 @@ type RowSlices<'a> = (&'a mut [[u8; 4]], &'a mut [u32], &'a mut [u8]);
 pub struct Target<'a> {
     /// Rows `first_row..first_row + rows.len()`, each when this target owns it.
     rows: Vec<Option<RowSlices<'a>>>,
+    /// Which of `rows` it owns, bit i of word i / 64 for row i: what `owns_any_row`
+    /// reads for every primitive (a word or two, where the rows' slices were 56 bytes
+    /// each).
+    owned: Vec<u64>,
     first_row: usize,
     height: i32,
     /// Whether it owns every row of the framebuffer (`Target::new`).
@@ -289,6 +293,7 @@ pub fn split_targets<'a>(
     let mut targets: Vec<Target<'a>> = (0..count)
         .map(|_| Target {
             rows: Vec::with_capacity(height as usize),
+            owned: Vec::new(),
             first_row: 0,
             height,
             whole: count == 1,
@@ -302,9 +307,7 @@ pub fn split_targets<'a>(
         let owner = (row / band) % count;
         let mut slices = Some(slices);
         for (t, target) in targets.iter_mut().enumerate() {
-            target
-                .rows
-                .push(if t == owner { slices.take() } else { None });
+            target.push_row(if t == owner { slices.take() } else { None });
         }
     }
     targets
@@ -332,6 +335,7 @@ pub fn band_targets<'a>(
             state.clip_rect.y1 = state.clip_rect.y1.min(end);
             targets.push(Target {
                 rows: Vec::with_capacity(band),
+                owned: Vec::new(),
                 first_row: row,
                 whole: false,
                 height,
@@ -339,7 +343,7 @@ pub fn band_targets<'a>(
             });
         }
         if let Some(t) = targets.last_mut() {
-            t.rows.push(Some(slices));
+            t.push_row(Some(slices));
         }
     }
     targets
@@ -369,21 +373,38 @@ impl<'a> Target<'a> {
         self.state.clip_rect
     }
 
+    /// Adds the next row, owned when it has slices.
+    fn push_row(&mut self, slices: Option<RowSlices<'a>>) {
+        let i = self.rows.len();
+        if i.is_multiple_of(64) {
+            self.owned.push(0);
+        }
+        if let (Some(_), Some(word)) = (&slices, self.owned.last_mut()) {
+            *word |= 1 << (i % 64);
+        }
+        self.rows.push(slices);
+    }
+
     /// Whether this target owns any of the rows `y0..=y1`: a primitive whose rows it
-    /// owns none of writes nothing here, so its setup can be skipped. (A target owns
-    /// bands of rows: the first owned row is found within one band and one gap.)
-    #[inline]
+    /// owns none of writes nothing here, so its setup can be skipped.
+    #[inline(always)]
     pub fn owns_any_row(&self, y0: i64, y1: i64) -> bool {
-        let (first, Ok(last)) = (usize::try_from(y0).unwrap_or(0), usize::try_from(y1)) else {
+        let first = self.first_row as i64;
+        let lo = y0.saturating_sub(first).max(0);
+        let hi = y1.saturating_sub(first).min(self.rows.len() as i64 - 1);
+        if lo > hi {
+            // An empty or inverted range, or one outside the rows, owns nothing.
             return false;
-        };
-        let rows = self.rows.len();
-        let lo = first.saturating_sub(self.first_row).min(rows);
-        let hi = (last + 1).saturating_sub(self.first_row).min(rows);
-        // An empty or inverted range owns nothing (`get` gives None for lo > hi).
-        self.rows
-            .get(lo..hi)
-            .is_some_and(|r| r.iter().any(Option::is_some))
+        }
+        let (lo, hi) = (lo as usize, hi as usize);
+        let (low_bits, high_bits) = (u64::MAX << (lo % 64), u64::MAX >> (63 - hi % 64));
+        let word = |i: usize| self.owned.get(i).copied().unwrap_or(0);
+        if lo / 64 == hi / 64 {
+            return word(lo / 64) & low_bits & high_bits != 0;
+        }
+        word(lo / 64) & low_bits != 0
+            || (lo / 64 + 1..hi / 64).any(|i| word(i) != 0)
+            || word(hi / 64) & high_bits != 0
     }
 
     /// Row `y` for writing fragments, if this target owns it.
@@ -627,6 +648,24 @@ mod tests {
         let bands = band_targets(&mut fb, &state, 16);
         assert!(bands[1].owns_any_row(0, 16) && !bands[1].owns_any_row(0, 15));
         assert!(!bands[1].owns_any_row(32, 40) && bands[3].owns_any_row(63, 70));
+        drop(bands);
+        // Every range, against owns_row, over several words of rows and odd bands.
+        let mut fb = Framebuffer::new(2, 300, 0).unwrap();
+        for (count, band) in [(2, 16), (3, 7), (2, 100), (1, 1)] {
+            let targets = split_targets(&mut fb, &state, count, band);
+            for (index, t) in targets.iter().enumerate() {
+                for y0 in -3..305i64 {
+                    for y1 in y0 - 1..(y0 + 140).min(306) {
+                        let owns = (y0.max(0)..=y1.min(299))
+                            .any(|y| owns_row(y as usize, band, index, count));
+                        assert_eq!(t.owns_any_row(y0, y1), owns, "{count} {band} {y0} {y1}");
+                    }
+                }
+            }
+        }
+        let bands = band_targets(&mut fb, &state, 70);
+        assert!(bands[1].owns_any_row(139, 139) && !bands[1].owns_any_row(140, 200));
+        assert!(bands[4].owns_any_row(299, 400) && !bands[4].owns_any_row(0, 279));
     }
 
     #[test]
