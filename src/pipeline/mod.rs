@@ -564,7 +564,13 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         None
     };
     let runs = match runs {
-        Some(runs) if runs.len() == batch.sealed().len() => runs,
+        // (Each run's buffer holds a whole run: see `parts` below.)
+        Some(runs)
+            if runs.len() == batch.sealed().len()
+                && runs.iter().all(|r| r.shaded.len() >= SEALED_RUN) =>
+        {
+            runs
+        }
         other => {
             // (The runs not shaded yet are let go by `EarlyShading::reset`.)
             scratch.early.recycle(other.unwrap_or_default());
@@ -590,8 +596,19 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         masks.extend_from_slice(&r.masks);
     }
     masks.extend_from_slice(&scratch.masks[..tail]);
-    let mut parts: Vec<&[ShadedVertex]> = runs.iter().map(|r| &r.shaded[..]).collect();
-    parts.push(&scratch.shaded[..tail]);
+    // Every part a whole run long (the tail's buffer grown to one if need be), so that
+    // a map entry's slot, its low bits, needs no bounds check: `RunVertices::get` is
+    // made for every vertex of every triangle on every drawing thread.
+    if scratch.shaded.len() < SEALED_RUN {
+        scratch.shaded.resize(SEALED_RUN, ShadedVertex::default());
+    }
+    let tail_part = std::iter::once(&scratch.shaded[..]);
+    let parts: Vec<&[ShadedVertex; SEALED_RUN]> = runs
+        .iter()
+        .map(|r| &r.shaded[..])
+        .chain(tail_part)
+        .filter_map(|s| s.first_chunk())
+        .collect();
     let distinct = || {
         let sealed = runs.iter().map(|r| &r.shaded[..r.written]);
         sealed.chain(written.iter().map(|r| &scratch.shaded[r.clone()]))
@@ -789,8 +806,14 @@ trait VertexSource<'a>: Copy {
         self.map().len()
     }
 
+    /// The vertex a map entry names.
+    fn at(&self, id: u32) -> &'a ShadedVertex;
+
     /// Vertex i.
-    fn get(&self, i: usize) -> &'a ShadedVertex;
+    #[inline(always)]
+    fn get(&self, i: usize) -> &'a ShadedVertex {
+        self.at(self.map()[i])
+    }
 
     /// All of them, in order.
     fn iter(&self) -> impl Iterator<Item = &'a ShadedVertex> {
@@ -819,17 +842,17 @@ impl<'a> VertexSource<'a> for Vertices<'a> {
     }
 
     #[inline(always)]
-    fn get(&self, i: usize) -> &'a ShadedVertex {
-        &self.shaded[self.map[i] as usize]
+    fn at(&self, id: u32) -> &'a ShadedVertex {
+        &self.shaded[id as usize]
     }
 }
 
 /// The shaded vertices of one draw of a batch with sealed runs, in parts (the runs, then
-/// the vertices after them): its vertex i is in part `map[i] >> RUN_SHIFT`, at the slot
-/// of the low bits.
+/// the vertices after them, each a whole run long): its vertex i is in part
+/// `map[i] >> RUN_SHIFT`, at the slot of the low bits.
 #[derive(Clone, Copy)]
 struct RunVertices<'a> {
-    parts: &'a [&'a [ShadedVertex]],
+    parts: &'a [&'a [ShadedVertex; SEALED_RUN]],
     map: &'a [u32],
     masks: &'a [u16],
 }
@@ -846,8 +869,8 @@ impl<'a> VertexSource<'a> for RunVertices<'a> {
     }
 
     #[inline(always)]
-    fn get(&self, i: usize) -> &'a ShadedVertex {
-        let id = self.map[i] as usize;
+    fn at(&self, id: u32) -> &'a ShadedVertex {
+        let id = id as usize;
         &self.parts[id >> early::RUN_SHIFT][id & (SEALED_RUN - 1)]
     }
 }
@@ -917,8 +940,9 @@ fn draw_shaded<'a>(
                         && k[0] | k[1] | k[2] == 0
                         && (m[0] == m[1] || m[1] == m[2] || m[0] == m[2]))
             };
-            let mut draw = |tri: [usize; 3], provoking: usize, edges, stipple: &mut f32| {
-                let t = [v.get(tri[0]), v.get(tri[1]), v.get(tri[2])];
+            // (A triangle by its vertices' map entries.)
+            let mut draw = |ids: [u32; 3], provoking: u32, edges, stipple: &mut f32| {
+                let t = [v.at(ids[0]), v.at(ids[1]), v.at(ids[2])];
                 if t[0].clip_mask & t[1].clip_mask & t[2].clip_mask != 0 {
                     // Wholly outside one (user) clip plane: as above.
                     return;
@@ -942,7 +966,7 @@ fn draw_shaded<'a>(
                         .and_then(|p| raster::triangle::Covered::new(p, &ds.faces))
                     {
                         let offset = ds.offset[2].as_ref();
-                        with_shadings(ds, &v.get(provoking).win, |sh| {
+                        with_shadings(ds, &v.at(provoking).win, |sh| {
                             let t = raster::triangle::PlacedTriangle {
                                 v: [&t[0].win, &t[1].win, &t[2].win],
                                 covered: &covered,
@@ -954,7 +978,7 @@ fn draw_shaded<'a>(
                     }
                     return;
                 }
-                with_shadings(ds, &v.get(provoking).win, |sh| {
+                with_shadings(ds, &v.at(provoking).win, |sh| {
                     draw_polygon(ds, target, t, edges, sh, stipple)
                 });
             };
@@ -963,10 +987,10 @@ fn draw_shaded<'a>(
                 let (map, masks) = (v.map(), v.masks());
                 debug_assert_eq!(map.len(), masks.len());
                 let triangles = map.chunks_exact(3).zip(masks.chunks_exact(3));
-                for (i, (m, k)) in triangles.enumerate().map(|(t, mk)| (3 * t, mk)) {
+                for (m, k) in triangles {
                     if !dropped(m, k) {
                         stipple = 0.0;
-                        draw([i, i + 1, i + 2], i + 2, assembly::ALL_EDGES, &mut stipple);
+                        draw([m[0], m[1], m[2]], m[2], assembly::ALL_EDGES, &mut stipple);
                     }
                 }
                 return;
@@ -982,7 +1006,9 @@ fn draw_shaded<'a>(
                 if reset {
                     stipple = 0.0;
                 }
-                draw(tri, provoking, edges, &mut stipple);
+                let map = v.map();
+                let ids = [map[tri[0]], map[tri[1]], map[tri[2]]];
+                draw(ids, map[provoking], edges, &mut stipple);
             });
         }
     }
