@@ -160,6 +160,21 @@ impl FragmentState {
         }
     }
 
+    /// The depth comparison when a fragment that passes the (ungated) depth test simply
+    /// takes its colour and 24-bit depth, and one that fails changes nothing: no
+    /// stencil, blending, stipple, alpha test or colour mask, depth written. What a span
+    /// loop for it (`RowMut::plain`) need not ask per fragment.
+    pub fn plain_depth(&self) -> Option<DepthFunc> {
+        let plain = self.stencil.is_none()
+            && self.blend.is_none()
+            && self.polygon_stipple.is_none()
+            && self.alpha_test.is_none()
+            && self.color_mask == [true; 4]
+            && self.depth_write
+            && self.depth_max == PLAIN_DEPTH_MAX;
+        self.depth_func.filter(|_| plain)
+    }
+
     /// Reads the fragment state from `state` for drawing into `fb`.
     pub fn new(state: &State, fb: &Framebuffer) -> FragmentState {
         let has_depth = fb.depth_bits() > 0;
@@ -216,10 +231,20 @@ pub fn unorm8(c: f32) -> u8 {
     ((x * 255.0 + 8_388_608.0).to_bits() & 0xff) as u8
 }
 
-/// An RGBA colour as 8-bit channels.
-#[inline]
+/// An RGBA colour as 8-bit channels: `unorm8` of each, the four at once (once per
+/// written fragment).
+#[inline(always)]
 pub fn unorm8x4(c: [f32; 4]) -> [u8; 4] {
-    [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
+    let c = glam::Vec4::from_array(c);
+    // As unorm8: a channel not above 0 (NaN included) is 0.
+    let x = glam::Vec4::select(
+        c.cmpgt(glam::Vec4::ZERO),
+        c.min(glam::Vec4::ONE),
+        glam::Vec4::ZERO,
+    );
+    (x * 255.0 + 8_388_608.0)
+        .to_array()
+        .map(|v| (v.to_bits() & 0xff) as u8)
 }
 
 /// A window z as a depth value of a buffer whose largest value is `max`, clamped to
@@ -239,6 +264,19 @@ pub fn quantize_depth(z: f32, max: f32) -> u32 {
     } else {
         super::round_even(z * max) as u32
     }
+}
+
+/// The largest value of the 24-bit depth buffers that `FragmentState::plain_depth` takes.
+pub const PLAIN_DEPTH_MAX: f32 = 16_777_215.0;
+
+/// `quantize_depth(z, PLAIN_DEPTH_MAX)` without a branch: z·(2^24 − 1), at most 2^24 and
+/// exact in double precision, is rounded to an integer, ties to even, by adding 2^52,
+/// where doubles are one apart (the round_even of the float product, which is that
+/// same real number), and its low bits are the value.
+#[inline(always)]
+pub fn quantize_depth_24(z: f32) -> u32 {
+    let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
+    ((z * PLAIN_DEPTH_MAX) as f64 + 4_503_599_627_370_496.0).to_bits() as u32
 }
 
 /// One row of a target's pixels.
@@ -432,6 +470,17 @@ pub struct RowMut<'r> {
     state: &'r FragmentState,
     /// This row of the polygon stipple, when it is enabled.
     stipple: Option<u32>,
+}
+
+impl<'r> RowMut<'r> {
+    /// Columns `x0..=x1` of the depth and colour planes, for a span drawn under a
+    /// `FragmentState::plain_depth` state (None if the row does not hold them).
+    #[inline(always)]
+    pub fn plain(self, x0: usize, x1: usize) -> Option<(&'r mut [u32], &'r mut [[u8; 4]])> {
+        let depth = self.depth.get_mut(x0..=x1)?;
+        let color = self.color.get_mut(x0..=x1)?;
+        Some((depth, color))
+    }
 }
 
 impl RowMut<'_> {
@@ -630,6 +679,35 @@ mod tests {
     }
 
     #[test]
+    fn unorm8x4_is_unorm8_of_each_channel() {
+        let mut r = crate::pipeline::TestRng(0x2b99_2ddf_a232_49d6);
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            0.5,
+            2.0,
+            -1.0,
+            f32::NAN,
+            -f32::NAN,
+            f32::INFINITY,
+        ];
+        for i in 0..4_000_000u64 {
+            let mut c = [0.0f32; 4];
+            for v in &mut c {
+                let bits = r.next();
+                *v = match i % 3 {
+                    // Any bits, colours in and near [0, 1], and the special values.
+                    0 => f32::from_bits(bits as u32),
+                    1 => (bits >> 40) as f32 / (1u64 << 24) as f32 * 1.2 - 0.1,
+                    _ => specials[(bits % specials.len() as u64) as usize],
+                };
+            }
+            assert_eq!(unorm8x4(c), c.map(unorm8), "{c:?}");
+        }
+    }
+
+    #[test]
     fn a_target_owns_the_rows_of_its_bands_only() {
         let mut fb = Framebuffer::new(4, 64, 0).unwrap();
         let state = FragmentState::new(&State::default(), &fb);
@@ -666,6 +744,42 @@ mod tests {
         let bands = band_targets(&mut fb, &state, 70);
         assert!(bands[1].owns_any_row(139, 139) && !bands[1].owns_any_row(140, 200));
         assert!(bands[4].owns_any_row(299, 400) && !bands[4].owns_any_row(0, 279));
+    }
+
+    #[test]
+    fn depth_24_without_a_branch_is_quantize_depth() {
+        let check = |z: f32| {
+            assert_eq!(
+                quantize_depth_24(z),
+                quantize_depth(z, PLAIN_DEPTH_MAX),
+                "{z:e}"
+            );
+        };
+        for z in [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            2.0,
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ] {
+            check(z);
+        }
+        // Every depth near each tie k + 1/2 of the product, and random bits in [0, 1].
+        for k in (0..16_777_215u32).step_by(4099) {
+            let tie = (k as f64 + 0.5) / PLAIN_DEPTH_MAX as f64;
+            let z = tie as f32;
+            for d in -3i32..=3 {
+                check(f32::from_bits(z.to_bits().wrapping_add_signed(d)));
+            }
+        }
+        let mut r = crate::pipeline::TestRng(0x51_7cc1_b727_220a);
+        for _ in 0..2_000_000 {
+            check(f32::from_bits(r.next() as u32 % 0x3f80_0001));
+        }
     }
 
     #[test]

@@ -14,8 +14,8 @@
 //! true division. Depth is a plane of window z, evaluated the same way.
 
 use super::{Edge, MAX_COORD, Spans, centres};
-use crate::enums::CullFaceMode;
-use crate::pipeline::fragment::{Target, unorm8x4};
+use crate::enums::{CullFaceMode, DepthFunc};
+use crate::pipeline::fragment::{Target, quantize_depth_24, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
 use crate::pipeline::{Emulated, FusedMulAdd, Native, PolygonOffset, round_even};
 
@@ -555,6 +555,19 @@ fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
                 }
                 Some(c)
             } else {
+                // The common state gets a loop without its per-fragment questions (the
+                // lecture scene's fragments took ~100 instructions each before).
+                match target.state.plain_depth() {
+                    Some(DepthFunc::Less) => {
+                        plain_spans::<F>(target, spans, &z, |q, d| q < d, |x, y| color_at(x, y).0);
+                        return;
+                    }
+                    Some(DepthFunc::Lequal) => {
+                        plain_spans::<F>(target, spans, &z, |q, d| q <= d, |x, y| color_at(x, y).0);
+                        return;
+                    }
+                    _ => {}
+                }
                 let alpha_tested = target.state.alpha_test.is_some();
                 spans.for_each(|py, x0, x1| {
                     let Some(mut row) = target.row(py) else {
@@ -606,6 +619,36 @@ fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
             }
         });
     }
+}
+
+/// The spans of a triangle under a `FragmentState::plain_depth` state with depth
+/// comparison `pass` (the quantized depth against the stored one): each fragment that
+/// passes writes its depth and its colour `color_at` (computed only for those).
+#[inline(always)]
+fn plain_spans<F: FusedMulAdd>(
+    target: &mut Target,
+    spans: &Spans<3>,
+    z: &DepthPlane,
+    pass: impl Fn(u32, u32) -> bool,
+    color_at: impl Fn(f32, f32) -> [u8; 4],
+) {
+    spans.for_each(|py, x0, x1| {
+        let Some((depth, color)) = target
+            .row(py)
+            .and_then(|row| row.plain(x0 as usize, x1 as usize))
+        else {
+            return;
+        };
+        let fy = py as f32;
+        for ((d, c), px) in depth.iter_mut().zip(color.iter_mut()).zip(x0..) {
+            let fx = px as f32;
+            let q = quantize_depth_24(z.at::<F>(fx, fy));
+            if pass(q, *d) {
+                *d = q;
+                *c = color_at(fx, fy);
+            }
+        }
+    });
 }
 
 /// A triangle whose fragments' colours are computed in float and converted last: with
