@@ -357,6 +357,9 @@ fn shade_run_with<F: FusedMulAdd>(
         // result is as pure a function of the vertex.
         cache.start(run.distinct, run.keep_cache, vertices.len());
         for (offset, v) in vertices.iter().enumerate() {
+            if offset % VertexCache::BLOCK == 0 {
+                cache.touch(&vertices[offset..]);
+            }
             let key = VertexCache::key(v);
             if let Some((hit, mask)) = cache.get(&key) {
                 map[offset] = hit as u32;
@@ -408,6 +411,9 @@ fn shade_run_with<F: FusedMulAdd>(
     let mut group = LitGroup::default();
     cache.start(run.distinct, run.keep_cache, vertices.len());
     for (offset, v) in vertices.iter().enumerate() {
+        if offset % VertexCache::BLOCK == 0 {
+            cache.touch(&vertices[offset..]);
+        }
         let index = range.start + offset;
         if next_change < changes.len() && changes[next_change].vertex <= index {
             if let Some(terms) = &terms {
@@ -675,6 +681,32 @@ impl VertexCache {
         }
         let h = key[0] ^ key[1].rotate_left(21) ^ key[4].rotate_left(42) ^ key[2].rotate_left(11);
         Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize)
+    }
+
+    /// How many vertices `touch` looks up at once.
+    const BLOCK: usize = 16;
+
+    /// Reads the entries of the next `BLOCK` vertices together, before they are looked
+    /// up one by one: the table is larger than the CPU's second-level cache, and a
+    /// lookup that misses it stalls the shading, one after another when each waits for
+    /// the last; read together, their misses overlap. (What is read only decides how
+    /// fast; the lookups themselves are unchanged. The sphere strips took ~4% less
+    /// time, the triangle lists ~1% more: their lookups mostly find recent entries.)
+    #[inline(always)]
+    fn touch(&self, next: &[BatchVertex]) {
+        // Only the largest table: smaller ones stay in cache (where the lecture scene's
+        // batches took 2% longer for the touching).
+        if self.used < 1 << Self::MAX_BITS {
+            return;
+        }
+        let mut seen = 0u16;
+        for v in next.iter().take(Self::BLOCK) {
+            if let Some(e) = self.slot(&Self::key(v)).and_then(|s| self.entries.get(s)) {
+                // (Both ends: a 56-byte entry may straddle two cache lines.)
+                seen |= e.stamp ^ e.key[0] as u16;
+            }
+        }
+        std::hint::black_box(seen);
     }
 
     /// The `map` and `masks` entries of a vertex with this key (`Entry::at`,
