@@ -638,10 +638,15 @@ fn shade_parallel(
     let threads = thread_count();
     let total = vertices.len();
     // Shading writes what it needs of these before anything reads it, so they are only
-    // grown, never cleared.
+    // grown, never cleared (each on its own: a batch with sealed runs grows `shaded` to
+    // a whole run).
     if scratch.shaded.len() < total {
         scratch.shaded.resize(total, ShadedVertex::default());
+    }
+    if scratch.map.len() < total {
         scratch.map.resize(total, 0);
+    }
+    if scratch.masks.len() < total {
         scratch.masks.resize(total, 0);
     }
     let shaded = &mut scratch.shaded[..total];
