@@ -269,7 +269,7 @@ pub fn quantize_depth(z: f32, max: f32) -> u32 {
 /// The largest value of the 24-bit depth buffers that `FragmentState::plain_depth` takes.
 pub const PLAIN_DEPTH_MAX: f32 = 16_777_215.0;
 
-/// `quantize_depth(z, PLAIN_DEPTH_MAX)` without a branch: z·(2^24 − 1), at most 2^24 and
+/// `quantize_depth(z, PLAIN_DEPTH_MAX)` without a branch: z·(2^24 − 1), below 2^24 and
 /// exact in double precision, is rounded to an integer, ties to even, by adding 2^52,
 /// where doubles are one apart (the round_even of the float product, which is that
 /// same real number), and its low bits are the value.
