@@ -356,14 +356,17 @@ fn shade_run_with<F: FusedMulAdd>(
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
         cache.start(run.distinct, run.keep_cache, vertices.len());
+        let mut hits = 0;
         for (offset, v) in vertices.iter().enumerate() {
             if offset % VertexCache::BLOCK == 0 {
-                cache.touch(&vertices[offset..]);
+                cache.touch(&vertices[offset..], hits);
+                hits = 0;
             }
             let key = VertexCache::key(v);
             if let Some((hit, mask)) = cache.get(&key) {
                 map[offset] = hit as u32;
                 masks[offset] = mask;
+                hits += 1;
                 continue;
             }
             let clip = transform_point(&ds.mvp, v.position);
@@ -410,9 +413,11 @@ fn shade_run_with<F: FusedMulAdd>(
     // output is laid out as if each were shaded there.
     let mut group = LitGroup::default();
     cache.start(run.distinct, run.keep_cache, vertices.len());
+    let mut hits = 0;
     for (offset, v) in vertices.iter().enumerate() {
         if offset % VertexCache::BLOCK == 0 {
-            cache.touch(&vertices[offset..]);
+            cache.touch(&vertices[offset..], hits);
+            hits = 0;
         }
         let index = range.start + offset;
         if next_change < changes.len() && changes[next_change].vertex <= index {
@@ -430,6 +435,7 @@ fn shade_run_with<F: FusedMulAdd>(
         if let Some((hit, mask)) = cache.get(&key) {
             map[offset] = hit as u32;
             masks[offset] = mask;
+            hits += 1;
             continue;
         }
         let clip = transform_point(&ds.mvp, v.position);
@@ -690,13 +696,17 @@ impl VertexCache {
     /// up one by one: the table is larger than the CPU's second-level cache, and a
     /// lookup that misses it stalls the shading, one after another when each waits for
     /// the last; read together, their misses overlap. (What is read only decides how
-    /// fast; the lookups themselves are unchanged. The sphere strips took ~4% less
-    /// time, the triangle lists ~1% more: their lookups mostly find recent entries.)
+    /// fast; the lookups themselves are unchanged. The sphere strips, each vertex sent
+    /// twice, took ~4% less time.)
+    ///
+    /// Only for the largest table (smaller ones stay in cache: the lecture scene's batches
+    /// took 2% longer for the touching), and only after a block of `hits` hits out of
+    /// `BLOCK` with misses enough to stall on: vertices found again mostly hit entries
+    /// written just before, and there the touching was pure cost (the API scenes, every
+    /// vertex a hit, took 9-14% longer).
     #[inline(always)]
-    fn touch(&self, next: &[BatchVertex]) {
-        // Only the largest table: smaller ones stay in cache (where the lecture scene's
-        // batches took 2% longer for the touching).
-        if self.used < 1 << Self::MAX_BITS {
+    fn touch(&self, next: &[BatchVertex], hits: usize) {
+        if self.used < 1 << Self::MAX_BITS || 4 * hits >= 3 * Self::BLOCK {
             return;
         }
         let mut seen = 0u16;
