@@ -274,9 +274,9 @@ pub struct Scratch {
     /// batch with sealed runs, each vertex's part and slot (`RunVertices`).
     indexed_map: Vec<u32>,
     /// Beside `map`, each batch vertex's clip mask against the view volume (the user
-    /// planes left out): read with the map, it lets a triangle wholly outside one plane
-    /// be dropped without a look at its vertices. Beside `indexed_map`, the same for
-    /// its positions: `indexed_masks`.
+    /// planes left out): read with the map, it lets a triangle of a list (GL_TRIANGLES)
+    /// wholly outside one plane be dropped without a look at its vertices. Beside
+    /// `indexed_map`, the same for its positions: `indexed_masks`.
     masks: Vec<u16>,
     indexed_masks: Vec<u16>,
     /// The repeated-vertex cache of each shading thread.
@@ -597,7 +597,7 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     }
     masks.extend_from_slice(&scratch.masks[..tail]);
     // Every part a whole run long (the tail's buffer grown to one if need be), so that
-    // a map entry's slot, its low bits, needs no bounds check: `RunVertices::get` is
+    // a map entry's slot, its low bits, needs no bounds check: `RunVertices::at` is
     // made for every vertex of every triangle on every drawing thread.
     if scratch.shaded.len() < SEALED_RUN {
         scratch.shaded.resize(SEALED_RUN, ShadedVertex::default());
@@ -625,9 +625,9 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     scratch.early.recycle(runs);
 }
 
-/// Shades `vertices`, the batch's vertices from index `first` on, into `scratch.shaded`
-/// and `scratch.map` (in parallel chunks for many); returns the runs of distinct
-/// vertices written, one per chunk.
+/// Shades `vertices`, the batch's vertices from index `first` on, into `scratch.shaded`,
+/// `scratch.map` and `scratch.masks` (in parallel chunks for many); returns the runs of
+/// distinct vertices written, one per chunk.
 fn shade_parallel(
     ds: &DrawState,
     batch: &Batch,
@@ -949,7 +949,8 @@ fn draw_shaded<'a>(
             let mut draw = |ids: [u32; 3], provoking: u32, edges, stipple: &mut f32| {
                 let t = [v.at(ids[0]), v.at(ids[1]), v.at(ids[2])];
                 if t[0].clip_mask & t[1].clip_mask & t[2].clip_mask != 0 {
-                    // Wholly outside one (user) clip plane: as above.
+                    // Wholly outside one clip plane: as above (a list's triangles were
+                    // sifted for the view volume's already, not for the user planes).
                     return;
                 }
                 if filled && t[0].clip_mask | t[1].clip_mask | t[2].clip_mask == 0 {

@@ -81,8 +81,8 @@ pub fn transform_point(m: &Mat4, v: Vec4) -> [f32; 4] {
 /// coordinate sets no bit; such vertices are dropped later, at rasterization.
 ///
 /// Four and two lanes compared at once: `0 > x + w` is `-x > w` (a rounded sum has the
-/// sign of the exact one, and NaN is false both ways). (Twelve scalar compares and
-/// shifts were ~30 instructions; every shaded vertex takes one.)
+/// sign of the exact one, and NaN is false both ways). (Six scalar compares, two adds
+/// and the shifts were ~30 instructions; every shaded vertex takes one.)
 #[inline(always)]
 pub fn clip_mask(c: &[f32; 4]) -> u16 {
     let [x, y, z, w] = *c;
@@ -281,9 +281,10 @@ pub struct ShadeRun<'a> {
 /// distinct vertex once, into `out` from its first slot on, and `map[i]` = `run.base` +
 /// the slot of out that holds `run.vertices[i]` (so with `out` the part of a buffer that
 /// begins at `run.base`, `map` indexes the whole buffer; with `keep_cache`, an entry may
-/// name a vertex shaded by an earlier call). Returns the number of slots of `out`
-/// written. `cache` is the memory of the repeated-vertex cache (see below), kept
-/// between calls; what it held before is used only with `keep_cache`.
+/// name a vertex shaded by an earlier call); `masks[i]` is that vertex's clip mask
+/// against the view volume (`clip_mask`). Returns the number of slots of `out` written.
+/// `cache` is the memory of the repeated-vertex cache (see below), kept between calls;
+/// what it held before is used only with `keep_cache`.
 pub fn shade_run(
     ds: &DrawState,
     run: &ShadeRun,
@@ -700,10 +701,10 @@ impl VertexCache {
     /// twice, took ~4% less time.)
     ///
     /// Only for the largest table (smaller ones stay in cache: the lecture scene's batches
-    /// took 2% longer for the touching), and only after a block of `hits` hits out of
-    /// `BLOCK` with misses enough to stall on: vertices found again mostly hit entries
-    /// written just before, and there the touching was pure cost (the API scenes, every
-    /// vertex a hit, took 9-14% longer).
+    /// took 2% longer for the touching), and only at a run's start or after a block of
+    /// `hits` hits out of `BLOCK` with more than a quarter missed: vertices found again
+    /// mostly hit entries written just before, and there the touching was pure cost (the
+    /// API scenes, every vertex a hit, took 9-14% longer).
     #[inline(always)]
     fn touch(&self, next: &[BatchVertex], hits: usize) {
         if self.used < 1 << Self::MAX_BITS || 4 * hits >= 3 * Self::BLOCK {
@@ -774,7 +775,7 @@ mod tests {
     }
 
     #[test]
-    fn clip_mask_is_the_twelve_compares() {
+    fn clip_mask_is_the_six_compares() {
         // Mesa's form of the test, one compare a plane, with sums where it has them.
         let plain = |[x, y, z, w]: [f32; 4]| {
             (x > w) as u16
