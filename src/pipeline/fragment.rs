@@ -165,14 +165,20 @@ impl FragmentState {
     /// stencil, blending, stipple, alpha test or colour mask, depth written. What a span
     /// loop for it (`RowMut::plain`) need not ask per fragment.
     pub fn plain_depth(&self) -> Option<DepthFunc> {
-        let plain = self.stencil.is_none()
-            && self.blend.is_none()
-            && self.polygon_stipple.is_none()
+        let plain = self.plain_writes()
             && self.alpha_test.is_none()
-            && self.color_mask == [true; 4]
             && self.depth_write
             && self.depth_max == PLAIN_DEPTH_MAX;
         self.depth_func.filter(|_| plain)
+    }
+
+    /// Whether a polygon's fragment that passes the depth test is written as it is: no
+    /// stencil, blending, polygon stipple or colour mask.
+    pub fn plain_writes(&self) -> bool {
+        self.stencil.is_none()
+            && self.blend.is_none()
+            && self.polygon_stipple.is_none()
+            && self.color_mask == [true; 4]
     }
 
     /// Reads the fragment state from `state` for drawing into `fb`.
@@ -251,7 +257,13 @@ pub fn unorm8x4(c: [f32; 4]) -> [u8; 4] {
 /// [0, 1] first (NaN becomes 0). 24 bits: z·(2^24 − 1) rounded to nearest-even in float;
 /// 16 bits: llvmpipe's conversion, z·(1 − 2^-16) + 128 in float, whose low 16 mantissa
 /// bits are the value (round-to-nearest-even of z·65535.99...).
-#[inline]
+///
+/// The 24-bit product, below 2^24 and exact in double precision, is rounded to an
+/// integer, ties to even, by adding 2^52, where doubles are one apart: the round_even
+/// of the float product (the same real number), without its branch, and its low bits
+/// are the value. (Once per depth-tested fragment: with `round_even` and a saturating
+/// conversion it was ~15% of the lecture scene's rasterizing.)
+#[inline(always)]
 pub fn quantize_depth(z: f32, max: f32) -> u32 {
     let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
     if max > 16777216.0 {
@@ -262,22 +274,12 @@ pub fn quantize_depth(z: f32, max: f32) -> u32 {
         let t = z * (1.0 - 1.0 / 65536.0) + 128.0;
         t.to_bits() & 0xffff
     } else {
-        super::round_even(z * max) as u32
+        ((z * max) as f64 + 4_503_599_627_370_496.0).to_bits() as u32
     }
 }
 
 /// The largest value of the 24-bit depth buffers that `FragmentState::plain_depth` takes.
 pub const PLAIN_DEPTH_MAX: f32 = 16_777_215.0;
-
-/// `quantize_depth(z, PLAIN_DEPTH_MAX)` without a branch: z·(2^24 − 1), below 2^24 and
-/// exact in double precision, is rounded to an integer, ties to even, by adding 2^52,
-/// where doubles are one apart (the round_even of the float product, which is that
-/// same real number), and its low bits are the value.
-#[inline(always)]
-pub fn quantize_depth_24(z: f32) -> u32 {
-    let z = if z > 0.0 { z.min(1.0) } else { 0.0 };
-    ((z * PLAIN_DEPTH_MAX) as f64 + 4_503_599_627_370_496.0).to_bits() as u32
-}
 
 /// One row of a target's pixels.
 type RowSlices<'a> = (&'a mut [[u8; 4]], &'a mut [u32], &'a mut [u8]);
@@ -568,11 +570,7 @@ impl RowMut<'_> {
     /// Columns `x0..=x1` of one depth and one colour: the common case of flat or
     /// constant-colour polygons at constant depth, in a loop the compiler can vectorize.
     pub fn fill_constant(&mut self, x0: usize, x1: usize, z: f32, c: [u8; 4]) {
-        if self.state.color_mask != [true; 4]
-            || self.stipple.is_some()
-            || self.state.blend.is_some()
-            || self.state.stencil.is_some()
-        {
+        if !self.state.plain_writes() {
             for x in x0..=x1 {
                 if self.stipple_passes(x) && self.stencil_depth_test(x, z) {
                     self.write_color(x, c);
@@ -747,13 +745,12 @@ mod tests {
     }
 
     #[test]
-    fn depth_24_without_a_branch_is_quantize_depth() {
+    fn depth_24_without_a_branch_is_the_product_rounded_to_even() {
+        // The definition: clamp to [0, 1] (NaN to 0), times 2^24 - 1, ties to even.
         let check = |z: f32| {
-            assert_eq!(
-                quantize_depth_24(z),
-                quantize_depth(z, PLAIN_DEPTH_MAX),
-                "{z:e}"
-            );
+            let clamped = if z > 0.0 { z.min(1.0) } else { 0.0 };
+            let reference = crate::pipeline::round_even(clamped * PLAIN_DEPTH_MAX) as u32;
+            assert_eq!(quantize_depth(z, PLAIN_DEPTH_MAX), reference, "{z:e}");
         };
         for z in [
             0.0,

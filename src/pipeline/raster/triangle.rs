@@ -15,7 +15,7 @@
 
 use super::{Edge, MAX_COORD, Spans, centres};
 use crate::enums::{CullFaceMode, DepthFunc};
-use crate::pipeline::fragment::{Target, quantize_depth_24, unorm8x4};
+use crate::pipeline::fragment::{PLAIN_DEPTH_MAX, Target, quantize_depth, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
 use crate::pipeline::{Emulated, FusedMulAdd, Native, PolygonOffset, round_even};
 
@@ -642,7 +642,7 @@ fn plain_spans<F: FusedMulAdd>(
         let fy = py as f32;
         for ((d, c), px) in depth.iter_mut().zip(color.iter_mut()).zip(x0..) {
             let fx = px as f32;
-            let q = quantize_depth_24(z.at::<F>(fx, fy));
+            let q = quantize_depth(z.at::<F>(fx, fy), PLAIN_DEPTH_MAX);
             if pass(q, *d) {
                 *d = q;
                 *c = color_at(fx, fy);
