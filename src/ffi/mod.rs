@@ -79,6 +79,11 @@ pub(crate) fn use_cpu_features() {
             && std::is_x86_feature_detected!("fma")
             && std::env::var_os("LITGL_NO_AVX2").is_none()
         {
+            crate::pipeline::raster::triangle::install_native_place(|clip, p| {
+                // SAFETY: installed only once the CPU was found to have AVX2, the
+                // feature `place_lanes_native` is compiled for.
+                unsafe { crate::pipeline::raster::triangle::place_lanes_native(clip, p) }
+            });
             crate::pipeline::transform::install_native_avx2(|ds, run, out, map, masks, cache| {
                 // SAFETY: installed only once the CPU was found to have AVX2 and FMA,
                 // the features `shade_run_native` is compiled for.

@@ -15,7 +15,7 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 
 use super::DrawState;
 use super::assembly::{Batch, BatchVertex, MaterialChange, SEALED_RUN};
-use super::transform::{ShadeRun, ShadedVertex, VertexCache, shade_run};
+use super::transform::{NOT_SNAPPED, ShadeRun, ShadedVertex, VertexCache, shade_run};
 use crate::framebuffer::Framebuffer;
 use crate::state::State;
 use crate::state::lighting::Material;
@@ -62,6 +62,8 @@ pub fn runs_sealed() -> (usize, usize) {
 #[derive(Debug, Default)]
 pub struct ShadedRun {
     pub(super) shaded: Vec<ShadedVertex>,
+    /// Beside `shaded`, each slot's snapped position (`Scratch::snapped`).
+    pub(super) snapped: Vec<[i32; 2]>,
     pub(super) map: Vec<u32>,
     /// The clip mask of each vertex of the run (`Scratch::masks`).
     pub(super) masks: Vec<u16>,
@@ -147,6 +149,7 @@ impl RunJob {
         // again on the drawing thread, inside its C boundary.
         let shaded = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             out.shaded.resize(vertices.len(), ShadedVertex::default());
+            out.snapped.resize(vertices.len(), NOT_SNAPPED);
             out.map.resize(vertices.len(), 0);
             out.masks.resize(vertices.len(), 0);
             out.written = CACHE.with_borrow_mut(|(cache, last)| {
@@ -165,7 +168,7 @@ impl RunJob {
                 };
                 *last = plain.then_some(batch);
                 let (shaded, map, masks) = (&mut out.shaded, &mut out.map, &mut out.masks);
-                shade_run(&ds, &run, shaded, map, masks, cache)
+                shade_run(&ds, &run, shaded, &mut out.snapped, map, masks, cache)
             });
             out
         }))

@@ -21,6 +21,7 @@ pub mod early;
 pub mod fragment;
 pub mod lighting;
 pub mod raster;
+mod sift;
 pub mod transform;
 pub mod viewport;
 
@@ -267,6 +268,10 @@ impl DrawState {
 #[derive(Debug, Default)]
 pub struct Scratch {
     shaded: Vec<ShadedVertex>,
+    /// Beside `shaded`, each slot's snapped position (`ShadedVertex::fixed`, or
+    /// `transform::NOT_SNAPPED`): 8 bytes a vertex for the sift to read, where the
+    /// vertices are 140 (reading those, it waited on memory for most of its time).
+    snapped: Vec<[i32; 2]>,
     /// For each batch vertex, the slot of `shaded` that holds it (a u32: a batch of 2^32
     /// vertices would hold 192 GiB of them, far beyond what one can be given).
     map: Vec<u32>,
@@ -283,6 +288,8 @@ pub struct Scratch {
     caches: Vec<transform::VertexCache>,
     /// The runs of the batch being recorded that are shaded meanwhile.
     pub early: early::EarlyShading,
+    /// The sift's lists (`sift`), share by share, target by target.
+    sifted: Vec<Vec<sift::Survivor>>,
 }
 
 /// How many threads draw: LITGL_THREADS if set (at least 1), else the machine's cores.
@@ -540,18 +547,15 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             None => total,
         };
         let runs = || written.iter().map(|r| &shaded[r.clone()]);
+        let snapped = &scratch.snapped[..total];
         let vertices = |d: &Draw| Vertices {
             shaded,
+            snapped,
             map: &map[d.start..d.start + d.count],
             masks: &masks[d.start..d.start + d.count],
         };
-        rasterize(
-            ds,
-            fb,
-            batch,
-            choose_layout(positions, runs, thread_count()),
-            vertices,
-        );
+        let layout = choose_layout(positions, runs, thread_count());
+        rasterize(ds, fb, batch, layout, vertices, &mut scratch.sifted);
         return;
     }
     // Runs were sealed: they are looked up by index, so the vertices after them must be
@@ -567,7 +571,9 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         // (Each run's buffer holds a whole run: see `parts` below.)
         Some(runs)
             if runs.len() == batch.sealed().len()
-                && runs.iter().all(|r| r.shaded.len() >= SEALED_RUN) =>
+                && runs
+                    .iter()
+                    .all(|r| r.shaded.len() >= SEALED_RUN && r.snapped.len() >= SEALED_RUN) =>
         {
             runs
         }
@@ -602,6 +608,15 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     if scratch.shaded.len() < SEALED_RUN {
         scratch.shaded.resize(SEALED_RUN, ShadedVertex::default());
     }
+    if scratch.snapped.len() < SEALED_RUN {
+        scratch.snapped.resize(SEALED_RUN, transform::NOT_SNAPPED);
+    }
+    let snapped: Vec<&[[i32; 2]; SEALED_RUN]> = runs
+        .iter()
+        .map(|r| &r.snapped[..])
+        .chain(std::iter::once(&scratch.snapped[..]))
+        .filter_map(|s| s.first_chunk())
+        .collect();
     let tail_part = std::iter::once(&scratch.shaded[..]);
     let parts: Vec<&[ShadedVertex; SEALED_RUN]> = runs
         .iter()
@@ -617,11 +632,12 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     let (map, masks) = (&scratch.indexed_map[..], &scratch.indexed_masks[..]);
     let vertices = |d: &Draw| RunVertices {
         parts: &parts,
+        snapped: &snapped,
         map: &map[d.start..d.start + d.count],
         masks: &masks[d.start..d.start + d.count],
     };
-    rasterize(ds, fb, batch, layout, vertices);
-    drop(parts);
+    rasterize(ds, fb, batch, layout, vertices, &mut scratch.sifted);
+    drop((parts, snapped));
     scratch.early.recycle(runs);
 }
 
@@ -643,6 +659,9 @@ fn shade_parallel(
     if scratch.shaded.len() < total {
         scratch.shaded.resize(total, ShadedVertex::default());
     }
+    if scratch.snapped.len() < total {
+        scratch.snapped.resize(total, transform::NOT_SNAPPED);
+    }
     if scratch.map.len() < total {
         scratch.map.resize(total, 0);
     }
@@ -650,6 +669,7 @@ fn shade_parallel(
         scratch.masks.resize(total, 0);
     }
     let shaded = &mut scratch.shaded[..total];
+    let snapped = &mut scratch.snapped[..total];
     let map = &mut scratch.map[..total];
     let masks = &mut scratch.masks[..total];
     if scratch.caches.len() < threads {
@@ -672,16 +692,17 @@ fn shade_parallel(
         let chunk = total.div_ceil(threads);
         let parts = shaded
             .chunks_mut(chunk)
+            .zip(snapped.chunks_mut(chunk))
             .zip(map.chunks_mut(chunk).zip(masks.chunks_mut(chunk)))
             .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
             .enumerate();
-        run_parallel(parts, |(i, ((part, (m, k)), (w, cache)))| {
-            let n = transform::shade_run(ds, &run(i * chunk, m.len()), part, m, k, cache);
+        run_parallel(parts, |(i, (((part, s), (m, k)), (w, cache)))| {
+            let n = transform::shade_run(ds, &run(i * chunk, m.len()), part, s, m, k, cache);
             *w = i * chunk..i * chunk + n;
         });
     } else {
         let cache = &mut scratch.caches[0];
-        let n = transform::shade_run(ds, &run(0, total), shaded, map, masks, cache);
+        let n = transform::shade_run(ds, &run(0, total), shaded, snapped, map, masks, cache);
         written[0] = 0..n;
     }
     written
@@ -695,6 +716,7 @@ fn rasterize<'a, V: VertexSource<'a>>(
     batch: &Batch,
     layout: Layout,
     vertices: impl Fn(&Draw) -> V + Sync,
+    sifted: &mut Vec<Vec<sift::Survivor>>,
 ) {
     let threads = thread_count();
     let draw_all = |target: &mut fragment::Target| {
@@ -713,7 +735,28 @@ fn rasterize<'a, V: VertexSource<'a>>(
         }
         Layout::Interleaved => {
             let mut targets = fragment::split_targets(fb, &ds.fragment, threads.max(2), BAND_ROWS);
-            run_parallel(targets.iter_mut(), draw_all);
+            let draws = batch.draws();
+            match draws.first() {
+                Some(d) if sift::applies(ds, draws) => {
+                    // Each thread sifts a share of the triangles for every target, then
+                    // draws its target's lists of every share, in share order.
+                    let n = targets.len();
+                    if sifted.len() < n * n {
+                        sifted.resize_with(n * n, Vec::new);
+                    }
+                    let shares = sifted[..n * n].chunks_mut(n).enumerate();
+                    let t = &targets[..];
+                    run_parallel(shares, |(share, lists)| {
+                        sift::sift_share(ds, draws, &vertices, (t, BAND_ROWS), (share, n), lists)
+                    });
+                    let lists = &sifted[..n * n];
+                    run_parallel(targets.iter_mut().enumerate(), |(i, target)| {
+                        let lists = lists.iter().skip(i).step_by(n);
+                        sift::draw_lists(ds, target, vertices(d), lists)
+                    });
+                }
+                _ => run_parallel(targets.iter_mut(), draw_all),
+            }
         }
         Layout::Whole => draw_all(&mut fragment::Target::new(fb, &ds.fragment)),
     }
@@ -811,8 +854,12 @@ trait VertexSource<'a>: Copy {
         self.map().len()
     }
 
-    /// The vertex a map entry names.
+    /// The vertex a map entry names (the same vertex for any draw of the batch).
     fn at(&self, id: u32) -> &'a ShadedVertex;
+
+    /// Its snapped position, `at(id).fixed` or `transform::NOT_SNAPPED`, from the compact
+    /// array beside the vertices.
+    fn snapped(&self, id: u32) -> [i32; 2];
 
     /// Vertex i.
     #[inline(always)]
@@ -831,6 +878,8 @@ trait VertexSource<'a>: Copy {
 #[derive(Clone, Copy)]
 struct Vertices<'a> {
     shaded: &'a [ShadedVertex],
+    /// Beside `shaded`: `Scratch::snapped`.
+    snapped: &'a [[i32; 2]],
     map: &'a [u32],
     masks: &'a [u16],
 }
@@ -850,6 +899,11 @@ impl<'a> VertexSource<'a> for Vertices<'a> {
     fn at(&self, id: u32) -> &'a ShadedVertex {
         &self.shaded[id as usize]
     }
+
+    #[inline(always)]
+    fn snapped(&self, id: u32) -> [i32; 2] {
+        self.snapped[id as usize]
+    }
 }
 
 /// The shaded vertices of one draw of a batch with sealed runs, in parts (the runs, then
@@ -858,6 +912,8 @@ impl<'a> VertexSource<'a> for Vertices<'a> {
 #[derive(Clone, Copy)]
 struct RunVertices<'a> {
     parts: &'a [&'a [ShadedVertex; SEALED_RUN]],
+    /// Beside each part, its slots' snapped positions.
+    snapped: &'a [&'a [[i32; 2]; SEALED_RUN]],
     map: &'a [u32],
     masks: &'a [u16],
 }
@@ -877,6 +933,12 @@ impl<'a> VertexSource<'a> for RunVertices<'a> {
     fn at(&self, id: u32) -> &'a ShadedVertex {
         let id = id as usize;
         &self.parts[id >> early::RUN_SHIFT][id & (SEALED_RUN - 1)]
+    }
+
+    #[inline(always)]
+    fn snapped(&self, id: u32) -> [i32; 2] {
+        let id = id as usize;
+        self.snapped[id >> early::RUN_SHIFT][id & (SEALED_RUN - 1)]
     }
 }
 
@@ -1341,14 +1403,17 @@ mod tests {
                     GL_TRIANGLES,
                     GL_QUADS,
                     GL_TRIANGLE_STRIP,
+                    GL_TRIANGLE_FAN,
                     GL_POLYGON,
                     GL_LINES,
                     GL_POINTS,
                 ]);
-                let (scale, n) = if r.below(2) == 0 {
-                    (4.0, 12)
-                } else {
-                    (0.3, 300)
+                // Large primitives, smaller ones, and ones of about a pixel (the sift
+                // places boxes of up to 2 x 2 pixels in lanes).
+                let (scale, n) = match r.below(3) {
+                    0 => (4.0, 12),
+                    1 => (0.3, 300),
+                    _ => (0.01, 900),
                 };
                 c.begin(mode);
                 for _ in 0..n {
@@ -1367,11 +1432,18 @@ mod tests {
         };
         for seed in 0..24 {
             let mut images = Vec::new();
-            for layout in [Layout::Whole, Layout::Interleaved, Layout::Bands] {
+            for (layout, sift) in [
+                (Layout::Whole, false),
+                (Layout::Interleaved, false),
+                (Layout::Bands, false),
+                (Layout::Interleaved, true),
+            ] {
                 FORCE_LAYOUT.with(|f| f.set(Some(layout)));
+                super::sift::FORCE.with(|f| f.set(Some(sift)));
                 images.push(draw(seed));
             }
             FORCE_LAYOUT.with(|f| f.set(None));
+            super::sift::FORCE.with(|f| f.set(None));
             let drawn = images[0].0.iter().filter(|p| **p != images[0].0[0]).count();
             assert!(drawn > 100, "seed {seed}: only {drawn} pixels drawn");
             assert!(
@@ -1379,6 +1451,7 @@ mod tests {
                 "seed {seed}: interleaved bands differ"
             );
             assert!(images[0] == images[2], "seed {seed}: band by band differs");
+            assert!(images[0] == images[3], "seed {seed}: the sift differs");
         }
     }
 

@@ -222,7 +222,8 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
 }
 
 /// Writes into `out` the shaded vertex at clip position `clip` (of view-volume clip mask
-/// `mask`, `clip_mask(&clip)`) with attributes `attr`.
+/// `mask`, `clip_mask(&clip)`) with attributes `attr`, and its snapped position (or
+/// NOT_SNAPPED) into `snapped`, the compact copy the sift reads (`pipeline::sift`).
 /// Vertices outside the clip volume get no window position: only the clipper's new
 /// vertices, computed from clip coordinates, are ever rasterized in their place. (Written
 /// in place: returned by value, the 140-byte vertex was copied twice on its way to the
@@ -234,7 +235,7 @@ fn finish<F: FusedMulAdd>(
     mask: u16,
     attr: &Attributes,
     position: Vec4,
-    out: &mut ShadedVertex,
+    (out, snapped): (&mut ShadedVertex, &mut [i32; 2]),
 ) {
     let (user, user_mask) = if ds.user_planes.is_empty() {
         ([0.0; 6], 0)
@@ -255,7 +256,13 @@ fn finish<F: FusedMulAdd>(
         };
         out.fixed = None;
     }
+    *snapped = out.fixed.unwrap_or(NOT_SNAPPED);
 }
+
+/// What the compact array of snapped positions beside the shaded vertices holds for a
+/// vertex whose `fixed` is None (outside the view volume, or not rasterizable): a pair
+/// `triangle::fixed` never gives (its coordinates are below 2^29 in magnitude).
+pub const NOT_SNAPPED: [i32; 2] = [i32::MIN, i32::MIN];
 
 /// A run of a batch's vertices to shade, and what shading them needs of the batch.
 pub struct ShadeRun<'a> {
@@ -289,13 +296,14 @@ pub fn shade_run(
     ds: &DrawState,
     run: &ShadeRun,
     out: &mut [ShadedVertex],
+    snapped: &mut [[i32; 2]],
     map: &mut [u32],
     masks: &mut [u16],
     cache: &mut VertexCache,
 ) -> usize {
     match NATIVE_AVX2.get() {
-        Some(native) => native(ds, run, out, map, masks, cache),
-        None => shade_run_with::<Emulated>(ds, run, out, map, masks, cache),
+        Some(native) => native(ds, run, (out, snapped), map, masks, cache),
+        None => shade_run_with::<Emulated>(ds, run, out, snapped, map, masks, cache),
     }
 }
 
@@ -313,19 +321,19 @@ pub fn shade_run(
 pub fn shade_run_native(
     ds: &DrawState,
     run: &ShadeRun,
-    out: &mut [ShadedVertex],
+    (out, snapped): (&mut [ShadedVertex], &mut [[i32; 2]]),
     map: &mut [u32],
     masks: &mut [u16],
     cache: &mut VertexCache,
 ) -> usize {
-    shade_run_with::<super::Native>(ds, run, out, map, masks, cache)
+    shade_run_with::<super::Native>(ds, run, out, snapped, map, masks, cache)
 }
 
 /// The signature of `shade_run`.
-pub type ShadeRunFn = for<'d, 'r, 'v, 'o, 'm, 'k, 'c> fn(
+pub type ShadeRunFn = for<'d, 'r, 'v, 'o, 's, 'm, 'k, 'c> fn(
     &'d DrawState,
     &'r ShadeRun<'v>,
-    &'o mut [ShadedVertex],
+    (&'o mut [ShadedVertex], &'s mut [[i32; 2]]),
     &'m mut [u32],
     &'k mut [u16],
     &'c mut VertexCache,
@@ -345,6 +353,7 @@ fn shade_run_with<F: FusedMulAdd>(
     ds: &DrawState,
     run: &ShadeRun,
     out: &mut [ShadedVertex],
+    snapped: &mut [[i32; 2]],
     map: &mut [u32],
     masks: &mut [u16],
     cache: &mut VertexCache,
@@ -377,7 +386,8 @@ fn shade_run_with<F: FusedMulAdd>(
                 attr[slots::FOG] = transform_point(&ds.modelview, v.position)[2];
             }
             let mask = clip_mask(&clip);
-            finish::<F>(ds, clip, mask, &attr, v.position, &mut out[written]);
+            let slot = (&mut out[written], &mut snapped[written]);
+            finish::<F>(ds, clip, mask, &attr, v.position, slot);
             map[offset] = (start + written) as u32;
             masks[offset] = mask;
             cache.put(key, start + written, mask);
@@ -423,7 +433,7 @@ fn shade_run_with<F: FusedMulAdd>(
         let index = range.start + offset;
         if next_change < changes.len() && changes[next_change].vertex <= index {
             if let Some(terms) = &terms {
-                group.light::<F>(ds, lit, terms, out);
+                group.light::<F>(ds, lit, terms, (out, snapped));
             }
             while next_change < changes.len() && changes[next_change].vertex <= index {
                 apply_change(&mut materials, &changes[next_change]);
@@ -446,7 +456,7 @@ fn shade_run_with<F: FusedMulAdd>(
             let mask = clip_mask(&clip);
             group.push(written, clip, mask, eye, n, v.position);
             if group.len == LANES {
-                group.light::<F>(ds, lit, terms, out);
+                group.light::<F>(ds, lit, terms, (out, snapped));
             }
             map[offset] = (start + written) as u32;
             masks[offset] = mask;
@@ -476,14 +486,15 @@ fn shade_run_with<F: FusedMulAdd>(
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
         }
         let mask = clip_mask(&clip);
-        finish::<F>(ds, clip, mask, &attr, v.position, &mut out[written]);
+        let slot = (&mut out[written], &mut snapped[written]);
+        finish::<F>(ds, clip, mask, &attr, v.position, slot);
         map[offset] = (start + written) as u32;
         masks[offset] = mask;
         cache.put(key, start + written, mask);
         written += 1;
     }
     if let Some(terms) = &terms {
-        group.light::<F>(ds, lit, terms, out);
+        group.light::<F>(ds, lit, terms, (out, snapped));
     }
     written
 }
@@ -530,7 +541,7 @@ impl LitGroup {
         ds: &DrawState,
         lit: &VertexLighting,
         terms: &(BatchMaterial, Option<BatchMaterial>),
-        out: &mut [ShadedVertex],
+        (out, snapped): (&mut [ShadedVertex], &mut [[i32; 2]]),
     ) {
         if self.len == 0 {
             return;
@@ -552,8 +563,16 @@ impl LitGroup {
                 put(&mut attr, slots::BACK, back.primary);
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
             }
-            if let Some(o) = out.get_mut(self.slot[k]) {
-                finish::<F>(ds, self.clip[k], self.mask[k], &attr, self.position[k], o);
+            let slot = self.slot[k];
+            if let (Some(o), Some(s)) = (out.get_mut(slot), snapped.get_mut(slot)) {
+                finish::<F>(
+                    ds,
+                    self.clip[k],
+                    self.mask[k],
+                    &attr,
+                    self.position[k],
+                    (o, s),
+                );
             }
         }
         self.len = 0;

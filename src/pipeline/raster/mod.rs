@@ -123,6 +123,29 @@ impl<const N: usize> Spans<N> {
         }
     }
 
+    /// Spans whose small-box mask (`mask`) is known already: `new`'s for the same edges
+    /// and bounds (the sift keeps the mask and makes the edges again).
+    #[inline(always)]
+    pub fn from_parts(edges: [Edge; N], bounds: (i64, i64, i64, i64), mask: Option<u32>) -> Self {
+        Spans {
+            edges,
+            bounds,
+            mask,
+        }
+    }
+
+    /// The inclusive pixel bounds (x0, x1, y0, y1).
+    #[inline]
+    pub fn bounds(&self) -> (i64, i64, i64, i64) {
+        self.bounds
+    }
+
+    /// A small box's coverage mask (None for a larger box).
+    #[inline]
+    pub fn mask(&self) -> Option<u32> {
+        self.mask
+    }
+
     /// Whether no pixel is covered, when that is known without walking the rows (a small
     /// box); false otherwise.
     #[inline]

@@ -15,6 +15,7 @@
 
 use super::{Edge, MAX_COORD, Spans, centres};
 use crate::enums::{CullFaceMode, DepthFunc};
+use crate::framebuffer::PixelRect;
 use crate::pipeline::fragment::{PLAIN_DEPTH_MAX, Target, quantize_depth, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
 use crate::pipeline::{Emulated, FusedMulAdd, Native, PolygonOffset, round_even};
@@ -335,8 +336,20 @@ impl Placed {
     /// several threads, most triangles are another thread's.
     #[inline(always)]
     pub fn from_fixed(target: &Target, f: [[i32; 2]; 3]) -> Option<Placed> {
+        Placed::in_rect(target.clip_rect(), f, |y0, y1| {
+            target.is_whole() || target.owns_any_row(y0, y1)
+        })
+    }
+
+    /// `from_fixed` in the clip rectangle `clip`, for a target that owns some of the
+    /// rows y0..=y1 when `owns(y0, y1)`.
+    #[inline(always)]
+    pub fn in_rect(
+        clip: PixelRect,
+        f: [[i32; 2]; 3],
+        owns: impl Fn(i64, i64) -> bool,
+    ) -> Option<Placed> {
         let y = [f[0][1] as i64, f[1][1] as i64, f[2][1] as i64];
-        let clip = target.clip_rect();
         // The box of `pixel_bounds`, rows first.
         let (y0, y1) = centres(
             y[0].min(y[1]).min(y[2]),
@@ -344,7 +357,7 @@ impl Placed {
             clip.y0,
             clip.y1,
         );
-        if y0 > y1 || !(target.is_whole() || target.owns_any_row(y0, y1)) {
+        if y0 > y1 || !owns(y0, y1) {
             return None;
         }
         let x = [f[0][0] as i64, f[1][0] as i64, f[2][0] as i64];
@@ -416,6 +429,337 @@ impl Covered {
             bounds,
         );
         (!spans.known_empty()).then_some(Covered { front, swap, spans })
+    }
+}
+
+/// What the sift (`pipeline::sift`) keeps of a covered triangle: its pixel box, a small
+/// box's mask, its facing and vertex order. Its edges are made again from the snapped
+/// vertices when it is drawn (three `Edge::new`, cheaper than keeping 72 bytes).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Kept {
+    /// The pixel box, x0, x1, y0, y1 (inclusive).
+    pub bounds: [i32; 4],
+    mask: u32,
+    has_mask: bool,
+    front: bool,
+    swap: bool,
+}
+
+impl Covered {
+    /// What the sift keeps of it.
+    #[inline(always)]
+    pub fn kept(&self) -> Kept {
+        let (x0, x1, y0, y1) = self.spans.bounds();
+        Kept {
+            // (The box lies inside the clip rectangle, whose bounds are i32.)
+            bounds: [x0 as i32, x1 as i32, y0 as i32, y1 as i32],
+            mask: self.spans.mask().unwrap_or(0),
+            has_mask: self.spans.mask().is_some(),
+            front: self.front,
+            swap: self.swap,
+        }
+    }
+
+    /// The coverage `kept` came from, of the triangle snapped to `f` (in the order it
+    /// was placed in).
+    #[inline(always)]
+    pub fn from_kept(k: &Kept, f: [[i32; 2]; 3]) -> Covered {
+        let mut x = [f[0][0] as i64, f[1][0] as i64, f[2][0] as i64];
+        let mut y = [f[0][1] as i64, f[1][1] as i64, f[2][1] as i64];
+        if k.swap {
+            x.swap(0, 1);
+            y.swap(0, 1);
+        }
+        let [x0, x1, y0, y1] = k.bounds.map(i64::from);
+        let spans = Spans::from_parts(
+            [
+                Edge::new(x[0], y[0], x[1], y[1]),
+                Edge::new(x[1], y[1], x[2], y[2]),
+                Edge::new(x[2], y[2], x[0], y[0]),
+            ],
+            (x0, x1, y0, y1),
+            k.has_mask.then_some(k.mask),
+        );
+        Covered {
+            front: k.front,
+            swap: k.swap,
+            spans,
+        }
+    }
+}
+
+/// How many triangles `place_lanes` places at once.
+pub const PLACE_LANES: usize = 4;
+
+/// Snapped positions of up to PLACE_LANES triangles inside the view volume, in the
+/// order they were assembled: `x[vertex][lane]`, `y[vertex][lane]`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LanePositions {
+    /// Fixed-point x of each vertex of each lane.
+    pub x: [[i32; PLACE_LANES]; 3],
+    /// Fixed-point y.
+    pub y: [[i32; PLACE_LANES]; 3],
+}
+
+/// What `place_lanes` found of one triangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LanePlace {
+    /// It covers no pixel centre of the clip rectangle (or has zero area).
+    Empty,
+    /// Its box is at most 2 x 2 pixels: it is placed, with its area's sign (positive
+    /// is counter-clockwise in storage orientation, `fixed_area`), box and mask (which
+    /// may be empty).
+    Tiny {
+        /// Whether its fixed-point area is positive.
+        ccw: bool,
+        /// Its pixel box, x0, x1, y0, y1 (inclusive).
+        bounds: [i32; 4],
+        /// Bit `row · width + column` for each covered centre of the box.
+        mask: u32,
+    },
+    /// A larger box, or positions beyond the lanes' exact range: `Placed` and
+    /// `Covered` decide.
+    Scalar,
+}
+
+/// Lanes whose every snapped coordinate lies within ±EXACT_LANE (4096 pixels) are
+/// placed in f64: every product and sum of the edge functions stays below 2^44, exact.
+const EXACT_LANE: i32 = 1 << 20;
+
+/// `Placed::in_rect` (every row owned) and `Covered::new`'s spans for PLACE_LANES
+/// triangles at once, the edge functions of a box of at most 2 x 2 pixels evaluated in
+/// f64 lanes (exact: see EXACT_LANE), so the same integers as `Edge::at` and the same
+/// pixels. The facing, culling and vertex swap are left to the caller (`kept_tiny`).
+pub fn place_lanes(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
+    match NATIVE_PLACE.get() {
+        Some(native) => native(clip, p),
+        None => place_lanes_with(clip, p, corners_portable),
+    }
+}
+
+/// `place_lanes` with the edge functions in AVX2 registers.
+///
+/// # Safety
+/// Only on a CPU with AVX2 (running it elsewhere is undefined): `install_native_place`'s
+/// caller checks before it installs it.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+pub fn place_lanes_native(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
+    place_lanes_with(clip, p, |i| corners_avx2(i))
+}
+
+/// The signature of `place_lanes`.
+pub type PlaceLanesFn = fn(PixelRect, &LanePositions) -> [LanePlace; PLACE_LANES];
+
+/// The kernel `place_lanes` uses instead of its portable one, once installed.
+static NATIVE_PLACE: std::sync::OnceLock<PlaceLanesFn> = std::sync::OnceLock::new();
+
+/// Makes `place_lanes` use `f`, which places as it does (the C boundary installs
+/// `place_lanes_native` where the CPU has AVX2). The first installation stays.
+pub fn install_native_place(f: PlaceLanesFn) {
+    let _ = NATIVE_PLACE.set(f);
+}
+
+/// What the f64 part of `place_lanes` finds, a bit per lane in each: which lanes have a
+/// positive and which a zero area, and for each of the box's four centres (0, 0),
+/// (1, 0), (0, 1), (1, 1), which lanes cover it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Corners {
+    ccw: u32,
+    zero: u32,
+    covered: [u32; 4],
+}
+
+/// The snapped positions as f64 lanes (exact: i32), and each box's first centre in
+/// fixed point.
+type LaneInput<'a> = (&'a LanePositions, [i32; PLACE_LANES], [i32; PLACE_LANES]);
+
+#[inline(always)]
+fn place_lanes_with(
+    clip: PixelRect,
+    p: &LanePositions,
+    corners: impl Fn(LaneInput) -> Corners,
+) -> [LanePlace; PLACE_LANES] {
+    const L: usize = PLACE_LANES;
+    let (x, y) = (&p.x, &p.y);
+    // The pixel box (`centres`), in i32: the coordinates are below 2^29 (MAX_COORD).
+    let (mut bx0, mut bx1, mut by0, mut by1) = ([0i32; L], [0i32; L], [0i32; L], [0i32; L]);
+    let mut exact = [true; L];
+    for l in 0..L {
+        let (xa, xb, xc) = (x[0][l], x[1][l], x[2][l]);
+        let (ya, yb, yc) = (y[0][l], y[1][l], y[2][l]);
+        bx0[l] = ((xa.min(xb).min(xc) + 255) >> 8).max(clip.x0);
+        bx1[l] = (xa.max(xb).max(xc) >> 8).min(clip.x1 - 1);
+        by0[l] = ((ya.min(yb).min(yc) + 255) >> 8).max(clip.y0);
+        by1[l] = (ya.max(yb).max(yc) >> 8).min(clip.y1 - 1);
+        let m = xa
+            .abs()
+            .max(xb.abs())
+            .max(xc.abs())
+            .max(ya.abs())
+            .max(yb.abs())
+            .max(yc.abs());
+        exact[l] = m < EXACT_LANE;
+    }
+    // (bx0 · 256 stays inside i32: bx0 is at most 2^21, MAX_COORD.)
+    let ox = bx0.map(|v| v * 256);
+    let oy = by0.map(|v| v * 256);
+    let c = corners((p, ox, oy));
+    // (A loop: array::from_fn's closure was compiled out of line, a call per lane.)
+    let mut out = [LanePlace::Empty; L];
+    for (l, out) in out.iter_mut().enumerate() {
+        let (w, h) = (bx1[l] - bx0[l] + 1, by1[l] - by0[l] + 1);
+        if w < 1 || h < 1 || (c.zero >> l) & 1 != 0 {
+            continue;
+        }
+        if w > 2 || h > 2 || !exact[l] {
+            *out = LanePlace::Scalar;
+            continue;
+        }
+        let bit = |k: usize| (c.covered[k] >> l) & 1;
+        let (a, b, cc, d) = (bit(0), bit(1), bit(2), bit(3));
+        // Bit row · w + column.
+        let mask = match (w, h) {
+            (1, 1) => a,
+            (2, 1) => a | b << 1,
+            (1, 2) => a | cc << 1,
+            _ => a | b << 1 | cc << 2 | d << 3,
+        };
+        *out = LanePlace::Tiny {
+            ccw: (c.ccw >> l) & 1 != 0,
+            bounds: [bx0[l], bx1[l], by0[l], by1[l]],
+            mask,
+        };
+    }
+    out
+}
+
+/// The f64 part of `place_lanes`, one lane after another: `fixed_area`, the swap of a
+/// negative area's first two vertices (`Covered::new`), then each edge (`Edge::new`) at
+/// the four centres of the box (`tiny_mask`). Every value is an integer below 2^44
+/// (EXACT_LANE), so the f64 operations are exact and give `Edge::at`'s integers.
+fn corners_portable((p, ox, oy): LaneInput) -> Corners {
+    let mut out = Corners {
+        ccw: 0,
+        zero: 0,
+        covered: [0; 4],
+    };
+    for l in 0..PLACE_LANES {
+        let v = |c: &[[i32; PLACE_LANES]; 3], k: usize| c[k][l] as f64;
+        let (mut x0, mut x1, x2) = (v(&p.x, 0), v(&p.x, 1), v(&p.x, 2));
+        let (mut y0, mut y1, y2) = (v(&p.y, 0), v(&p.y, 1), v(&p.y, 2));
+        let area = (x0 - x1) * (y2 - y0) - (x2 - x0) * (y0 - y1);
+        out.ccw |= u32::from(area > 0.0) << l;
+        out.zero |= u32::from(area == 0.0) << l;
+        if area < 0.0 {
+            (x0, x1) = (x1, x0);
+            (y0, y1) = (y1, y0);
+        }
+        let (ox, oy) = (ox[l] as f64, oy[l] as f64);
+        let mut least = [f64::INFINITY; 4];
+        for ((xa, ya), (xb, yb)) in [
+            ((x0, y0), (x1, y1)),
+            ((x1, y1), (x2, y2)),
+            ((x2, y2), (x0, y0)),
+        ] {
+            let dcdx = ya - yb;
+            let dcdy = xa - xb;
+            let biased = dcdx < 0.0 || (dcdx == 0.0 && dcdy < 0.0);
+            let c = dcdx * xa - dcdy * ya + f64::from(u8::from(biased));
+            let f00 = c - dcdx * ox + dcdy * oy;
+            let (sx, sy) = (256.0 * dcdx, 256.0 * dcdy);
+            for (m, f) in least
+                .iter_mut()
+                .zip([f00, f00 - sx, f00 + sy, f00 - sx + sy])
+            {
+                *m = m.min(f);
+            }
+        }
+        for (k, m) in least.iter().enumerate() {
+            out.covered[k] |= u32::from(*m > 0.0) << l;
+        }
+    }
+    out
+}
+
+/// `corners_portable` on the four lanes at once in AVX2 registers: the same operations
+/// on each lane (no fused multiply-add), on exact integers, so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn corners_avx2((p, ox, oy): LaneInput) -> Corners {
+    use std::arch::x86_64::*;
+    let lanes = |v: &[i32; 4]| _mm256_cvtepi32_pd(_mm_setr_epi32(v[0], v[1], v[2], v[3]));
+    let (x0, x1, x2) = (lanes(&p.x[0]), lanes(&p.x[1]), lanes(&p.x[2]));
+    let (y0, y1, y2) = (lanes(&p.y[0]), lanes(&p.y[1]), lanes(&p.y[2]));
+    let zero = _mm256_setzero_pd();
+    let area = _mm256_sub_pd(
+        _mm256_mul_pd(_mm256_sub_pd(x0, x1), _mm256_sub_pd(y2, y0)),
+        _mm256_mul_pd(_mm256_sub_pd(x2, x0), _mm256_sub_pd(y0, y1)),
+    );
+    let bits = |m: __m256d| _mm256_movemask_pd(m) as u32;
+    let ccw = bits(_mm256_cmp_pd::<_CMP_GT_OQ>(area, zero));
+    let zero_area = bits(_mm256_cmp_pd::<_CMP_EQ_OQ>(area, zero));
+    let swap = _mm256_cmp_pd::<_CMP_LT_OQ>(area, zero);
+    let (sx0, sx1) = (
+        _mm256_blendv_pd(x0, x1, swap),
+        _mm256_blendv_pd(x1, x0, swap),
+    );
+    let (sy0, sy1) = (
+        _mm256_blendv_pd(y0, y1, swap),
+        _mm256_blendv_pd(y1, y0, swap),
+    );
+    let (ox, oy) = (lanes(&ox), lanes(&oy));
+    let (one, step) = (_mm256_set1_pd(1.0), _mm256_set1_pd(256.0));
+    let mut least = [_mm256_set1_pd(f64::INFINITY); 4];
+    for ((xa, ya), (xb, yb)) in [
+        ((sx0, sy0), (sx1, sy1)),
+        ((sx1, sy1), (x2, y2)),
+        ((x2, y2), (sx0, sy0)),
+    ] {
+        let dcdx = _mm256_sub_pd(ya, yb);
+        let dcdy = _mm256_sub_pd(xa, xb);
+        let biased = _mm256_or_pd(
+            _mm256_cmp_pd::<_CMP_LT_OQ>(dcdx, zero),
+            _mm256_and_pd(
+                _mm256_cmp_pd::<_CMP_EQ_OQ>(dcdx, zero),
+                _mm256_cmp_pd::<_CMP_LT_OQ>(dcdy, zero),
+            ),
+        );
+        let c = _mm256_add_pd(
+            _mm256_sub_pd(_mm256_mul_pd(dcdx, xa), _mm256_mul_pd(dcdy, ya)),
+            _mm256_and_pd(biased, one),
+        );
+        let f00 = _mm256_add_pd(
+            _mm256_sub_pd(c, _mm256_mul_pd(dcdx, ox)),
+            _mm256_mul_pd(dcdy, oy),
+        );
+        let (sx, sy) = (_mm256_mul_pd(step, dcdx), _mm256_mul_pd(step, dcdy));
+        let f10 = _mm256_sub_pd(f00, sx);
+        let f = [f00, f10, _mm256_add_pd(f00, sy), _mm256_add_pd(f10, sy)];
+        for (m, f) in least.iter_mut().zip(f) {
+            *m = _mm256_min_pd(*m, f);
+        }
+    }
+    Corners {
+        ccw,
+        zero: zero_area,
+        covered: least.map(|m| bits(_mm256_cmp_pd::<_CMP_GT_OQ>(m, zero))),
+    }
+}
+
+impl Kept {
+    /// What the sift keeps of a lane `place_lanes` found Tiny, under `faces` (None when
+    /// it is culled or covers no centre): what `Covered::new(..).kept()` gives.
+    #[inline(always)]
+    pub fn tiny(ccw: bool, bounds: [i32; 4], mask: u32, faces: &Faces) -> Option<Kept> {
+        let (front, visible) = faces.classify(ccw);
+        (visible && mask != 0).then_some(Kept {
+            bounds,
+            mask,
+            has_mask: true,
+            front,
+            swap: !ccw,
+        })
     }
 }
 
@@ -835,5 +1179,96 @@ mod tests {
         let px = fb.color()[1];
         assert_eq!(px[0], unorm8(1.5 / 4.0));
         assert_eq!(px[1], unorm8(0.5 / 4.0));
+    }
+
+    /// `place_lanes` (the portable kernel, and the AVX2 one where the CPU has it) finds
+    /// what `Placed::in_rect` and `Covered::new` do: the same empty triangles, and for a
+    /// box of at most 2 x 2 pixels the same bounds, mask and facing (`Kept`), on random
+    /// triangles of about a pixel, some of zero area, some beyond the lanes' exact range
+    /// or the clip rectangle.
+    #[test]
+    fn place_lanes_is_placed_and_covered() {
+        crate::ffi::use_cpu_features();
+        let mut r = crate::pipeline::TestRng(0x5EED_1A7E);
+        let faces = [
+            Faces {
+                cull: None,
+                front_ccw: true,
+            },
+            Faces {
+                cull: Some(CullFaceMode::Back),
+                front_ccw: false,
+            },
+        ];
+        let (mut tiny, mut scalar) = (0, 0);
+        for round in 0..40_000 {
+            let clip = PixelRect {
+                x0: 3,
+                y0: 2,
+                x1: 60,
+                y1: 50,
+            };
+            let mut p = LanePositions::default();
+            for l in 0..PLACE_LANES {
+                // Around a point of the clip rectangle (or beyond, or far away).
+                let (cx, cy) = match r.below(8) {
+                    0 => (
+                        r.below(1 << 22) as i32 * 8 - (1 << 24),
+                        r.below(1 << 22) as i32 * 8,
+                    ),
+                    _ => (
+                        r.below(70 * 256) as i32 - 256,
+                        r.below(60 * 256) as i32 - 256,
+                    ),
+                };
+                let spread = [64, 300, 700][r.below(3) as usize];
+                for k in 0..3 {
+                    p.x[k][l] = cx + r.below(spread) as i32 - spread as i32 / 2;
+                    p.y[k][l] = cy + r.below(spread) as i32 - spread as i32 / 2;
+                }
+                if r.below(10) == 0 {
+                    // A repeated vertex: zero area.
+                    (p.x[2][l], p.y[2][l]) = (p.x[0][l], p.y[0][l]);
+                }
+            }
+            let portable = place_lanes_with(clip, &p, corners_portable);
+            assert_eq!(
+                place_lanes(clip, &p),
+                portable,
+                "round {round}: the kernels differ"
+            );
+            for (l, place) in portable.iter().enumerate() {
+                let f = std::array::from_fn(|k| [p.x[k][l], p.y[k][l]]);
+                let placed = Placed::in_rect(clip, f, |_, _| true);
+                let faces = &faces[round % 2];
+                let expected = placed
+                    .and_then(|pl| Covered::new(&pl, faces))
+                    .map(|c| c.kept());
+                match *place {
+                    LanePlace::Empty => assert!(placed.is_none(), "round {round} lane {l}"),
+                    LanePlace::Tiny { ccw, bounds, mask } => {
+                        tiny += 1;
+                        let got = Kept::tiny(ccw, bounds, mask, faces);
+                        assert_eq!(got.is_some(), expected.is_some(), "round {round} lane {l}");
+                        if let (Some(g), Some(e)) = (got, expected) {
+                            assert_eq!(
+                                (g.bounds, g.mask, g.has_mask, g.front, g.swap),
+                                (e.bounds, e.mask, e.has_mask, e.front, e.swap),
+                                "round {round} lane {l}"
+                            );
+                        }
+                    }
+                    LanePlace::Scalar => {
+                        scalar += 1;
+                        assert!(placed.is_some(), "round {round} lane {l}");
+                    }
+                }
+            }
+        }
+        // Both outcomes are met often.
+        assert!(
+            tiny > 20_000 && scalar > 1_000,
+            "{tiny} tiny, {scalar} scalar"
+        );
     }
 }
