@@ -36,6 +36,8 @@ pub struct DistinctElements {
     pub elements: Vec<u32>,
     /// The table over the index range.
     slot: Vec<u32>,
+    /// The draw's indices as read (the ffi layer's buffer, kept with the others).
+    pub indices: Vec<u32>,
 }
 
 impl DistinctElements {
@@ -72,7 +74,12 @@ impl DistinctElements {
 
     /// Drops buffers grown past `KEPT_ARRAY_ELEMENTS` (`kept`).
     fn trim(&mut self) {
-        for v in [&mut self.distinct, &mut self.elements, &mut self.slot] {
+        for v in [
+            &mut self.distinct,
+            &mut self.elements,
+            &mut self.slot,
+            &mut self.indices,
+        ] {
             *v = kept(std::mem::take(v));
         }
     }

@@ -1450,6 +1450,7 @@ unsafe fn component(addr: usize, ty: GLenum, k: usize, normalized: bool) -> f32 
 ///
 /// # Safety
 /// The array's memory holds element `i`.
+#[inline(always)]
 unsafe fn element<const N: usize>(
     a: &crate::context::ArrayPointer,
     i: u32,
@@ -1459,6 +1460,18 @@ unsafe fn element<const N: usize>(
     let addr = a.address.wrapping_add((i as usize).wrapping_mul(a.step()));
     let mut out = fill;
     let n = (a.size.max(0) as usize).min(N);
+    if a.ty == GL_FLOAT && n >= 3 {
+        // The commonest arrays (3 or 4 floats), each read as one value.
+        // SAFETY: as the caller promises (n components, n <= size).
+        unsafe {
+            let v = (addr as *const [f32; 3]).read_unaligned();
+            out[..3].copy_from_slice(&v);
+            if n == 4 {
+                out[3] = (addr as *const f32).add(3).read_unaligned();
+            }
+        }
+        return out;
+    }
     if a.ty == GL_FLOAT {
         // The common case, without the per-component dispatch on the type.
         for (k, o) in out.iter_mut().enumerate().take(n) {
@@ -1535,19 +1548,25 @@ unsafe fn draw_elements_of(
     c.return_array_buffer(v);
 }
 
-/// Draws the array elements named by `indices`, each distinct element read once.
+/// Draws the array elements named by `d.indices`, each distinct element read once (`d`
+/// holds the buffers, kept between draws).
 ///
 /// # Safety
-/// Every enabled, non-NULL array holds every element in `indices`.
-unsafe fn draw_indexed(c: &mut crate::Context, mode: GLenum, indices: &[u32]) {
+/// Every enabled, non-NULL array holds every element in `d.indices`.
+unsafe fn draw_indexed(
+    c: &mut crate::Context,
+    mode: GLenum,
+    d: &mut crate::context::DistinctElements,
+) {
     let arrays = *c.client_arrays();
     if !arrays.vertex.used() {
         // SAFETY: with no vertex array no element is read.
         unsafe { draw_elements_of(c, mode, std::iter::empty(), true) };
         return;
     }
-    let mut d = c.take_distinct_elements();
-    d.find(indices);
+    let indices = std::mem::take(&mut d.indices);
+    d.find(&indices);
+    d.indices = indices;
     let mut v = c.take_array_buffer();
     // SAFETY: as the caller promises (`distinct` holds only indices of `indices`).
     v.extend(
@@ -1557,7 +1576,6 @@ unsafe fn draw_indexed(c: &mut crate::Context, mode: GLenum, indices: &[u32]) {
     );
     c.draw_indexed_vertices(mode, &v, &d.elements);
     c.return_array_buffer(v);
-    c.return_distinct_elements(d);
 }
 
 /// Defines the vertex array.
@@ -1679,35 +1697,42 @@ pub unsafe extern "C" fn glDrawArrays(mode: GLenum, first: GLint, count: GLsizei
     })
 }
 
-/// Reads `count` indices of `type_` (GL_UNSIGNED_BYTE, _SHORT or _INT) from `indices`;
-/// None for another type (GL_INVALID_ENUM).
+/// Reads `count` indices of `type_` (GL_UNSIGNED_BYTE, _SHORT or _INT) from `indices`
+/// into `out` (emptied first; a kept buffer, so a large draw costs no fresh pages every
+/// frame); false for another type (GL_INVALID_ENUM).
 ///
 /// # Safety
 /// `indices` is NULL or holds `count` indices of `type_`.
-unsafe fn read_indices(count: GLsizei, type_: GLenum, indices: *const c_void) -> Option<Vec<u32>> {
-    let n = (count.max(0) as usize).min(MAX_ARRAY_DRAW);
-    if indices.is_null() {
-        return matches!(
-            type_,
-            GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT
-        )
-        .then(Vec::new);
+unsafe fn read_indices(
+    out: &mut Vec<u32>,
+    count: GLsizei,
+    type_: GLenum,
+    indices: *const c_void,
+) -> bool {
+    out.clear();
+    if !matches!(
+        type_,
+        GL_UNSIGNED_BYTE | GL_UNSIGNED_SHORT | GL_UNSIGNED_INT
+    ) {
+        return false;
     }
+    if indices.is_null() {
+        return true;
+    }
+    let n = (count.max(0) as usize).min(MAX_ARRAY_DRAW);
     // SAFETY: as the caller promises.
     unsafe {
-        Some(match type_ {
-            GL_UNSIGNED_BYTE => (0..n)
-                .map(|k| indices.cast::<u8>().add(k).read_unaligned() as u32)
-                .collect(),
-            GL_UNSIGNED_SHORT => (0..n)
-                .map(|k| indices.cast::<u16>().add(k).read_unaligned() as u32)
-                .collect(),
-            GL_UNSIGNED_INT => (0..n)
-                .map(|k| indices.cast::<u32>().add(k).read_unaligned())
-                .collect(),
-            _ => return None,
-        })
+        match type_ {
+            GL_UNSIGNED_BYTE => {
+                out.extend((0..n).map(|k| indices.cast::<u8>().add(k).read_unaligned() as u32))
+            }
+            GL_UNSIGNED_SHORT => {
+                out.extend((0..n).map(|k| indices.cast::<u16>().add(k).read_unaligned() as u32))
+            }
+            _ => out.extend((0..n).map(|k| indices.cast::<u32>().add(k).read_unaligned())),
+        }
     }
+    true
 }
 
 /// Draws the array elements named by `count` indices.
@@ -1722,12 +1747,15 @@ pub unsafe extern "C" fn glDrawElements(
         if !c.check_array_draw(mode, count) {
             return;
         }
+        let mut d = c.take_distinct_elements();
         // SAFETY: the caller passes `count` indices of `type_`.
-        match unsafe { read_indices(count, type_, indices) } {
+        if unsafe { read_indices(&mut d.indices, count, type_, indices) } {
             // SAFETY: the caller's arrays hold every element the indices name.
-            Some(ix) => unsafe { draw_indexed(c, mode, &ix) },
-            None => c.report_invalid_enum(),
+            unsafe { draw_indexed(c, mode, &mut d) }
+        } else {
+            c.report_invalid_enum()
         }
+        c.return_distinct_elements(d);
     })
 }
 

@@ -534,14 +534,22 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         let positions = match batch.elements() {
             Some(e) => {
                 let (m, k) = (&mut scratch.indexed_map, &mut scratch.indexed_masks);
-                m.clear();
-                m.extend(e.iter().map(|&i| map.get(i as usize).copied().unwrap_or(0)));
                 k.clear();
                 k.extend(
                     e.iter()
                         .map(|&i| masks.get(i as usize).copied().unwrap_or(0)),
                 );
-                (map, masks) = (&m[..], &k[..]);
+                // An indexed draw's vertices are distinct, shaded each in its own slot
+                // (no cache): the map is then the identity, and the positions are their
+                // own map (a pass over the map instead of a gather of every position).
+                if map.iter().enumerate().all(|(i, &slot)| slot as usize == i) {
+                    map = e;
+                } else {
+                    m.clear();
+                    m.extend(e.iter().map(|&i| map.get(i as usize).copied().unwrap_or(0)));
+                    map = &m[..];
+                }
+                masks = &k[..];
                 e.len()
             }
             None => total,

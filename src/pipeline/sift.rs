@@ -294,10 +294,16 @@ pub(super) fn draw_lists<'a, 'l, V: VertexSource<'a>>(
             });
             continue;
         };
-        let (Some(f0), Some(f1), Some(f2)) = (t[0].fixed, t[1].fixed, t[2].fixed) else {
-            continue;
-        };
-        let covered = Covered::from_kept(kept, [f0, f1, f2]);
+        // (The snapped positions from the compact array the sift read, not from the
+        // vertices: their window positions and colours then lie in one or two cache
+        // lines of each vertex, where `fixed` lies in another. Kept triangles have no
+        // NOT_SNAPPED vertex.)
+        let f = [
+            v.snapped(s.ids[0]),
+            v.snapped(s.ids[1]),
+            v.snapped(s.ids[2]),
+        ];
+        let covered = Covered::from_kept(kept, f);
         with_shadings(ds, &v.at(s.provoking).win, |sh| {
             let t = PlacedTriangle {
                 v: [&t[0].win, &t[1].win, &t[2].win],
