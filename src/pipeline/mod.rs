@@ -1410,6 +1410,7 @@ mod tests {
                 let mode = r.pick(&[
                     GL_TRIANGLES,
                     GL_QUADS,
+                    GL_QUAD_STRIP,
                     GL_TRIANGLE_STRIP,
                     GL_TRIANGLE_FAN,
                     GL_POLYGON,

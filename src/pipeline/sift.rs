@@ -11,10 +11,9 @@
 //! still sees its triangles in primitive order and the image is the one the other layouts
 //! draw, for any number of threads.
 //!
-//! Only filled triangles of the modes that decompose without a path choice (triangles,
-//! strips, fans) with no user clip plane are sifted: the others keep the walk of
-//! `draw_shaded` (quads split by the path Mesa's draw module takes, polygon modes and
-//! line stipple need the draw's order, user planes the clipper).
+//! Only filled triangles, strips, fans, quads and quad strips with no user clip plane
+//! are sifted: the others keep the walk of `draw_shaded` (polygon modes and line
+//! stipple need the draw's order, user planes the clipper; a polygon is left to it too).
 
 use super::raster::triangle::{
     self, Covered, Kept, LanePlace, LanePositions, PLACE_LANES, PlacedTriangle,
@@ -88,18 +87,50 @@ fn triangles(d: &Draw) -> Option<usize> {
         PrimitiveMode::TriangleStrip | PrimitiveMode::TriangleFan => {
             Some(d.count.saturating_sub(2))
         }
+        PrimitiveMode::Quads => Some(d.count / 4 * 2),
+        PrimitiveMode::QuadStrip => Some(d.count.saturating_sub(2) / 2 * 2),
         _ => None,
     }
 }
 
-/// Triangle `i` of a draw of `mode` (a sifted one): its vertices by draw index, in
-/// `assembly::for_each_triangle`'s order, and its provoking vertex (the last).
+/// How a draw's triangles are numbered: its mode, and for quads the split Mesa takes
+/// (`assembly::Path`: the pipeline's when a vertex of the draw lies outside the view
+/// volume; for quads also whenever shading is flat).
+#[derive(Clone, Copy)]
+struct Decomposition {
+    mode: PrimitiveMode,
+    direct: bool,
+    flat: bool,
+}
+
+/// Triangle `i` of a draw (of a sifted mode): its vertices by draw index, in
+/// `assembly::for_each_triangle`'s order, and its provoking vertex.
 #[inline(always)]
-fn triangle_at(mode: PrimitiveMode, i: usize) -> ([usize; 3], usize) {
-    match mode {
+fn triangle_at(d: Decomposition, i: usize) -> ([usize; 3], usize) {
+    match d.mode {
         PrimitiveMode::Triangles => ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i + 2),
         PrimitiveMode::TriangleStrip if i % 2 == 1 => ([i + 1, i, i + 2], i + 2),
         PrimitiveMode::TriangleStrip => ([i, i + 1, i + 2], i + 2),
+        PrimitiveMode::Quads => {
+            let q = 4 * (i / 2);
+            let (second, v3) = (i % 2 == 1, q + 3);
+            match (d.direct && !d.flat, second) {
+                (true, false) => ([q, q + 1, q + 2], v3),
+                (true, true) => ([q, q + 2, v3], v3),
+                (false, false) => ([q, q + 1, v3], v3),
+                (false, true) => ([q + 1, q + 2, v3], v3),
+            }
+        }
+        PrimitiveMode::QuadStrip => {
+            let q = 2 * (i / 2);
+            let (a, b, c, dd) = (q, q + 1, q + 2, q + 3);
+            // Direct: [a, b, d] then [c, a, d]; the pipeline's the other way round.
+            if i.is_multiple_of(2) == d.direct {
+                ([a, b, dd], dd)
+            } else {
+                ([c, a, dd], dd)
+            }
+        }
         _ => ([0, i + 1, i + 2], i + 2),
     }
 }
@@ -146,8 +177,15 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
         }
         let v = vertices(d);
         let (map, masks) = (v.map(), v.masks());
+        let splits = matches!(d.mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
+        let how = Decomposition {
+            mode: d.mode,
+            // (As `draw_shaded` decides it: filled, so only the clip masks count.)
+            direct: !(splits && masks.iter().any(|&k| k != 0)),
+            flat: ds.flat,
+        };
         for i in from..to {
-            let (t, p) = triangle_at(d.mode, i);
+            let (t, p) = triangle_at(how, i);
             let (Some(&a), Some(&b), Some(&c), Some(&p)) =
                 (map.get(t[0]), map.get(t[1]), map.get(t[2]), map.get(p))
             else {
@@ -256,9 +294,23 @@ impl Pending {
             };
             let [_, _, y0, y1] = kept.bounds;
             if y1 - y0 < band {
-                // Rows in at most two bands: their owners (`fragment::owns_row`).
+                // Rows in at most two bands: their owners (`fragment::owns_row`), without
+                // a division where the band and the target count are powers of two (two
+                // divisions a triangle were a tenth of this function's time).
                 let n = lists.len();
-                let (first, last) = ((y0 / band) as usize % n, (y1 / band) as usize % n);
+                let owner = |y: i32| {
+                    let b = if band.count_ones() == 1 {
+                        (y >> band.trailing_zeros()) as usize
+                    } else {
+                        (y / band) as usize
+                    };
+                    if n.is_power_of_two() {
+                        b & (n - 1)
+                    } else {
+                        b % n
+                    }
+                };
+                let (first, last) = (owner(y0), owner(y1));
                 lists[first].push(s);
                 if last != first {
                     lists[last].push(s);
@@ -313,5 +365,57 @@ pub(super) fn draw_lists<'a, 'l, V: VertexSource<'a>>(
             };
             triangle::draw_placed(target, &t)
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::consts::*;
+    use crate::context::{Context, ContextConfig};
+    use crate::pipeline::{FORCE_LAYOUT, Layout, TestRng};
+
+    /// Quads and quad strips, flat and smooth, inside the view volume and crossing it,
+    /// non-planar (so that the diagonal a quad is split on shows in the depth buffer):
+    /// sifted, they draw the colours and depths of the walk in `draw_shaded`.
+    #[test]
+    fn sifted_quads_split_as_drawn() {
+        let draw = |sift: bool| {
+            FORCE_LAYOUT.with(|f| f.set(Some(Layout::Interleaved)));
+            super::FORCE.with(|f| f.set(Some(sift)));
+            let mut r = TestRng(0x0A0D_5EED);
+            let mut c = Context::new(ContextConfig {
+                depth_bits: 24,
+                stencil_bits: 0,
+                accum_bits: 0,
+            });
+            c.bind_framebuffer(96, 80).unwrap();
+            c.matrix_mode(GL_PROJECTION);
+            c.frustum(-1.0, 1.0, -0.8, 0.8, 1.0, 10.0);
+            c.set_enabled(GL_DEPTH_TEST, true);
+            c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            for round in 0..16 {
+                c.shade_model(if round % 2 == 0 { GL_FLAT } else { GL_SMOOTH });
+                let scale = if round % 4 < 2 { 0.8 } else { 3.0 };
+                c.begin(if round % 8 < 4 {
+                    GL_QUADS
+                } else {
+                    GL_QUAD_STRIP
+                });
+                for _ in 0..80 {
+                    c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
+                    c.vertex(r.f(-scale, scale), r.f(-scale, scale), r.f(-6.0, -1.5), 1.0);
+                }
+                c.end();
+                c.finish();
+            }
+            FORCE_LAYOUT.with(|f| f.set(None));
+            super::FORCE.with(|f| f.set(None));
+            let fb = c.framebuffer();
+            (fb.color().to_vec(), fb.depth().to_vec())
+        };
+        let (walked, sifted) = (draw(false), draw(true));
+        let drawn = walked.0.iter().filter(|p| **p != walked.0[0]).count();
+        assert!(drawn > 1000, "only {drawn} pixels drawn");
+        assert!(walked == sifted, "the sift draws other pixels");
     }
 }
