@@ -1461,7 +1461,8 @@ unsafe fn element<const N: usize>(
     let mut out = fill;
     let n = (a.size.max(0) as usize).min(N);
     if a.ty == GL_FLOAT && n >= 3 {
-        // The commonest arrays (3 or 4 floats), each read as one value.
+        // The commonest arrays (3 or 4 floats): the first three read as one [f32; 3],
+        // then the fourth.
         // SAFETY: as the caller promises (n components, n <= size).
         unsafe {
             let v = (addr as *const [f32; 3]).read_unaligned();

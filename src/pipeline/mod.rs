@@ -292,6 +292,26 @@ pub struct Scratch {
     sifted: Vec<Vec<sift::Survivor>>,
 }
 
+/// The CPU's prefetch hint, once the C boundary installs it (`install_prefetch`).
+static PREFETCH: std::sync::OnceLock<fn(*const u8)> = std::sync::OnceLock::new();
+
+/// Makes `prefetch` call `f`, which must only hint the CPU to load the cache line at its
+/// address (the C boundary installs the x86 PREFETCHT0 instruction, whose intrinsic
+/// takes a raw pointer). The first installation stays.
+pub fn install_prefetch(f: fn(*const u8)) {
+    let _ = PREFETCH.set(f);
+}
+
+/// Hints the CPU to bring the cache line holding `x` in: a hint only, with no effect on
+/// any result (nothing without an installed hint). Used where the next data to read is
+/// known ahead and its loads would wait on memory.
+#[inline(always)]
+pub(crate) fn prefetch<T>(x: &T) {
+    if let Some(f) = PREFETCH.get() {
+        f((x as *const T).cast())
+    }
+}
+
 /// How many threads draw: LITGL_THREADS if set (at least 1), else the machine's cores.
 pub fn thread_count() -> usize {
     static COUNT: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
@@ -543,6 +563,9 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
                 // (no cache): the map is then the identity, and the positions are their
                 // own map (a pass over the map instead of a gather of every position).
                 if map.iter().enumerate().all(|(i, &slot)| slot as usize == i) {
+                    // (Every position names a vertex: `draw_indexed_vertices` draws
+                    // nothing otherwise.)
+                    debug_assert!(e.iter().all(|&i| (i as usize) < total));
                     map = e;
                 } else {
                     m.clear();
@@ -649,9 +672,10 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     scratch.early.recycle(runs);
 }
 
-/// Shades `vertices`, the batch's vertices from index `first` on, into `scratch.shaded`,
-/// `scratch.map` and `scratch.masks` (in parallel chunks for many); returns the runs of
-/// distinct vertices written, one per chunk.
+/// Shades `vertices`, the batch's vertices from index `first` on, into `scratch.shaded`
+/// (and their snapped positions into `scratch.snapped`), `scratch.map` and
+/// `scratch.masks` (in parallel chunks for many); returns the runs of distinct vertices
+/// written, one per chunk.
 fn shade_parallel(
     ds: &DrawState,
     batch: &Batch,
@@ -762,6 +786,7 @@ fn rasterize<'a, V: VertexSource<'a>>(
                         let lists = lists.iter().skip(i).step_by(n);
                         sift::draw_lists(ds, target, vertices(d), lists)
                     });
+                    sift::trim(sifted);
                 }
                 _ => run_parallel(targets.iter_mut(), draw_all),
             }
@@ -999,7 +1024,7 @@ fn draw_shaded<'a>(
             // second of a quad and all but the first of a polygon (Mesa's decomposition
             // flags, `draw_decompose_tmp.h`).
             let mut stipple = 0.0f32;
-            // A list of triangles is first sifted by what the map and the masks alone
+            // A list of triangles is first screened by what the map and the masks alone
             // tell, before a look at the vertices: one wholly outside one plane of the
             // view volume draws nothing and touches no stipple (draw_polygon would draw
             // nothing), and a filled one inside the volume (no user plane) with a vertex

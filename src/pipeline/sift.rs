@@ -93,9 +93,9 @@ fn triangles(d: &Draw) -> Option<usize> {
     }
 }
 
-/// How a draw's triangles are numbered: its mode, and for quads the split Mesa takes
-/// (`assembly::Path`: the pipeline's when a vertex of the draw lies outside the view
-/// volume; for quads also whenever shading is flat).
+/// How a draw's triangles are numbered: its mode, and for quads and quad strips the
+/// split Mesa takes (`assembly::Path`: the pipeline's when a vertex of the draw lies
+/// outside the view volume; for quads also whenever shading is flat).
 #[derive(Clone, Copy)]
 struct Decomposition {
     mode: PrimitiveMode,
@@ -227,6 +227,19 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
     pending.place(&dest, lists);
 }
 
+/// Lists grown past this many survivors (10 MiB) by a huge batch are let go once it is
+/// drawn, rather than held for the context's life.
+const KEPT_SURVIVORS: usize = 1 << 18;
+
+/// Lets go of the lists a huge batch grew (see KEPT_SURVIVORS).
+pub(super) fn trim(lists: &mut [Vec<Survivor>]) {
+    for l in lists {
+        if l.capacity() > KEPT_SURVIVORS {
+            *l = Vec::new();
+        }
+    }
+}
+
 /// Where sifted triangles go: the targets (interleaved bands of `band` rows) and what
 /// their placement needs.
 #[derive(Clone, Copy)]
@@ -336,36 +349,61 @@ pub(super) fn draw_lists<'a, 'l, V: VertexSource<'a>>(
     lists: impl Iterator<Item = &'l Vec<Survivor>>,
 ) {
     let offset = ds.offset[2].as_ref();
-    for s in lists.flatten() {
-        let t = [v.at(s.ids[0]), v.at(s.ids[1]), v.at(s.ids[2])];
-        let Some(kept) = &s.kept else {
-            // (A filled triangle: no edge flags or stipple to carry.)
-            let mut stipple = 0.0;
-            with_shadings(ds, &v.at(s.provoking).win, |sh| {
-                draw_polygon(ds, target, t, ALL_EDGES, sh, &mut stipple)
-            });
-            continue;
-        };
-        // (The snapped positions from the compact array the sift read, not from the
-        // vertices: their window positions and colours then lie in one or two cache
-        // lines of each vertex, where `fixed` lies in another. Kept triangles have no
-        // NOT_SNAPPED vertex.)
-        let f = [
-            v.snapped(s.ids[0]),
-            v.snapped(s.ids[1]),
-            v.snapped(s.ids[2]),
-        ];
-        let covered = Covered::from_kept(kept, f);
-        with_shadings(ds, &v.at(s.provoking).win, |sh| {
-            let t = PlacedTriangle {
-                v: [&t[0].win, &t[1].win, &t[2].win],
-                covered: &covered,
-                shading: sh,
-                offset,
-            };
-            triangle::draw_placed(target, &t)
-        });
+    // The vertices a few survivors ahead are asked for while this one is drawn: the
+    // shaded vertices of a large batch are far beyond the caches, and drawing waited on
+    // their first loads for about half its time.
+    const AHEAD: usize = 6;
+    for list in lists {
+        for (k, s) in list.iter().enumerate() {
+            if let Some(next) = list.get(k + AHEAD) {
+                for &id in &next.ids {
+                    let w = &v.at(id).win;
+                    super::prefetch(w);
+                    super::prefetch(&w.attr[3]);
+                }
+            }
+            draw_survivor(ds, target, v, s, offset);
+        }
     }
+}
+
+/// Draws one survivor of the sift.
+#[inline(always)]
+fn draw_survivor<'a, V: VertexSource<'a>>(
+    ds: &DrawState,
+    target: &mut Target,
+    v: V,
+    s: &Survivor,
+    offset: Option<&crate::pipeline::PolygonOffset>,
+) {
+    let t = [v.at(s.ids[0]), v.at(s.ids[1]), v.at(s.ids[2])];
+    let Some(kept) = &s.kept else {
+        // (A filled triangle: no edge flags or stipple to carry.)
+        let mut stipple = 0.0;
+        with_shadings(ds, &v.at(s.provoking).win, |sh| {
+            draw_polygon(ds, target, t, ALL_EDGES, sh, &mut stipple)
+        });
+        return;
+    };
+    // (The snapped positions from the compact array the sift read, not from the
+    // vertices: their window positions and colours then lie in one or two cache
+    // lines of each vertex, where `fixed` lies in another. Kept triangles have no
+    // NOT_SNAPPED vertex.)
+    let f = [
+        v.snapped(s.ids[0]),
+        v.snapped(s.ids[1]),
+        v.snapped(s.ids[2]),
+    ];
+    let covered = Covered::from_kept(kept, f);
+    with_shadings(ds, &v.at(s.provoking).win, |sh| {
+        let t = PlacedTriangle {
+            v: [&t[0].win, &t[1].win, &t[2].win],
+            covered: &covered,
+            shading: sh,
+            offset,
+        };
+        triangle::draw_placed(target, &t)
+    });
 }
 
 #[cfg(test)]

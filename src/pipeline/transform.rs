@@ -289,7 +289,8 @@ pub struct ShadeRun<'a> {
 /// the slot of out that holds `run.vertices[i]` (so with `out` the part of a buffer that
 /// begins at `run.base`, `map` indexes the whole buffer; with `keep_cache`, an entry may
 /// name a vertex shaded by an earlier call); `masks[i]` is that vertex's clip mask
-/// against the view volume (`clip_mask`). Returns the number of slots of `out` written.
+/// against the view volume (`clip_mask`), and `snapped[s]` the snapped position of the
+/// vertex in slot s of `out` (`finish`). Returns the number of slots of `out` written.
 /// `cache` is the memory of the repeated-vertex cache (see below), kept between calls;
 /// what it held before is used only with `keep_cache`.
 pub fn shade_run(
@@ -712,12 +713,14 @@ impl VertexCache {
     /// How many vertices `touch` looks up at once.
     const BLOCK: usize = 16;
 
-    /// Reads the entries of the next `BLOCK` vertices together, before they are looked
-    /// up one by one: the table is larger than the CPU's second-level cache, and a
-    /// lookup that misses it stalls the shading, one after another when each waits for
-    /// the last; read together, their misses overlap. (What is read only decides how
-    /// fast; the lookups themselves are unchanged. The sphere strips, each vertex sent
-    /// twice, took ~4% less time.)
+    /// Asks for the entries of the next `BLOCK` vertices together (`super::prefetch`),
+    /// before they are looked up one by one: the table is larger than the CPU's
+    /// second-level cache, and a lookup that misses it stalls the shading, one after
+    /// another when each waits for the last; asked for together, their misses overlap.
+    /// (This only decides how fast; the lookups themselves are unchanged. Read with
+    /// loads, the sphere strips, each vertex sent twice, took ~4% less time; with the
+    /// prefetch hint, which waits for nothing, sphere_strip_1 took 0.95 of that and
+    /// sphere_tris_1 0.94.)
     ///
     /// Only for the largest table (smaller ones stay in cache: the lecture scene's batches
     /// took 2% longer for the touching), and only at a run's start or after a block of
@@ -729,14 +732,13 @@ impl VertexCache {
         if self.used < 1 << Self::MAX_BITS || 4 * hits >= 3 * Self::BLOCK {
             return;
         }
-        let mut seen = 0u16;
         for v in next.iter().take(Self::BLOCK) {
             if let Some(e) = self.slot(&Self::key(v)).and_then(|s| self.entries.get(s)) {
                 // (Both ends: a 56-byte entry may straddle two cache lines.)
-                seen |= e.stamp ^ e.key[0] as u16;
+                super::prefetch(&e.key[0]);
+                super::prefetch(&e.stamp);
             }
         }
-        std::hint::black_box(seen);
     }
 
     /// The `map` and `masks` entries of a vertex with this key (`Entry::at`,

@@ -523,13 +523,15 @@ pub enum LanePlace {
 }
 
 /// Lanes whose every snapped coordinate lies within ±EXACT_LANE (4096 pixels) are
-/// placed in f64: every product and sum of the edge functions stays below 2^44, exact.
+/// placed in f64: every product and sum of the area and the edge functions stays below
+/// 2^44, exact. Any other lane is left to the scalar placement (its f64 area could round
+/// to zero: products of coordinates of 2^29 reach 2^60).
 const EXACT_LANE: i32 = 1 << 20;
 
 /// `Placed::in_rect` (every row owned) and `Covered::new`'s spans for PLACE_LANES
 /// triangles at once, the edge functions of a box of at most 2 x 2 pixels evaluated in
 /// f64 lanes (exact: see EXACT_LANE), so the same integers as `Edge::at` and the same
-/// pixels. The facing, culling and vertex swap are left to the caller (`kept_tiny`).
+/// pixels. The facing and culling are left to the caller (`Kept::tiny`).
 pub fn place_lanes(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
     match NATIVE_PLACE.get() {
         Some(native) => native(clip, p),
@@ -601,7 +603,8 @@ fn place_lanes_with(
             .max(yc.abs());
         exact[l] = m < EXACT_LANE;
     }
-    // (bx0 · 256 stays inside i32: bx0 is at most 2^21, MAX_COORD.)
+    // (bx0 · 256 stays inside i32: bx0 is at most the larger of 2^21, from a coordinate
+    // below MAX_COORD's 2^29, and the clip rectangle's x0.)
     let ox = bx0.map(|v| v * 256);
     let oy = by0.map(|v| v * 256);
     let c = corners((p, ox, oy));
@@ -609,10 +612,18 @@ fn place_lanes_with(
     let mut out = [LanePlace::Empty; L];
     for (l, out) in out.iter_mut().enumerate() {
         let (w, h) = (bx1[l] - bx0[l] + 1, by1[l] - by0[l] + 1);
-        if w < 1 || h < 1 || (c.zero >> l) & 1 != 0 {
+        if w < 1 || h < 1 {
             continue;
         }
-        if w > 2 || h > 2 || !exact[l] {
+        // (The exact range first: only there is the f64 area's zero the area's.)
+        if !exact[l] {
+            *out = LanePlace::Scalar;
+            continue;
+        }
+        if (c.zero >> l) & 1 != 0 {
+            continue;
+        }
+        if w > 2 || h > 2 {
             *out = LanePlace::Scalar;
             continue;
         }
@@ -1258,10 +1269,8 @@ mod tests {
                             );
                         }
                     }
-                    LanePlace::Scalar => {
-                        scalar += 1;
-                        assert!(placed.is_some(), "round {round} lane {l}");
-                    }
+                    // (Left to `Placed` and `Covered` themselves.)
+                    LanePlace::Scalar => scalar += 1,
                 }
             }
         }
