@@ -356,10 +356,9 @@ pub(super) fn draw_lists<'a, 'l, V: VertexSource<'a>>(
     for list in lists {
         for (k, s) in list.iter().enumerate() {
             if let Some(next) = list.get(k + AHEAD) {
+                // (The line of each window position: its colour mostly shares it.)
                 for &id in &next.ids {
-                    let w = &v.at(id).win;
-                    super::prefetch(w);
-                    super::prefetch(&w.attr[3]);
+                    super::prefetch(&v.at(id).win);
                 }
             }
             draw_survivor(ds, target, v, s, offset);

@@ -44,16 +44,22 @@ pub mod slots {
 
 /// A vertex after vertex processing: clip coordinates, the clip test's outcome, and
 /// window coordinates with the attributes.
+///
+/// Laid out (repr(C), aligned to 32 bytes: 160 bytes where it was 140) so that what
+/// rasterizing reads of it first, the window position and the front colour, is its
+/// first 32 bytes, always within one cache line, the one the sift's draw asks for ahead
+/// (it straddled two half the time; sphere_strip_1 took 0.93 of the time).
 #[derive(Clone, Copy, Debug, Default)]
+#[repr(C, align(32))]
 pub struct ShadedVertex {
+    /// Window position (valid when `clip_mask` is 0) and attributes.
+    pub win: WinVertex,
     /// Clip-space position (x, y, z, w).
     pub clip: [f32; 4],
     /// One bit per clip plane the vertex is outside of (see `clip::PLANES`); 0 inside.
     pub clip_mask: u16,
     /// The distances to the enabled user clip planes (bit 6 + i of the mask).
     pub user: [f32; 6],
-    /// Window position (valid when `clip_mask` is 0) and attributes.
-    pub win: WinVertex,
     /// The window position snapped to the rasterizer's fixed point (`triangle::fixed`),
     /// when `clip_mask` is 0 and it can be rasterized: snapped once per vertex rather
     /// than in each of the triangles that share it (and on each thread that places them).
