@@ -184,6 +184,20 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             direct: !(splits && masks.iter().any(|&k| k != 0)),
             flat: ds.flat,
         };
+        if d.mode == PrimitiveMode::Triangles {
+            // A list's triangles are its map's and masks' triples, walked as such
+            // (through `triangle_at`, the API benchmark's triangles, all dropped here,
+            // took 1.7x the instructions of `draw_shaded`'s walk of the triples).
+            let range = 3 * from..3 * to;
+            let (Some(m), Some(k)) = (map.get(range.clone()), masks.get(range)) else {
+                continue;
+            };
+            for (m, k) in m.chunks_exact(3).zip(k.chunks_exact(3)) {
+                let (ids, k) = ([m[0], m[1], m[2]], [k[0], k[1], k[2]]);
+                sift_one(&v, ids, m[2], k, &mut pending, &dest, lists);
+            }
+            continue;
+        }
         for i in from..to {
             let (t, p) = triangle_at(how, i);
             let (Some(&a), Some(&b), Some(&c), Some(&p)) =
@@ -191,40 +205,62 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             else {
                 continue;
             };
-            let ids = [a, b, c];
             let (Some(&ka), Some(&kb), Some(&kc)) =
                 (masks.get(t[0]), masks.get(t[1]), masks.get(t[2]))
             else {
                 continue;
             };
-            if ka & kb & kc != 0 {
-                // Wholly outside one plane of the view volume: no pixel.
-                continue;
-            }
-            if ka | kb | kc != 0 {
-                // Crossing the view volume: every target clips it for itself (after
-                // the triangles before it).
-                pending.place(&dest, lists);
-                for l in lists.iter_mut() {
-                    l.push(Survivor {
-                        ids,
-                        provoking: p,
-                        kept: None,
-                    });
-                }
-                continue;
-            }
-            let f = [v.snapped(a), v.snapped(b), v.snapped(c)];
-            if f.contains(&NOT_SNAPPED) {
-                // A position that cannot be rasterized: no pixel.
-                continue;
-            }
-            if pending.add(ids, p, f) {
-                pending.place(&dest, lists);
-            }
+            sift_one(&v, [a, b, c], p, [ka, kb, kc], &mut pending, &dest, lists);
         }
     }
     pending.place(&dest, lists);
+}
+
+/// Sifts one triangle (map entries `ids`, provoking `p`, clip masks `k`): dropped, or
+/// handed on as crossing the view volume, or left in `pending` to be placed.
+#[inline(always)]
+fn sift_one<'a, V: VertexSource<'a>>(
+    v: &V,
+    ids: [u32; 3],
+    p: u32,
+    k: [u16; 3],
+    pending: &mut Pending,
+    dest: &Destination,
+    lists: &mut [Vec<Survivor>],
+) {
+    if k[0] & k[1] & k[2] != 0 {
+        // Wholly outside one plane of the view volume: no pixel.
+        return;
+    }
+    if k[0] | k[1] | k[2] != 0 {
+        // Crossing the view volume: every target clips it for itself (after the
+        // triangles before it).
+        pending.place(dest, lists);
+        for l in lists.iter_mut() {
+            l.push(Survivor {
+                ids,
+                provoking: p,
+                kept: None,
+            });
+        }
+        return;
+    }
+    let [a, b, c] = ids;
+    if a == b || b == c || a == c {
+        // A vertex twice (a repeated vertex is shaded once: equal map entries): zero
+        // area, no pixel (filled, as every sifted triangle is), known without a look at
+        // the positions. (The API benchmark's degenerate triangles took 1.5x the
+        // instructions before this test.)
+        return;
+    }
+    let f = [v.snapped(a), v.snapped(b), v.snapped(c)];
+    if f.contains(&NOT_SNAPPED) {
+        // A position that cannot be rasterized: no pixel.
+        return;
+    }
+    if pending.add(ids, p, f) {
+        pending.place(dest, lists);
+    }
 }
 
 /// Lists grown past this many survivors (10 MiB) by a huge batch are let go once it is
