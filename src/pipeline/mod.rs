@@ -269,8 +269,8 @@ impl DrawState {
 pub struct Scratch {
     shaded: Vec<ShadedVertex>,
     /// Beside `shaded`, each slot's snapped position (`ShadedVertex::fixed`, or
-    /// `transform::NOT_SNAPPED`): 8 bytes a vertex for the sift to read, where the
-    /// vertices are 140 (reading those, it waited on memory for most of its time).
+    /// `transform::NOT_SNAPPED`): 8 bytes a vertex for the sift to read, where a shaded
+    /// vertex is 160 (reading those, it waited on memory for most of its time).
     snapped: Vec<[i32; 2]>,
     /// For each batch vertex, the slot of `shaded` that holds it (a u32: a batch of 2^32
     /// vertices would hold 192 GiB of them, far beyond what one can be given).
