@@ -398,6 +398,22 @@ pub enum Path {
     Pipeline,
 }
 
+impl Path {
+    /// The path of a draw of `mode`: Mesa's draw module takes the whole draw through its
+    /// pipeline (and so its decomposition) as soon as one vertex needs clipping
+    /// (`outside()`, asked only when it matters) or it is not filled
+    /// (draw_pt_fetch_shade_pipeline_llvm.c). Only quads and quad strips are split
+    /// differently on the two paths, so the others are taken as direct.
+    pub fn of_draw(mode: PrimitiveMode, filled: bool, outside: impl FnOnce() -> bool) -> Path {
+        let splits = matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
+        if splits && (!filled || outside()) {
+            Path::Pipeline
+        } else {
+            Path::Direct
+        }
+    }
+}
+
 /// Calls `emit(a, b)` for each line segment of a lines mode, with b the provoking vertex.
 pub fn for_each_line(mode: PrimitiveMode, count: usize, mut emit: impl FnMut(usize, usize)) {
     match mode {
@@ -423,8 +439,7 @@ pub type EdgeFlags = u8;
 pub const ALL_EDGES: EdgeFlags = 0b111;
 
 /// Calls `emit([a, b, c], provoking, edges)` for each triangle of a polygon mode, in
-/// Mesa's order and vertex order. `provoking` is the vertex whose colour flat shading uses
-/// (GL 1.5 table 2.7; the polygon's is its first vertex).
+/// Mesa's order and vertex order: `triangle` for each of `triangle_count`.
 pub fn for_each_triangle(
     mode: PrimitiveMode,
     count: usize,
@@ -432,68 +447,88 @@ pub fn for_each_triangle(
     flat: bool,
     mut emit: impl FnMut([usize; 3], usize, EdgeFlags),
 ) {
+    for i in 0..triangle_count(mode, count) {
+        let (t, provoking, edges) = triangle(mode, count, path, flat, i);
+        emit(t, provoking, edges);
+    }
+}
+
+/// How many triangles `count` vertices of a polygon mode make (none for the other modes).
+pub fn triangle_count(mode: PrimitiveMode, count: usize) -> usize {
     match mode {
-        PrimitiveMode::Triangles => {
-            for i in (0..count / 3).map(|k| 3 * k) {
-                emit([i, i + 1, i + 2], i + 2, ALL_EDGES);
-            }
+        PrimitiveMode::Triangles => count / 3,
+        PrimitiveMode::TriangleStrip | PrimitiveMode::TriangleFan | PrimitiveMode::Polygon => {
+            count.saturating_sub(2)
         }
-        PrimitiveMode::TriangleStrip => {
-            for i in 0..count.saturating_sub(2) {
-                // Odd triangles swap their first two vertices so that every triangle of
-                // the strip has the winding of the first.
-                let t = if i % 2 == 0 {
-                    [i, i + 1, i + 2]
-                } else {
-                    [i + 1, i, i + 2]
-                };
-                emit(t, i + 2, ALL_EDGES);
-            }
-        }
-        PrimitiveMode::TriangleFan => {
-            for i in 2..count {
-                emit([0, i - 1, i], i, ALL_EDGES);
-            }
-        }
+        PrimitiveMode::Quads => count / 4 * 2,
+        PrimitiveMode::QuadStrip => count.saturating_sub(2) / 2 * 2,
+        PrimitiveMode::Points
+        | PrimitiveMode::Lines
+        | PrimitiveMode::LineLoop
+        | PrimitiveMode::LineStrip => 0,
+    }
+}
+
+/// Triangle `i` (below `triangle_count`) of `count` vertices of a polygon mode, in Mesa's
+/// order and vertex order: its vertices [a, b, c], its provoking vertex (the one whose
+/// colour flat shading uses: GL 1.5 table 2.7; the polygon's is its first vertex), and
+/// its edge flags. Random access, so that the sift (`pipeline::sift`) can take any share
+/// of a draw's triangles.
+#[inline(always)]
+pub fn triangle(
+    mode: PrimitiveMode,
+    count: usize,
+    path: Path,
+    flat: bool,
+    i: usize,
+) -> ([usize; 3], usize, EdgeFlags) {
+    match mode {
+        PrimitiveMode::Triangles => ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i + 2, ALL_EDGES),
+        // Odd triangles swap their first two vertices so that every triangle of the
+        // strip has the winding of the first.
+        PrimitiveMode::TriangleStrip if i % 2 == 1 => ([i + 1, i, i + 2], i + 2, ALL_EDGES),
+        PrimitiveMode::TriangleStrip => ([i, i + 1, i + 2], i + 2, ALL_EDGES),
+        PrimitiveMode::TriangleFan => ([0, i + 1, i + 2], i + 2, ALL_EDGES),
         PrimitiveMode::Polygon => {
-            for i in 2..count {
-                // (v[i-1], v[i], v0): v[i-1]→v[i] is always an outer edge; v[i]→v0 only
-                // for the last triangle, v0→v[i-1] only for the first.
-                let edges =
-                    0b001 | if i + 1 == count { 0b010 } else { 0 } | if i == 2 { 0b100 } else { 0 };
-                emit([i - 1, i, 0], 0, edges);
-            }
+            // (v[k-1], v[k], v0) for k = i + 2: v[k-1]→v[k] is always an outer edge;
+            // v[k]→v0 only for the last triangle, v0→v[k-1] only for the first.
+            let k = i + 2;
+            let edges =
+                0b001 | if k + 1 == count { 0b010 } else { 0 } | if k == 2 { 0b100 } else { 0 };
+            ([k - 1, k, 0], 0, edges)
         }
         PrimitiveMode::Quads => {
-            for q in (0..count / 4).map(|k| 4 * k) {
-                let [v0, v1, v2, v3] = [q, q + 1, q + 2, q + 3];
-                if path == Path::Direct && !flat {
-                    // lp_setup_vbuf.c splits smooth quads on the v0-v2 diagonal.
-                    emit([v0, v1, v2], v3, 0b011);
-                    emit([v0, v2, v3], v3, 0b110);
+            let q = 4 * (i / 2);
+            let [v0, v1, v2, v3] = [q, q + 1, q + 2, q + 3];
+            let second = i % 2 == 1;
+            if path == Path::Direct && !flat {
+                // lp_setup_vbuf.c splits smooth quads on the v0-v2 diagonal.
+                if second {
+                    ([v0, v2, v3], v3, 0b110)
                 } else {
-                    // Flat quads, and every quad on the draw pipeline, on v1-v3.
-                    emit([v0, v1, v3], v3, 0b101);
-                    emit([v1, v2, v3], v3, 0b011);
+                    ([v0, v1, v2], v3, 0b011)
                 }
+            } else if second {
+                // Flat quads, and every quad on the draw pipeline, on v1-v3.
+                ([v1, v2, v3], v3, 0b011)
+            } else {
+                ([v0, v1, v3], v3, 0b101)
             }
         }
         PrimitiveMode::QuadStrip => {
-            for q in (0..count.saturating_sub(2) / 2).map(|k| 2 * k) {
-                let [a, b, c, d] = [q, q + 1, q + 2, q + 3];
-                if path == Path::Direct {
-                    emit([a, b, d], d, 0b011);
-                    emit([c, a, d], d, 0b101);
-                } else {
-                    emit([c, a, d], d, 0b101);
-                    emit([a, b, d], d, 0b011);
-                }
+            let q = 2 * (i / 2);
+            let [a, b, c, d] = [q, q + 1, q + 2, q + 3];
+            // Direct: [a, b, d] then [c, a, d]; the pipeline's the other way round.
+            if i.is_multiple_of(2) == (path == Path::Direct) {
+                ([a, b, d], d, 0b011)
+            } else {
+                ([c, a, d], d, 0b101)
             }
         }
         PrimitiveMode::Points
         | PrimitiveMode::Lines
         | PrimitiveMode::LineLoop
-        | PrimitiveMode::LineStrip => {}
+        | PrimitiveMode::LineStrip => ([0; 3], 0, 0),
     }
 }
 
@@ -529,6 +564,34 @@ mod tests {
             tris(PrimitiveMode::Quads, 4, Path::Direct, true),
             vec![([0, 1, 3], 3), ([1, 2, 3], 3)]
         );
+    }
+
+    /// A quad strip's quad [a, b, c, d] is [a, b, d] then [c, a, d] directly
+    /// (`lp_setup_vbuf.c`) and the other way round on the draw pipeline, its provoking
+    /// vertex d either way; `triangle` gives the same one by one as `for_each_triangle`.
+    #[test]
+    fn quad_strips_split_in_the_order_of_their_path() {
+        assert_eq!(
+            tris(PrimitiveMode::QuadStrip, 6, Path::Direct, false),
+            vec![
+                ([0, 1, 3], 3),
+                ([2, 0, 3], 3),
+                ([2, 3, 5], 5),
+                ([4, 2, 5], 5)
+            ]
+        );
+        assert_eq!(
+            tris(PrimitiveMode::QuadStrip, 6, Path::Pipeline, false),
+            vec![
+                ([2, 0, 3], 3),
+                ([0, 1, 3], 3),
+                ([4, 2, 5], 5),
+                ([2, 3, 5], 5)
+            ]
+        );
+        assert_eq!(triangle_count(PrimitiveMode::QuadStrip, 7), 4);
+        assert_eq!(triangle_count(PrimitiveMode::Quads, 7), 2);
+        assert_eq!(triangle_count(PrimitiveMode::Lines, 7), 0);
     }
 
     #[test]

@@ -269,7 +269,6 @@ mod tests {
             clip_mask: clip_mask(&clip),
             user: [0.0; 6],
             win: vt().to_window(&clip, [1.0; MAX_ATTRS]),
-            fixed: None,
         }
     }
 

@@ -305,7 +305,29 @@ pub struct Target<'a> {
 /// The rows of height `band` that thread `index` of `count` owns: bands are dealt out
 /// in turn, so that any part of the framebuffer is spread over all threads.
 pub fn owns_row(row: usize, band: usize, index: usize, count: usize) -> bool {
-    (row / band) % count == index
+    band_owner(band_index(row, band), count) == index
+}
+
+/// The band of `band` rows that row `row` lies in (a shift for a power of two: the
+/// sift asks for every pixel-sized triangle, where two divisions were a tenth of its
+/// placement's time).
+#[inline(always)]
+pub fn band_index(row: usize, band: usize) -> usize {
+    if band.is_power_of_two() {
+        row >> band.trailing_zeros()
+    } else {
+        row / band
+    }
+}
+
+/// Which of `count` threads owns band `b` (`owns_row`).
+#[inline(always)]
+pub fn band_owner(b: usize, count: usize) -> usize {
+    if count.is_power_of_two() {
+        b & (count - 1)
+    } else {
+        b % count
+    }
 }
 
 /// The rows of `fb`'s colour, depth and stencil planes, top first (a plane the buffer
@@ -344,7 +366,7 @@ pub fn split_targets<'a>(
         return targets;
     }
     for (row, slices) in plane_rows(fb).enumerate() {
-        let owner = (row / band) % count;
+        let owner = band_owner(band_index(row, band), count);
         let mut slices = Some(slices);
         for (t, target) in targets.iter_mut().enumerate() {
             target.push_row(if t == owner { slices.take() } else { None });

@@ -268,9 +268,10 @@ impl DrawState {
 #[derive(Debug, Default)]
 pub struct Scratch {
     shaded: Vec<ShadedVertex>,
-    /// Beside `shaded`, each slot's snapped position (`ShadedVertex::fixed`, or
-    /// `transform::NOT_SNAPPED`): 8 bytes a vertex for the sift to read, where a shaded
-    /// vertex is 160 (reading those, it waited on memory for most of its time).
+    /// Beside `shaded`, each slot's snapped position (`triangle::fixed` of its window
+    /// position, or `transform::NOT_SNAPPED`): 8 bytes a vertex for the triangles to
+    /// read, where a shaded vertex is 128 (reading those, the sift waited on memory for
+    /// most of its time).
     snapped: Vec<[i32; 2]>,
     /// For each batch vertex, the slot of `shaded` that holds it (a u32: a batch of 2^32
     /// vertices would hold 192 GiB of them, far beyond what one can be given).
@@ -777,9 +778,9 @@ fn rasterize<'a, V: VertexSource<'a>>(
                         sifted.resize_with(n * n, Vec::new);
                     }
                     let shares = sifted[..n * n].chunks_mut(n).enumerate();
-                    let t = &targets[..];
+                    let rows = (ds.fragment.clip_rect, BAND_ROWS);
                     run_parallel(shares, |(share, lists)| {
-                        sift::sift_share(ds, draws, &vertices, (t, BAND_ROWS), (share, n), lists)
+                        sift::sift_share(ds, draws, &vertices, rows, (share, n), lists)
                     });
                     let lists = &sifted[..n * n];
                     run_parallel(targets.iter_mut().enumerate(), |(i, target)| {
@@ -890,8 +891,8 @@ trait VertexSource<'a>: Copy {
     /// The vertex a map entry names (the same vertex for any draw of the batch).
     fn at(&self, id: u32) -> &'a ShadedVertex;
 
-    /// Its snapped position, `at(id).fixed` or `transform::NOT_SNAPPED`, from the compact
-    /// array beside the vertices.
+    /// Its snapped position (`triangle::fixed` of `at(id).win`, or
+    /// `transform::NOT_SNAPPED`), from the compact array beside the vertices.
     fn snapped(&self, id: u32) -> [i32; 2];
 
     /// Vertex i.
@@ -1008,18 +1009,10 @@ fn draw_shaded<'a>(
             });
         }
         _ => {
-            // Mesa's draw module takes the whole draw through its pipeline (and so its
-            // decomposition) as soon as one vertex needs clipping or a pipeline stage
-            // (polygon mode, offset) is active: draw_pt_fetch_shade_pipeline_llvm.c.
-            // Only quads are split differently on the two paths, so only their draws
-            // look at every vertex's clip mask (a pass over the draw's shaded vertices).
+            // (Only quads' and quad strips' draws look at every vertex's clip mask for
+            // their path: a pass over the draw's shaded vertices.)
             let filled = !ds.needs_pipeline();
-            let splits_by_path = matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
-            let path = if splits_by_path && (!filled || v.iter().any(|s| s.clip_mask != 0)) {
-                assembly::Path::Pipeline
-            } else {
-                assembly::Path::Direct
-            };
+            let path = assembly::Path::of_draw(mode, filled, || v.iter().any(|s| s.clip_mask != 0));
             // The line stipple of polygon edges starts again at every triangle but the
             // second of a quad and all but the first of a polygon (Mesa's decomposition
             // flags, `draw_decompose_tmp.h`).
@@ -1054,14 +1047,14 @@ fn draw_shaded<'a>(
                     // before its shadings are made: one that can write no pixel of this
                     // target (most of a fine mesh's, and those of other threads' rows)
                     // is dropped first.
-                    let (Some(f0), Some(f1), Some(f2)) = (t[0].fixed, t[1].fixed, t[2].fixed)
-                    else {
+                    let f = ids.map(|id| v.snapped(id));
+                    if f.contains(&transform::NOT_SNAPPED) {
                         // A position that cannot be rasterized: no pixel.
                         return;
-                    };
+                    }
                     // Then its coverage: one that covers no pixel centre (most of a
                     // fine mesh's) or is culled is dropped before its shadings are made.
-                    let placed = raster::triangle::Placed::from_fixed(target, [f0, f1, f2]);
+                    let placed = raster::triangle::Placed::from_fixed(target, f);
                     if let Some(covered) = placed
                         .as_ref()
                         .and_then(|p| raster::triangle::Covered::new(p, &ds.faces))

@@ -11,9 +11,10 @@
 //! still sees its triangles in primitive order and the image is the one the other layouts
 //! draw, for any number of threads.
 //!
-//! Only filled triangles, strips, fans, quads and quad strips with no user clip plane
-//! are sifted: the others keep the walk of `draw_shaded` (polygon modes and line
-//! stipple need the draw's order, user planes the clipper; a polygon is left to it too).
+//! Only filled polygon modes (triangles, strips, fans, quads, quad strips, polygons)
+//! with no user clip plane are sifted, decomposed as `draw_shaded` decomposes them
+//! (`assembly::triangle`): the others keep its walk (unfilled polygon modes and line
+//! stipple need the draw's order, user planes the clipper).
 
 use super::raster::triangle::{
     self, Covered, Kept, LanePlace, LanePositions, PLACE_LANES, PlacedTriangle,
@@ -21,8 +22,8 @@ use super::raster::triangle::{
 use super::{Draw, DrawState, VertexSource, draw_polygon, with_shadings};
 use crate::enums::PrimitiveMode;
 use crate::framebuffer::PixelRect;
-use crate::pipeline::assembly::ALL_EDGES;
-use crate::pipeline::fragment::Target;
+use crate::pipeline::assembly::{self, ALL_EDGES};
+use crate::pipeline::fragment::{Target, band_index, band_owner};
 use crate::pipeline::transform::NOT_SNAPPED;
 
 /// Batches with fewer triangles are walked by every thread (`draw_shaded`): the sift's
@@ -30,7 +31,7 @@ use crate::pipeline::transform::NOT_SNAPPED;
 pub(super) const SIFT_TRIANGLES: usize = 4096;
 
 /// A triangle that may write pixels of a target: its vertices (map entries, in the
-/// order `for_each_triangle` gives them), its provoking vertex, and either its coverage
+/// order `assembly::triangle` gives them), its provoking vertex, and either its coverage
 /// or the mark that it needs the clipper.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Survivor {
@@ -40,8 +41,8 @@ pub(super) struct Survivor {
     kept: Option<Kept>,
 }
 
-/// Whether `draws` are sifted: filled triangles of the sifted modes without user
-/// planes, at least SIFT_TRIANGLES of them.
+/// Whether `draws` are sifted: filled polygon modes without user planes, at least
+/// SIFT_TRIANGLES triangles of them.
 pub(super) fn applies(ds: &DrawState, draws: &[Draw]) -> bool {
     if !enabled() || ds.needs_pipeline() || !ds.user_planes.is_empty() {
         return false;
@@ -54,10 +55,10 @@ pub(super) fn applies(ds: &DrawState, draws: &[Draw]) -> bool {
     let least = SIFT_TRIANGLES;
     let mut total = 0;
     for d in draws {
-        match triangles(d) {
-            Some(n) => total += n,
-            None => return false,
+        if !is_polygon_mode(d.mode) {
+            return false;
         }
+        total += assembly::triangle_count(d.mode, d.count);
     }
     total >= least
 }
@@ -80,93 +81,45 @@ thread_local! {
     pub(super) static FORCE: std::cell::Cell<Option<bool>> = const { std::cell::Cell::new(None) };
 }
 
-/// How many triangles a draw of a sifted mode decomposes into (None for other modes).
-fn triangles(d: &Draw) -> Option<usize> {
-    match d.mode {
-        PrimitiveMode::Triangles => Some(d.count / 3),
-        PrimitiveMode::TriangleStrip | PrimitiveMode::TriangleFan => {
-            Some(d.count.saturating_sub(2))
-        }
-        PrimitiveMode::Quads => Some(d.count / 4 * 2),
-        PrimitiveMode::QuadStrip => Some(d.count.saturating_sub(2) / 2 * 2),
-        _ => None,
-    }
-}
-
-/// How a draw's triangles are numbered: its mode, and for quads and quad strips the
-/// split Mesa takes (`assembly::Path`: the pipeline's when a vertex of the draw lies
-/// outside the view volume; for quads also whenever shading is flat).
-#[derive(Clone, Copy)]
-struct Decomposition {
-    mode: PrimitiveMode,
-    direct: bool,
-    flat: bool,
-}
-
-/// Triangle `i` of a draw (of a sifted mode): its vertices by draw index, in
-/// `assembly::for_each_triangle`'s order, and its provoking vertex.
-#[inline(always)]
-fn triangle_at(d: Decomposition, i: usize) -> ([usize; 3], usize) {
-    match d.mode {
-        PrimitiveMode::Triangles => ([3 * i, 3 * i + 1, 3 * i + 2], 3 * i + 2),
-        PrimitiveMode::TriangleStrip if i % 2 == 1 => ([i + 1, i, i + 2], i + 2),
-        PrimitiveMode::TriangleStrip => ([i, i + 1, i + 2], i + 2),
-        PrimitiveMode::Quads => {
-            let q = 4 * (i / 2);
-            let (second, v3) = (i % 2 == 1, q + 3);
-            match (d.direct && !d.flat, second) {
-                (true, false) => ([q, q + 1, q + 2], v3),
-                (true, true) => ([q, q + 2, v3], v3),
-                (false, false) => ([q, q + 1, v3], v3),
-                (false, true) => ([q + 1, q + 2, v3], v3),
-            }
-        }
-        PrimitiveMode::QuadStrip => {
-            let q = 2 * (i / 2);
-            let (a, b, c, dd) = (q, q + 1, q + 2, q + 3);
-            // Direct: [a, b, d] then [c, a, d]; the pipeline's the other way round.
-            if i.is_multiple_of(2) == d.direct {
-                ([a, b, dd], dd)
-            } else {
-                ([c, a, dd], dd)
-            }
-        }
-        _ => ([0, i + 1, i + 2], i + 2),
-    }
+/// Whether `mode` decomposes into triangles (a draw of it may still hold none).
+fn is_polygon_mode(mode: PrimitiveMode) -> bool {
+    !matches!(
+        mode,
+        PrimitiveMode::Points
+            | PrimitiveMode::Lines
+            | PrimitiveMode::LineLoop
+            | PrimitiveMode::LineStrip
+    )
 }
 
 /// Sifts share `share` of `shares` of the triangles of `draws` into `lists`, one per
-/// target of `targets` (cleared first; they own interleaved bands of `band` rows, as
-/// `fragment::split_targets` makes them): each triangle that can write a pixel a target
-/// owns goes to that target's list, in primitive order.
+/// target (cleared first; the targets own interleaved bands of `band` rows, as
+/// `fragment::split_targets` makes them, within the clip rectangle `clip`): each
+/// triangle that can write a pixel a target owns goes to that target's list, in
+/// primitive order.
 pub(super) fn sift_share<'a, V: VertexSource<'a>>(
     ds: &DrawState,
     draws: &[Draw],
     vertices: impl Fn(&Draw) -> V,
-    (targets, band): (&[Target], usize),
+    (clip, band): (PixelRect, usize),
     (share, shares): (usize, usize),
     lists: &mut [Vec<Survivor>],
 ) {
     for l in lists.iter_mut() {
         l.clear();
     }
-    let total: usize = draws.iter().filter_map(triangles).sum();
+    let total: usize = draws
+        .iter()
+        .map(|d| assembly::triangle_count(d.mode, d.count))
+        .sum();
     let per = total.div_ceil(shares.max(1));
     let (lo, hi) = (share * per, ((share + 1) * per).min(total));
-    let Some(clip) = targets.first().map(Target::clip_rect) else {
-        return;
-    };
     // The draws' triangles numbered in turn: this share takes lo..hi.
     let mut first = 0;
     let mut pending = Pending::default();
-    let dest = Destination {
-        ds,
-        clip,
-        targets,
-        band: band as i32,
-    };
+    let dest = Destination { ds, clip, band };
     for d in draws {
-        let n = triangles(d).unwrap_or(0);
+        let n = assembly::triangle_count(d.mode, d.count);
         let (from, to) = (
             lo.max(first) - first,
             hi.min(first + n).saturating_sub(first),
@@ -177,17 +130,13 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
         }
         let v = vertices(d);
         let (map, masks) = (v.map(), v.masks());
-        let splits = matches!(d.mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip);
-        let how = Decomposition {
-            mode: d.mode,
-            // (As `draw_shaded` decides it: filled, so only the clip masks count.)
-            direct: !(splits && masks.iter().any(|&k| k != 0)),
-            flat: ds.flat,
-        };
+        // (Filled, so only the clip masks count; without user planes they are the
+        // vertices' clip masks.)
+        let path = assembly::Path::of_draw(d.mode, true, || masks.iter().any(|&k| k != 0));
         if d.mode == PrimitiveMode::Triangles {
             // A list's triangles are its map's and masks' triples, walked as such
-            // (through `triangle_at`, the API benchmark's triangles, all dropped here,
-            // took 1.7x the instructions of `draw_shaded`'s walk of the triples).
+            // (through `assembly::triangle`, the API benchmark's triangles, all dropped
+            // here, took 1.7x the instructions of `draw_shaded`'s walk of the triples).
             let range = 3 * from..3 * to;
             let (Some(m), Some(k)) = (map.get(range.clone()), masks.get(range)) else {
                 continue;
@@ -199,7 +148,7 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             continue;
         }
         for i in from..to {
-            let (t, p) = triangle_at(how, i);
+            let (t, p, _) = assembly::triangle(d.mode, d.count, path, ds.flat, i);
             let (Some(&a), Some(&b), Some(&c), Some(&p)) =
                 (map.get(t[0]), map.get(t[1]), map.get(t[2]), map.get(p))
             else {
@@ -276,14 +225,13 @@ pub(super) fn trim(lists: &mut [Vec<Survivor>]) {
     }
 }
 
-/// Where sifted triangles go: the targets (interleaved bands of `band` rows) and what
-/// their placement needs.
+/// What placing sifted triangles needs: the draw state, the clip rectangle, and the
+/// height of the bands of rows the targets own in turn (`fragment::split_targets`).
 #[derive(Clone, Copy)]
-struct Destination<'d, 't, 'f> {
+struct Destination<'d> {
     ds: &'d DrawState,
     clip: PixelRect,
-    targets: &'t [Target<'f>],
-    band: i32,
+    band: usize,
 }
 
 /// Triangles inside the view volume waiting to be placed PLACE_LANES at a time.
@@ -313,12 +261,7 @@ impl Pending {
     /// Places the waiting triangles and pushes each that can write a pixel onto the
     /// list of every target that owns one of its rows.
     fn place(&mut self, to: &Destination, lists: &mut [Vec<Survivor>]) {
-        let Destination {
-            ds,
-            clip,
-            targets,
-            band,
-        } = *to;
+        let Destination { ds, clip, band } = *to;
         if self.count == 0 {
             return;
         }
@@ -341,34 +284,19 @@ impl Pending {
                 provoking: self.provoking[l],
                 kept: Some(kept),
             };
-            let [_, _, y0, y1] = kept.bounds;
-            if y1 - y0 < band {
-                // Rows in at most two bands: their owners (`fragment::owns_row`), without
-                // a division where the band and the target count are powers of two (two
-                // divisions a triangle were a tenth of this function's time).
-                let n = lists.len();
-                let owner = |y: i32| {
-                    let b = if band.count_ones() == 1 {
-                        (y >> band.trailing_zeros()) as usize
-                    } else {
-                        (y / band) as usize
-                    };
-                    if n.is_power_of_two() {
-                        b & (n - 1)
-                    } else {
-                        b % n
-                    }
-                };
-                let (first, last) = (owner(y0), owner(y1));
-                lists[first].push(s);
-                if last != first {
-                    lists[last].push(s);
-                }
-                continue;
-            }
-            for (list, target) in lists.iter_mut().zip(targets) {
-                if target.owns_any_row(y0.into(), y1.into()) {
+            // The owners of its rows (`fragment::owns_row`): of fewer bands than targets,
+            // each band's, else every target. (The box lies in the clip rectangle: its
+            // rows are not negative.)
+            let [_, _, y0, y1] = kept.bounds.map(|v| v.max(0) as usize);
+            let (b0, b1) = (band_index(y0, band), band_index(y1, band));
+            let n = lists.len();
+            if b1 - b0 + 1 >= n {
+                for list in lists.iter_mut() {
                     list.push(s);
+                }
+            } else {
+                for b in b0..=b1 {
+                    lists[band_owner(b, n)].push(s);
                 }
             }
         }

@@ -45,10 +45,14 @@ pub mod slots {
 /// A vertex after vertex processing: clip coordinates, the clip test's outcome, and
 /// window coordinates with the attributes.
 ///
-/// Laid out (repr(C), aligned to 32 bytes: 160 bytes where it was 140) so that what
-/// rasterizing reads of it first, the window position and the front colour, is its
-/// first 32 bytes, always within one cache line, the one the sift's draw asks for ahead
-/// (it straddled two half the time; sphere_strip_1 took 0.93 of the time).
+/// Its window position snapped to the rasterizer's fixed point is not here but in the
+/// compact array beside the shaded vertices (`finish`'s `snapped`): snapped once per
+/// vertex rather than in each triangle that shares it, and read there by every triangle.
+///
+/// Laid out (repr(C), aligned to 32 bytes: 128 bytes) so that what rasterizing reads of
+/// it first, the window position and the front colour, is its first 32 bytes, always
+/// within one cache line, the one the sift's draw asks for ahead (it straddled two half
+/// the time; sphere_strip_1 took 0.93 of the time).
 #[derive(Clone, Copy, Debug, Default)]
 #[repr(C, align(32))]
 pub struct ShadedVertex {
@@ -60,11 +64,10 @@ pub struct ShadedVertex {
     pub clip_mask: u16,
     /// The distances to the enabled user clip planes (bit 6 + i of the mask).
     pub user: [f32; 6],
-    /// The window position snapped to the rasterizer's fixed point (`triangle::fixed`),
-    /// when `clip_mask` is 0 and it can be rasterized: snapped once per vertex rather
-    /// than in each of the triangles that share it (and on each thread that places them).
-    pub fixed: Option<[i32; 2]>,
 }
+
+// The layout described above: one 32-byte-aligned block of four 32-byte pieces.
+const _: () = assert!(std::mem::size_of::<ShadedVertex>() == 128);
 
 /// `m · v` as Mesa's vertex program computes it on llvmpipe: column 0 times x, then for
 /// each further column a multiply and a separate add.
@@ -254,20 +257,20 @@ fn finish<F: FusedMulAdd>(
     out.user = user;
     if clip_mask == 0 {
         out.win = ds.viewport.to_window_with::<F>(&clip, *attr);
-        out.fixed = super::raster::triangle::fixed(&out.win);
+        *snapped = super::raster::triangle::fixed(&out.win).unwrap_or(NOT_SNAPPED);
     } else {
         out.win = WinVertex {
             attr: *attr,
             ..WinVertex::default()
         };
-        out.fixed = None;
+        *snapped = NOT_SNAPPED;
     }
-    *snapped = out.fixed.unwrap_or(NOT_SNAPPED);
 }
 
 /// What the compact array of snapped positions beside the shaded vertices holds for a
-/// vertex whose `fixed` is None (outside the view volume, or not rasterizable): a pair
-/// `triangle::fixed` never gives (its coordinates are below 2^29 in magnitude).
+/// vertex that has none (outside the view volume, or not rasterizable: `triangle::fixed`
+/// gives None): a pair `triangle::fixed` never gives (its coordinates are below 2^29 in
+/// magnitude).
 pub const NOT_SNAPPED: [i32; 2] = [i32::MIN, i32::MIN];
 
 /// A run of a batch's vertices to shade, and what shading them needs of the batch.

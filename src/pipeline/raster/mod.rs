@@ -247,13 +247,20 @@ fn tiny_mask<const N: usize>(edges: &[Edge; N], x0: i64, y0: i64, w: i64, h: i64
         inside[2] &= f + sy > 0;
         inside[3] &= f - sx + sy > 0;
     }
-    let [a, b, c, d] = inside.map(u32::from);
-    Some(match (w, h) {
+    Some(box_mask(w, h, inside.map(u32::from)))
+}
+
+/// The mask of a box of w x h pixels, at most 2 x 2 (bit `row · w + column`), from
+/// whether each of its four centres (0, 0), (1, 0), (0, 1), (1, 1) is covered (1 or 0;
+/// those outside the box are ignored).
+#[inline(always)]
+pub fn box_mask(w: i64, h: i64, [a, b, c, d]: [u32; 4]) -> u32 {
+    match (w, h) {
         (1, 1) => a,
         (2, 1) => a | b << 1,
         (1, 2) => a | c << 1,
         _ => a | b << 1 | c << 2 | d << 3,
-    })
+    }
 }
 
 /// The run of the current row inside every edge (empty when lo > hi), within columns

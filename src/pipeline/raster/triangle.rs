@@ -13,7 +13,7 @@
 //! correct: the planes hold c/w, and the colour is (c/w)·(1/(1/w)), with the reciprocal a
 //! true division. Depth is a plane of window z, evaluated the same way.
 
-use super::{Edge, MAX_COORD, Spans, centres};
+use super::{Edge, MAX_COORD, Spans, box_mask, centres};
 use crate::enums::{CullFaceMode, DepthFunc};
 use crate::framebuffer::PixelRect;
 use crate::pipeline::fragment::{PLAIN_DEPTH_MAX, Target, quantize_depth, unorm8x4};
@@ -439,8 +439,8 @@ impl Covered {
 pub struct Kept {
     /// The pixel box, x0, x1, y0, y1 (inclusive).
     pub bounds: [i32; 4],
-    mask: u32,
-    has_mask: bool,
+    /// A small box's mask (`Spans::mask`).
+    mask: Option<u32>,
     front: bool,
     swap: bool,
 }
@@ -453,8 +453,7 @@ impl Covered {
         Kept {
             // (The box lies inside the clip rectangle, whose bounds are i32.)
             bounds: [x0 as i32, x1 as i32, y0 as i32, y1 as i32],
-            mask: self.spans.mask().unwrap_or(0),
-            has_mask: self.spans.mask().is_some(),
+            mask: self.spans.mask(),
             front: self.front,
             swap: self.swap,
         }
@@ -478,7 +477,7 @@ impl Covered {
                 Edge::new(x[2], y[2], x[0], y[0]),
             ],
             (x0, x1, y0, y1),
-            k.has_mask.then_some(k.mask),
+            k.mask,
         );
         Covered {
             front: k.front,
@@ -627,15 +626,7 @@ fn place_lanes_with(
             *out = LanePlace::Scalar;
             continue;
         }
-        let bit = |k: usize| (c.covered[k] >> l) & 1;
-        let (a, b, cc, d) = (bit(0), bit(1), bit(2), bit(3));
-        // Bit row · w + column.
-        let mask = match (w, h) {
-            (1, 1) => a,
-            (2, 1) => a | b << 1,
-            (1, 2) => a | cc << 1,
-            _ => a | b << 1 | cc << 2 | d << 3,
-        };
+        let mask = box_mask(w.into(), h.into(), c.covered.map(|k| (k >> l) & 1));
         *out = LanePlace::Tiny {
             ccw: (c.ccw >> l) & 1 != 0,
             bounds: [bx0[l], bx1[l], by0[l], by1[l]],
@@ -766,8 +757,7 @@ impl Kept {
         let (front, visible) = faces.classify(ccw);
         (visible && mask != 0).then_some(Kept {
             bounds,
-            mask,
-            has_mask: true,
+            mask: Some(mask),
             front,
             swap: !ccw,
         })
@@ -1263,8 +1253,8 @@ mod tests {
                         assert_eq!(got.is_some(), expected.is_some(), "round {round} lane {l}");
                         if let (Some(g), Some(e)) = (got, expected) {
                             assert_eq!(
-                                (g.bounds, g.mask, g.has_mask, g.front, g.swap),
-                                (e.bounds, e.mask, e.has_mask, e.front, e.swap),
+                                (g.bounds, g.mask, g.front, g.swap),
+                                (e.bounds, e.mask, e.front, e.swap),
                                 "round {round} lane {l}"
                             );
                         }
