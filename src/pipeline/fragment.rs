@@ -296,6 +296,8 @@ pub struct Target<'a> {
     owned: Vec<u64>,
     first_row: usize,
     height: i32,
+    /// The framebuffer's width: every row's length in pixels.
+    width: usize,
     /// Whether it owns every row of the framebuffer (`Target::new`).
     whole: bool,
     /// The fragment operations.
@@ -358,6 +360,7 @@ pub fn split_targets<'a>(
             owned: Vec::new(),
             first_row: 0,
             height,
+            width: fb.width() as usize,
             whole: count == 1,
             state: *state,
         })
@@ -384,7 +387,7 @@ pub fn band_targets<'a>(
     state: &FragmentState,
     band: usize,
 ) -> Vec<Target<'a>> {
-    let height = fb.height();
+    let (width, height) = (fb.width() as usize, fb.height());
     let mut targets: Vec<Target<'a>> = Vec::new();
     if fb.width() == 0 || band == 0 {
         return targets;
@@ -401,6 +404,7 @@ pub fn band_targets<'a>(
                 first_row: row,
                 whole: false,
                 height,
+                width,
                 state,
             });
         }
@@ -427,6 +431,12 @@ impl<'a> Target<'a> {
     #[inline]
     pub fn height(&self) -> i32 {
         self.height
+    }
+
+    /// The framebuffer's width in pixels.
+    #[inline]
+    pub fn width(&self) -> usize {
+        self.width
     }
 
     /// The rectangle fragments may land in.
@@ -504,6 +514,14 @@ impl<'r> RowMut<'r> {
         let depth = self.depth.get_mut(x0..=x1)?;
         let color = self.color.get_mut(x0..=x1)?;
         Some((depth, color))
+    }
+
+    /// The row's whole depth and colour planes, for a kernel that reads and writes
+    /// columns beside its span unchanged (`triangle::plain_spans_avx2`); as `plain`, for
+    /// a `FragmentState::plain_depth` state only.
+    #[inline(always)]
+    pub fn plain_row(self) -> (&'r mut [u32], &'r mut [[u8; 4]]) {
+        (self.depth, self.color)
     }
 }
 

@@ -65,7 +65,7 @@ impl FloatPlane {
 }
 
 /// The window z of a triangle's fragments: its plane plus the polygon offset.
-struct DepthPlane {
+pub struct DepthPlane {
     plane: FloatPlane,
     offset: f32,
 }
@@ -247,7 +247,7 @@ fn channels_at<F: FusedMulAdd>(p: &[FloatPlane], fx: f32, fy: f32, oow: f32) -> 
 }
 
 /// A smooth triangle's colour: the planes of 1/w and of the colour channels over w.
-struct SmoothColor {
+pub struct SmoothColor {
     q: FloatPlane,
     prim: [FloatPlane; 4],
     sec: Option<[FloatPlane; 4]>,
@@ -814,12 +814,13 @@ pub struct PlacedTriangle<'a, 's> {
 pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
     match NATIVE_FMA.get() {
         Some(native) => native(target, t),
-        None => draw_placed_with::<Emulated>(target, t),
+        None => draw_placed_with::<Emulated>(target, t, None),
     }
 }
 
 /// `draw_placed` for a CPU with fused multiply-add: the same code compiled with the
-/// instruction, whose result is the emulation's (`crate::pipeline::fma`).
+/// instruction, whose result is the emulation's (`crate::pipeline::fma`), and the
+/// smooth plain spans drawn by the installed kernel (`install_native_spans`), if any.
 ///
 /// # Safety
 /// Only on a CPU with FMA (running it elsewhere is undefined): `install_native_fma`'s
@@ -827,7 +828,7 @@ pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
 pub fn draw_placed_native(target: &mut Target, t: &PlacedTriangle) {
-    draw_placed_with::<Native>(target, t)
+    draw_placed_with::<Native>(target, t, NATIVE_SPANS.get().copied())
 }
 
 /// The signature of `draw_placed`.
@@ -845,9 +846,13 @@ pub fn install_native_fma(f: DrawPlaced) {
 
 /// The rasterizer of `draw_placed`, with `F`'s fused multiply-add in the per-pixel
 /// evaluation of the planes (inlined whole, so that a caller compiled for FMA has it
-/// in every loop).
+/// in every loop), and `kernel` for a smooth triangle's plain spans when given.
 #[inline(always)]
-fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
+fn draw_placed_with<F: FusedMulAdd>(
+    target: &mut Target,
+    t: &PlacedTriangle,
+    kernel: Option<PlainSpansFn>,
+) {
     let &PlacedTriangle {
         v,
         covered,
@@ -902,7 +907,14 @@ fn draw_placed_with<F: FusedMulAdd>(target: &mut Target, t: &PlacedTriangle) {
             } else {
                 // The common state gets a loop without its per-fragment questions (the
                 // lecture scene's fragments took ~100 instructions each before).
-                match target.state.plain_depth() {
+                let plain = target.state.plain_depth();
+                if let (Some(kernel), Some(f @ (DepthFunc::Less | DepthFunc::Lequal))) =
+                    (kernel, plain)
+                {
+                    kernel(target, spans, &z, &smooth, f == DepthFunc::Lequal);
+                    return;
+                }
+                match plain {
                     Some(DepthFunc::Less) => {
                         plain_spans::<F>(target, spans, &z, |q, d| q < d, |x, y| color_at(x, y).0);
                         return;
@@ -996,6 +1008,214 @@ fn plain_spans<F: FusedMulAdd>(
     });
 }
 
+/// The signature of `plain_spans_avx2`: a smooth triangle's spans under a
+/// `FragmentState::plain_depth` state whose comparison is GL_LESS, or GL_LEQUAL if the
+/// last argument is true.
+pub type PlainSpansFn = for<'t, 'f, 's, 'z, 'c> fn(
+    &'t mut Target<'f>,
+    &'s Spans<3>,
+    &'z DepthPlane,
+    &'c SmoothColor,
+    bool,
+);
+
+/// The kernel `draw_placed` draws smooth plain spans with, once installed.
+static NATIVE_SPANS: std::sync::OnceLock<PlainSpansFn> = std::sync::OnceLock::new();
+
+/// Makes `draw_placed` draw the spans of a smooth triangle under a GL_LESS or GL_LEQUAL
+/// `plain_depth` state with `f`, which writes what `plain_spans` would (the C boundary
+/// installs `plain_spans_avx2` where the CPU has AVX2 and FMA). The first installation
+/// stays.
+pub fn install_native_spans(f: PlainSpansFn) {
+    let _ = NATIVE_SPANS.set(f);
+}
+
+/// `plain_spans` of a smooth colour, eight fragments of a row at a time in AVX2
+/// registers: each lane does the scalar code's operations in its order (the planes'
+/// fused multiply-adds, the true division for 1/w, the separate multiply and add of
+/// `unorm8`), so every lane's depth and colour are the scalar ones' bits. The depth
+/// is rounded by the CPU's conversion, to nearest even like `quantize_depth`'s double
+/// addition (z·(2^24 − 1) is below 2^24, an integer's exact neighbourhood in float).
+///
+/// Each group of eight columns is read whole and written back whole, the columns
+/// outside the triangle or failing the depth test with their own values: the rows are
+/// this thread's alone. A box at most eight pixels wide (most of a lecture mesh's
+/// triangles) is not walked span by span: each of its rows' coverage is the small box's
+/// mask, or the three edge functions at the eight centres in i64 lanes (`Edge::at`'s
+/// integers, so the same pixels). A row narrower than eight pixels takes the scalar
+/// loop.
+///
+/// # Safety
+/// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
+/// `install_native_spans`'s caller checks before it installs it.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+pub fn plain_spans_avx2(
+    target: &mut Target,
+    spans: &Spans<3>,
+    z: &DepthPlane,
+    smooth: &SmoothColor,
+    lequal: bool,
+) {
+    use std::arch::x86_64::*;
+    const L: usize = 8;
+    let splat = _mm256_set1_ps;
+    let lane_f = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    let (zero, one) = (_mm256_setzero_ps(), splat(1.0));
+    let plane = |p: &FloatPlane, fx: __m256, fy: __m256| {
+        _mm256_fmadd_ps(
+            splat(p.dady),
+            fy,
+            _mm256_fmadd_ps(splat(p.dadx), fx, splat(p.a0)),
+        )
+    };
+    // unorm8 of each lane: not above 0 (NaN included) is 0; the low byte of
+    // x·255 + 2^23.
+    let unorm = |c: __m256| {
+        let x = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(c, zero), _mm256_min_ps(c, one));
+        let v = _mm256_add_ps(_mm256_mul_ps(x, splat(255.0)), splat(8_388_608.0));
+        _mm256_and_si256(_mm256_castps_si256(v), _mm256_set1_epi32(0xff))
+    };
+    // The fragments of columns ws..ws + 8 of row py whose bit (column − ws) is set in
+    // `bits`.
+    let chunk = |d: &mut [u32; L], c: &mut [[u8; 4]; L], ws: usize, py: i64, bits: u32| {
+        let in_span = _mm256_cmpeq_epi32(
+            _mm256_and_si256(_mm256_set1_epi32(bits as i32), lane_bit),
+            lane_bit,
+        );
+        let fx = _mm256_add_ps(splat(ws as f32), lane_f);
+        let fy = splat(py as f32);
+        let zf = _mm256_add_ps(plane(&z.plane, fx, fy), splat(z.offset));
+        let zc = _mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_GT_OQ>(zf, zero),
+            _mm256_min_ps(zf, one),
+        );
+        let q = _mm256_cvtps_epi32(_mm256_mul_ps(zc, splat(PLAIN_DEPTH_MAX)));
+        // Both below 2^24: the signed comparison is the unsigned one.
+        let stored: __m256i = bytemuck::cast(*d);
+        let pass = if lequal {
+            _mm256_andnot_si256(_mm256_cmpgt_epi32(q, stored), in_span)
+        } else {
+            _mm256_and_si256(_mm256_cmpgt_epi32(stored, q), in_span)
+        };
+        if _mm256_testz_si256(pass, pass) != 0 {
+            return;
+        }
+        *d = bytemuck::cast(_mm256_blendv_epi8(stored, q, pass));
+        let oow = _mm256_div_ps(one, plane(&smooth.q, fx, fy));
+        let channel = |k: usize| {
+            let p = _mm256_mul_ps(plane(&smooth.prim[k], fx, fy), oow);
+            match &smooth.sec {
+                Some(sec) => _mm256_add_ps(p, _mm256_mul_ps(plane(&sec[k], fx, fy), oow)),
+                None => p,
+            }
+        };
+        let rgba = _mm256_or_si256(
+            _mm256_or_si256(unorm(channel(0)), _mm256_slli_epi32::<8>(unorm(channel(1)))),
+            _mm256_or_si256(
+                _mm256_slli_epi32::<16>(unorm(channel(2))),
+                _mm256_slli_epi32::<24>(unorm(channel(3))),
+            ),
+        );
+        let old: __m256i = bytemuck::cast(*c);
+        *c = bytemuck::cast(_mm256_blendv_epi8(old, rgba, pass));
+    };
+    // Row py's columns ws..ws + 8, when it is this target's and holds them.
+    type Group<'g> = (&'g mut [u32; L], &'g mut [[u8; 4]; L]);
+    fn group<'g>(target: &'g mut Target, py: i64, ws: usize) -> Option<Group<'g>> {
+        let (depth, color) = target.row(py)?.plain_row();
+        let d = depth.get_mut(ws..ws + L)?.try_into().ok()?;
+        let c = color.get_mut(ws..ws + L)?.try_into().ok()?;
+        Some((d, c))
+    }
+    let width = target.width();
+    let (bx0, bx1, by0, by1) = spans.bounds;
+    let (Ok(x0), Ok(x1)) = (usize::try_from(bx0), usize::try_from(bx1)) else {
+        return;
+    };
+    if width < L || x1 >= width {
+        plain_spans::<Native>(
+            target,
+            spans,
+            z,
+            |q, d| q < d || (lequal && q == d),
+            |x, y| smooth.at::<Native>(x, y).0,
+        );
+        return;
+    }
+    if x1 - x0 < L {
+        // One group of columns holds the box: its first column at bit `shift`.
+        let ws = x0.min(width - L);
+        let shift = x0 - ws;
+        let w = x1 - x0 + 1;
+        let box_bits = ((1u32 << w) - 1) << shift;
+        match spans.mask {
+            Some(mut mask) => {
+                for py in by0..=by1 {
+                    let bits = (mask << shift) & box_bits;
+                    mask >>= w;
+                    if bits != 0
+                        && let Some((d, c)) = group(target, py, ws)
+                    {
+                        chunk(d, c, ws, py, bits);
+                    }
+                }
+            }
+            None => {
+                // Each edge's function at the group's eight centres of the box's first
+                // row, stepped a row at a time.
+                let mut rows = [(_mm256_setzero_si256(), _mm256_setzero_si256()); 3];
+                let mut steps = [_mm256_setzero_si256(); 3];
+                for ((row, step), e) in rows.iter_mut().zip(&mut steps).zip(&spans.edges) {
+                    let f = e.at(ws as i64, by0);
+                    let sx = 256 * e.dcdx;
+                    *row = (
+                        _mm256_setr_epi64x(f, f - sx, f - 2 * sx, f - 3 * sx),
+                        _mm256_setr_epi64x(f - 4 * sx, f - 5 * sx, f - 6 * sx, f - 7 * sx),
+                    );
+                    *step = _mm256_set1_epi64x(256 * e.dcdy);
+                }
+                let zero = _mm256_setzero_si256();
+                for py in by0..=by1 {
+                    let (mut lo, mut hi) = (_mm256_set1_epi64x(-1), _mm256_set1_epi64x(-1));
+                    for (row, step) in rows.iter_mut().zip(&steps) {
+                        lo = _mm256_and_si256(lo, _mm256_cmpgt_epi64(row.0, zero));
+                        hi = _mm256_and_si256(hi, _mm256_cmpgt_epi64(row.1, zero));
+                        row.0 = _mm256_add_epi64(row.0, *step);
+                        row.1 = _mm256_add_epi64(row.1, *step);
+                    }
+                    let covered = _mm256_movemask_pd(_mm256_castsi256_pd(lo)) as u32
+                        | (_mm256_movemask_pd(_mm256_castsi256_pd(hi)) as u32) << 4;
+                    let bits = covered & box_bits;
+                    if bits != 0
+                        && let Some((d, c)) = group(target, py, ws)
+                    {
+                        chunk(d, c, ws, py, bits);
+                    }
+                }
+            }
+        }
+        return;
+    }
+    spans.for_each(|py, lo, hi| {
+        let (Ok(lo), Ok(hi)) = (usize::try_from(lo), usize::try_from(hi)) else {
+            return;
+        };
+        let mut x = lo;
+        while x <= hi {
+            // Columns ws..ws + 8, of which x..=hi are the span's.
+            let ws = x.min(width - L);
+            let bits = ((1u32 << (hi + 1 - ws).min(L)) - 1) & !((1u32 << (x - ws)) - 1);
+            x = ws + L;
+            match group(target, py, ws) {
+                Some((d, c)) => chunk(d, c, ws, py, bits),
+                None => return,
+            }
+        }
+    });
+}
+
 /// A triangle whose fragments' colours are computed in float and converted last: with
 /// fog (fogged at the interpolated eye-space z) or per-fragment (Phong) shading.
 fn float_color_triangle(
@@ -1044,7 +1264,7 @@ fn float_color_triangle(
 mod tests {
     use super::*;
     use crate::framebuffer::Framebuffer;
-    use crate::pipeline::fragment::{FragmentState, unorm8};
+    use crate::pipeline::fragment::{FragmentState, split_targets, unorm8};
 
     const FACES: Faces = Faces {
         cull: None,
@@ -1180,6 +1400,96 @@ mod tests {
         let px = fb.color()[1];
         assert_eq!(px[0], unorm8(1.5 / 4.0));
         assert_eq!(px[1], unorm8(0.5 / 4.0));
+    }
+
+    /// The AVX2 span kernel (`plain_spans_avx2`, in `draw_placed` once installed) draws
+    /// the scalar loop's pixels: the same colour and depth bits, over random smooth
+    /// triangles from a pixel to the whole buffer (small boxes with their mask, narrow
+    /// ones with lane coverage, wide ones walked, at the right edge), GL_LESS and
+    /// GL_LEQUAL, with and without a secondary colour and a polygon offset, colours and
+    /// depths beyond [0, 1], into one target or two of interleaved rows, and into a
+    /// buffer narrower than eight pixels (the scalar fallback). On a CPU without AVX2 and
+    /// FMA nothing is installed and the scalar loop is compared with itself.
+    #[test]
+    fn span_kernel_draws_the_scalar_pixels() {
+        crate::ffi::use_cpu_features();
+        let mut r = crate::pipeline::TestRng(0x5BA4_C0DE);
+        let (mut masked, mut narrow, mut wide) = (0, 0, 0);
+        for (w, h) in [(40, 30), (6, 12)] {
+            for round in 0..300 {
+                let lequal = round % 2 == 1;
+                let mut fbs = [(); 2].map(|_| Framebuffer::new(w, h, 24).unwrap());
+                let mut state = fragment_state(&fbs[0]);
+                state.depth_func = Some(if lequal {
+                    DepthFunc::Lequal
+                } else {
+                    DepthFunc::Less
+                });
+                let fill = r.below(1 << 24) as u32;
+                for fb in &mut fbs {
+                    fb.clear_depth(fb.bounds(), fill);
+                }
+                let secondary = (round % 3 == 0).then_some(4);
+                let shading = Shading::Smooth {
+                    primary: 0,
+                    secondary,
+                };
+                let offset = PolygonOffset {
+                    factor: 1.5,
+                    units: 2.0 / 16777215.0,
+                };
+                let offset = (round % 5 == 0).then_some(&offset);
+                let [reference, kernel] = &mut fbs;
+                let mut whole = Target::new(reference, &state);
+                let mut split = split_targets(kernel, &state, 1 + round % 2, 2);
+                for _ in 0..40 {
+                    let spread = [2.0, 7.0, 40.0][r.below(3) as usize];
+                    let (cx, cy) = (r.f(-2.0, w as f32 + 2.0), r.f(-2.0, h as f32 + 2.0));
+                    let v: [WinVertex; 3] = std::array::from_fn(|_| {
+                        let mut v = vertex(
+                            cx + r.f(-spread, spread),
+                            cy + r.f(-spread * 2.0, spread * 2.0),
+                        );
+                        v.z = r.f(-0.1, 1.1);
+                        v.inv_w = r.f(0.25, 2.0);
+                        for a in &mut v.attr[..8] {
+                            *a = r.f(-0.2, 1.2);
+                        }
+                        v
+                    });
+                    let v = [&v[0], &v[1], &v[2]];
+                    let (Some(placed), faces) = (Placed::new(&whole, v), &FACES) else {
+                        continue;
+                    };
+                    let Some(covered) = Covered::new(&placed, faces) else {
+                        continue;
+                    };
+                    let (x0, x1, _, _) = covered.spans.bounds;
+                    match (covered.spans.mask, x1 - x0 < 8) {
+                        (Some(_), _) => masked += 1,
+                        (None, true) => narrow += 1,
+                        (None, false) => wide += 1,
+                    }
+                    let t = PlacedTriangle {
+                        v,
+                        covered: &covered,
+                        shading: [&shading, &shading],
+                        offset,
+                    };
+                    draw_placed_with::<Emulated>(&mut whole, &t, None);
+                    for target in &mut split {
+                        draw_placed(target, &t);
+                    }
+                }
+                drop((whole, split));
+                assert_eq!(reference.color(), kernel.color(), "{w}x{h} round {round}");
+                assert_eq!(reference.depth(), kernel.depth(), "{w}x{h} round {round}");
+            }
+        }
+        assert!(
+            masked > 1000 && narrow > 1000 && wide > 1000,
+            "{masked} {narrow} {wide}"
+        );
     }
 
     /// `place_lanes` (the portable kernel, and the AVX2 one where the CPU has it) finds
