@@ -94,12 +94,10 @@ pub(crate) fn use_cpu_features() {
                 // feature `place_lanes_native` is compiled for.
                 unsafe { crate::pipeline::raster::triangle::place_lanes_native(clip, p) }
             });
-            crate::pipeline::raster::triangle::install_native_spans(|t, spans, z, c, lequal| {
+            crate::pipeline::raster::triangle::install_native_spans(|target, spans, t| {
                 // SAFETY: installed only once the CPU was found to have AVX2 and FMA,
-                // the features `plain_spans_avx2` is compiled for.
-                unsafe {
-                    crate::pipeline::raster::triangle::plain_spans_avx2(t, spans, z, c, lequal)
-                }
+                // the features `smooth_plain_avx2` is compiled for.
+                unsafe { crate::pipeline::raster::triangle::smooth_plain_avx2(target, spans, t) }
             });
             crate::pipeline::transform::install_native_avx2(|ds, run, out, map, masks, cache| {
                 // SAFETY: installed only once the CPU was found to have AVX2 and FMA,

@@ -517,7 +517,7 @@ impl<'r> RowMut<'r> {
     }
 
     /// The row's whole depth and colour planes, for a kernel that reads and writes
-    /// columns beside its span unchanged (`triangle::plain_spans_avx2`); as `plain`, for
+    /// columns beside its span unchanged (`triangle::smooth_plain_avx2`); as `plain`, for
     /// a `FragmentState::plain_depth` state only.
     #[inline(always)]
     pub fn plain_row(self) -> (&'r mut [u32], &'r mut [[u8; 4]]) {

@@ -851,7 +851,7 @@ pub fn install_native_fma(f: DrawPlaced) {
 fn draw_placed_with<F: FusedMulAdd>(
     target: &mut Target,
     t: &PlacedTriangle,
-    kernel: Option<PlainSpansFn>,
+    kernel: Option<SmoothPlainFn>,
 ) {
     let &PlacedTriangle {
         v,
@@ -864,14 +864,33 @@ fn draw_placed_with<F: FusedMulAdd>(
     if *swap {
         v.swap(0, 1);
     }
+    let shading = shading[if *front { 0 } else { 1 }];
+    let zoffset = offset.map_or(0.0, |o| fill_offset(v, o));
+    // A triangle of a pixel or two (a fine mesh's) is cheaper in the scalar code: the
+    // kernel's setup and its group of eight cost more than the pixel (sphere_strip_1
+    // took 1.23x the instructions of its drawing through the kernel).
+    if let (Some(kernel), &Shading::Smooth { primary, secondary }, None) =
+        (kernel, shading, &target.state.fog)
+        && spans.mask().is_none_or(|m| m.count_ones() > 2)
+        && let Some(f @ (DepthFunc::Less | DepthFunc::Lequal)) = target.state.plain_depth()
+    {
+        let t = SmoothTriangle {
+            v,
+            z_offset: zoffset,
+            primary,
+            secondary,
+            lequal: f == DepthFunc::Lequal,
+        };
+        if kernel(target, spans, &t) {
+            return;
+        }
+    }
     let setup = PlaneSetup::new(v);
     let z_plane = setup.plane([v[0].z, v[1].z, v[2].z]);
-    let zoffset = offset.map_or(0.0, |o| fill_offset(v, o));
     let z = DepthPlane {
         plane: z_plane,
         offset: zoffset,
     };
-    let shading = shading[if *front { 0 } else { 1 }];
     let w = [v[0].inv_w, v[1].inv_w, v[2].inv_w];
     // A plane with zero slopes evaluates to its a0 exactly at every pixel
     // (fma(0, y, fma(0, x, a0)) = a0), so constant depth and colour are computed once.
@@ -907,14 +926,7 @@ fn draw_placed_with<F: FusedMulAdd>(
             } else {
                 // The common state gets a loop without its per-fragment questions (the
                 // lecture scene's fragments took ~100 instructions each before).
-                let plain = target.state.plain_depth();
-                if let (Some(kernel), Some(f @ (DepthFunc::Less | DepthFunc::Lequal))) =
-                    (kernel, plain)
-                {
-                    kernel(target, spans, &z, &smooth, f == DepthFunc::Lequal);
-                    return;
-                }
-                match plain {
+                match target.state.plain_depth() {
                     Some(DepthFunc::Less) => {
                         plain_spans::<F>(target, spans, &z, |q, d| q < d, |x, y| color_at(x, y).0);
                         return;
@@ -1008,118 +1020,190 @@ fn plain_spans<F: FusedMulAdd>(
     });
 }
 
-/// The signature of `plain_spans_avx2`: a smooth triangle's spans under a
-/// `FragmentState::plain_depth` state whose comparison is GL_LESS, or GL_LEQUAL if the
-/// last argument is true.
-pub type PlainSpansFn = for<'t, 'f, 's, 'z, 'c> fn(
-    &'t mut Target<'f>,
-    &'s Spans<3>,
-    &'z DepthPlane,
-    &'c SmoothColor,
-    bool,
-);
+/// A smooth triangle under a `FragmentState::plain_depth` state whose comparison is
+/// GL_LESS or GL_LEQUAL, without fog: what `smooth_plain_avx2` draws.
+pub struct SmoothTriangle<'a> {
+    /// The window vertices, in the order of the plane setup (swapped already).
+    pub v: [&'a WinVertex; 3],
+    /// The polygon offset added to every fragment's z.
+    pub z_offset: f32,
+    /// The first attribute slot of the primary colour.
+    pub primary: usize,
+    /// The first slot of the secondary colour, if summed in.
+    pub secondary: Option<usize>,
+    /// The comparison is GL_LEQUAL (else GL_LESS).
+    pub lequal: bool,
+}
 
-/// The kernel `draw_placed` draws smooth plain spans with, once installed.
-static NATIVE_SPANS: std::sync::OnceLock<PlainSpansFn> = std::sync::OnceLock::new();
+/// The signature of `smooth_plain_avx2`.
+pub type SmoothPlainFn =
+    for<'t, 'f, 's, 'r, 'a> fn(&'t mut Target<'f>, &'s Spans<3>, &'r SmoothTriangle<'a>) -> bool;
 
-/// Makes `draw_placed` draw the spans of a smooth triangle under a GL_LESS or GL_LEQUAL
-/// `plain_depth` state with `f`, which writes what `plain_spans` would (the C boundary
-/// installs `plain_spans_avx2` where the CPU has AVX2 and FMA). The first installation
-/// stays.
-pub fn install_native_spans(f: PlainSpansFn) {
+/// The kernel `draw_placed` draws smooth plain triangles with, once installed.
+static NATIVE_SPANS: std::sync::OnceLock<SmoothPlainFn> = std::sync::OnceLock::new();
+
+/// Makes `draw_placed` draw a `SmoothTriangle` with `f`, which writes what the scalar
+/// path would, or returns false having drawn nothing (the C boundary installs
+/// `smooth_plain_avx2` where the CPU has AVX2 and FMA). The first installation stays.
+pub fn install_native_spans(f: SmoothPlainFn) {
     let _ = NATIVE_SPANS.set(f);
 }
 
-/// `plain_spans` of a smooth colour, eight fragments of a row at a time in AVX2
-/// registers: each lane does the scalar code's operations in its order (the planes'
-/// fused multiply-adds, the true division for 1/w, the separate multiply and add of
-/// `unorm8`), so every lane's depth and colour are the scalar ones' bits. The depth
-/// is rounded by the CPU's conversion, to nearest even like `quantize_depth`'s double
-/// addition (z·(2^24 − 1) is below 2^24, an integer's exact neighbourhood in float).
+/// Draws a `SmoothTriangle` with AVX2 registers, or returns false, drawing nothing,
+/// when its colour is constant (the scalar path fills those).
 ///
-/// Each group of eight columns is read whole and written back whole, the columns
-/// outside the triangle or failing the depth test with their own values: the rows are
-/// this thread's alone. A box at most eight pixels wide (most of a lecture mesh's
-/// triangles) is not walked span by span: each of its rows' coverage is the small box's
-/// mask, or the three edge functions at the eight centres in i64 lanes (`Edge::at`'s
-/// integers, so the same pixels). A row narrower than eight pixels takes the scalar
-/// loop.
+/// - The planes of z, 1/w and the colour channels over w are set up side by side in
+///   lanes, each lane with `PlaneSetup::plane`'s operations in its order, unfused.
+/// - Fragments are done eight columns of a row at a time, each lane with the scalar
+///   code's operations in its order (the planes' fused multiply-adds, the true division
+///   for 1/w, `unorm8`'s separate multiply and add), so every lane's depth and colour
+///   are the scalar ones' bits. The depth is rounded by the CPU's conversion, to
+///   nearest even like `quantize_depth`'s double addition (z·(2^24 − 1) is below 2^24).
+/// - Each group of eight columns is read whole and written back whole, the columns
+///   outside the triangle or failing the depth test with their own values: the rows are
+///   this thread's alone.
+/// - A box at most eight pixels wide (most of a lecture mesh's triangles) is not walked
+///   span by span: each row's coverage is the small box's mask, or the three edge
+///   functions at the group's eight centres in i64 lanes (`Edge::at`'s integers, so the
+///   same pixels).
+/// - A framebuffer narrower than eight pixels takes the scalar loop.
 ///
 /// # Safety
 /// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
 /// `install_native_spans`'s caller checks before it installs it.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-pub fn plain_spans_avx2(
-    target: &mut Target,
-    spans: &Spans<3>,
-    z: &DepthPlane,
-    smooth: &SmoothColor,
-    lequal: bool,
-) {
+pub fn smooth_plain_avx2(target: &mut Target, spans: &Spans<3>, t: &SmoothTriangle) -> bool {
     use std::arch::x86_64::*;
     const L: usize = 8;
-    let splat = _mm256_set1_ps;
+    let v = t.v;
+    // The planes: lanes 0-3 of `c` the primary colour's channels over w, 4-7 the
+    // secondary's (zero without one); lanes 0 and 1 of `zq` z and 1/w.
+    let setup = PlaneSetup::new(v);
+    // (Written out: closures and array maps here were called, not inlined.)
+    let (p, sec) = (
+        t.primary.min(MAX_ATTRS - 4),
+        t.secondary.map(|s| s.min(MAX_ATTRS - 4)),
+    );
+    let mut c = [_mm256_setzero_ps(); 3];
+    let mut zq = [_mm_setzero_ps(); 3];
+    for k in 0..3 {
+        let (a, w) = (&v[k].attr, _mm_set1_ps(v[k].inv_w));
+        let prim = _mm_mul_ps(_mm_setr_ps(a[p], a[p + 1], a[p + 2], a[p + 3]), w);
+        let second = match sec {
+            Some(s) => _mm_mul_ps(_mm_setr_ps(a[s], a[s + 1], a[s + 2], a[s + 3]), w),
+            None => _mm_setzero_ps(),
+        };
+        c[k] = _mm256_set_m128(second, prim);
+        zq[k] = _mm_setr_ps(v[k].z, v[k].inv_w, 0.0, 0.0);
+    }
+    let s = |x: f32| _mm256_set1_ps(x);
+    let (dc01, dc20) = (_mm256_sub_ps(c[0], c[1]), _mm256_sub_ps(c[2], c[0]));
+    let c_dx = _mm256_sub_ps(
+        _mm256_mul_ps(dc01, s(setup.dy20o)),
+        _mm256_mul_ps(dc20, s(setup.dy01o)),
+    );
+    let c_dy = _mm256_sub_ps(
+        _mm256_mul_ps(dc20, s(setup.dx01o)),
+        _mm256_mul_ps(dc01, s(setup.dx20o)),
+    );
+    let c_a0 = _mm256_sub_ps(
+        c[0],
+        _mm256_add_ps(
+            _mm256_mul_ps(c_dx, s(setup.x0c)),
+            _mm256_mul_ps(c_dy, s(setup.y0c)),
+        ),
+    );
+    let s4 = |x: f32| _mm_set1_ps(x);
+    let (dz01, dz20) = (_mm_sub_ps(zq[0], zq[1]), _mm_sub_ps(zq[2], zq[0]));
+    let zq_dx = _mm_sub_ps(
+        _mm_mul_ps(dz01, s4(setup.dy20o)),
+        _mm_mul_ps(dz20, s4(setup.dy01o)),
+    );
+    let zq_dy = _mm_sub_ps(
+        _mm_mul_ps(dz20, s4(setup.dx01o)),
+        _mm_mul_ps(dz01, s4(setup.dx20o)),
+    );
+    let zq_a0 = _mm_sub_ps(
+        zq[0],
+        _mm_add_ps(
+            _mm_mul_ps(zq_dx, s4(setup.x0c)),
+            _mm_mul_ps(zq_dy, s4(setup.y0c)),
+        ),
+    );
+    // The colour is constant when 1/w's and every summed channel's slopes are zero.
+    let flat_c = _mm256_movemask_ps(_mm256_and_ps(
+        _mm256_cmp_ps::<_CMP_EQ_OQ>(c_dx, _mm256_setzero_ps()),
+        _mm256_cmp_ps::<_CMP_EQ_OQ>(c_dy, _mm256_setzero_ps()),
+    ));
+    let flat_q = _mm_movemask_ps(_mm_and_ps(
+        _mm_cmpeq_ps(zq_dx, _mm_setzero_ps()),
+        _mm_cmpeq_ps(zq_dy, _mm_setzero_ps()),
+    ));
+    let summed = if t.secondary.is_some() { 0xff } else { 0x0f };
+    if flat_q & 2 != 0 && flat_c & summed == summed {
+        return false;
+    }
+    let (a0, dx, dy): ([f32; 8], [f32; 8], [f32; 8]) = (
+        bytemuck::cast(c_a0),
+        bytemuck::cast(c_dx),
+        bytemuck::cast(c_dy),
+    );
+    let (za0, zdx, zdy): ([f32; 4], [f32; 4], [f32; 4]) = (
+        bytemuck::cast(zq_a0),
+        bytemuck::cast(zq_dx),
+        bytemuck::cast(zq_dy),
+    );
+    let plane = |k: usize| FloatPlane {
+        a0: a0[k],
+        dadx: dx[k],
+        dady: dy[k],
+    };
+    let z = DepthPlane {
+        plane: FloatPlane {
+            a0: za0[0],
+            dadx: zdx[0],
+            dady: zdy[0],
+        },
+        offset: t.z_offset,
+    };
+    let smooth = SmoothColor {
+        q: FloatPlane {
+            a0: za0[1],
+            dadx: zdx[1],
+            dady: zdy[1],
+        },
+        prim: [0, 1, 2, 3].map(plane),
+        sec: t.secondary.map(|_| [4, 5, 6, 7].map(plane)),
+    };
+    let lequal = t.lequal;
+    let width = target.width();
+    let (bx0, bx1, by0, by1) = spans.bounds;
+    let (Ok(x0), Ok(x1)) = (usize::try_from(bx0), usize::try_from(bx1)) else {
+        return true;
+    };
+    if width < L || x1 >= width {
+        plain_spans::<Native>(
+            target,
+            spans,
+            &z,
+            |q, d| q < d || (lequal && q == d),
+            |x, y| smooth.at::<Native>(x, y).0,
+        );
+        return true;
+    }
     let lane_f = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
     let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
-    let (zero, one) = (_mm256_setzero_ps(), splat(1.0));
-    let plane = |p: &FloatPlane, fx: __m256, fy: __m256| {
-        _mm256_fmadd_ps(
-            splat(p.dady),
-            fy,
-            _mm256_fmadd_ps(splat(p.dadx), fx, splat(p.a0)),
-        )
+    let (zero, one) = (_mm256_setzero_ps(), s(1.0));
+    let at = |p: &FloatPlane, fx: __m256, fy: __m256| {
+        _mm256_fmadd_ps(s(p.dady), fy, _mm256_fmadd_ps(s(p.dadx), fx, s(p.a0)))
     };
     // unorm8 of each lane: not above 0 (NaN included) is 0; the low byte of
     // x·255 + 2^23.
     let unorm = |c: __m256| {
         let x = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(c, zero), _mm256_min_ps(c, one));
-        let v = _mm256_add_ps(_mm256_mul_ps(x, splat(255.0)), splat(8_388_608.0));
+        let v = _mm256_add_ps(_mm256_mul_ps(x, s(255.0)), s(8_388_608.0));
         _mm256_and_si256(_mm256_castps_si256(v), _mm256_set1_epi32(0xff))
-    };
-    // The fragments of columns ws..ws + 8 of row py whose bit (column − ws) is set in
-    // `bits`.
-    let chunk = |d: &mut [u32; L], c: &mut [[u8; 4]; L], ws: usize, py: i64, bits: u32| {
-        let in_span = _mm256_cmpeq_epi32(
-            _mm256_and_si256(_mm256_set1_epi32(bits as i32), lane_bit),
-            lane_bit,
-        );
-        let fx = _mm256_add_ps(splat(ws as f32), lane_f);
-        let fy = splat(py as f32);
-        let zf = _mm256_add_ps(plane(&z.plane, fx, fy), splat(z.offset));
-        let zc = _mm256_and_ps(
-            _mm256_cmp_ps::<_CMP_GT_OQ>(zf, zero),
-            _mm256_min_ps(zf, one),
-        );
-        let q = _mm256_cvtps_epi32(_mm256_mul_ps(zc, splat(PLAIN_DEPTH_MAX)));
-        // Both below 2^24: the signed comparison is the unsigned one.
-        let stored: __m256i = bytemuck::cast(*d);
-        let pass = if lequal {
-            _mm256_andnot_si256(_mm256_cmpgt_epi32(q, stored), in_span)
-        } else {
-            _mm256_and_si256(_mm256_cmpgt_epi32(stored, q), in_span)
-        };
-        if _mm256_testz_si256(pass, pass) != 0 {
-            return;
-        }
-        *d = bytemuck::cast(_mm256_blendv_epi8(stored, q, pass));
-        let oow = _mm256_div_ps(one, plane(&smooth.q, fx, fy));
-        let channel = |k: usize| {
-            let p = _mm256_mul_ps(plane(&smooth.prim[k], fx, fy), oow);
-            match &smooth.sec {
-                Some(sec) => _mm256_add_ps(p, _mm256_mul_ps(plane(&sec[k], fx, fy), oow)),
-                None => p,
-            }
-        };
-        let rgba = _mm256_or_si256(
-            _mm256_or_si256(unorm(channel(0)), _mm256_slli_epi32::<8>(unorm(channel(1)))),
-            _mm256_or_si256(
-                _mm256_slli_epi32::<16>(unorm(channel(2))),
-                _mm256_slli_epi32::<24>(unorm(channel(3))),
-            ),
-        );
-        let old: __m256i = bytemuck::cast(*c);
-        *c = bytemuck::cast(_mm256_blendv_epi8(old, rgba, pass));
     };
     // Row py's columns ws..ws + 8, when it is this target's and holds them.
     type Group<'g> = (&'g mut [u32; L], &'g mut [[u8; 4]; L]);
@@ -1129,20 +1213,48 @@ pub fn plain_spans_avx2(
         let c = color.get_mut(ws..ws + L)?.try_into().ok()?;
         Some((d, c))
     }
-    let width = target.width();
-    let (bx0, bx1, by0, by1) = spans.bounds;
-    let (Ok(x0), Ok(x1)) = (usize::try_from(bx0), usize::try_from(bx1)) else {
-        return;
-    };
-    if width < L || x1 >= width {
-        plain_spans::<Native>(
-            target,
-            spans,
-            z,
-            |q, d| q < d || (lequal && q == d),
-            |x, y| smooth.at::<Native>(x, y).0,
-        );
-        return;
+    // The fragments of columns ws..ws + 8 of row py whose bit (column − ws) is set in
+    // `bits`. (A macro: as a closure called from three places it was not inlined.)
+    macro_rules! fragments {
+        ($d:expr, $c:expr, $ws:expr, $py:expr, $bits:expr) => {{
+            let (d, c): Group = ($d, $c);
+            let in_span = _mm256_cmpeq_epi32(
+                _mm256_and_si256(_mm256_set1_epi32($bits as i32), lane_bit),
+                lane_bit,
+            );
+            let fx = _mm256_add_ps(s($ws as f32), lane_f);
+            let fy = s($py as f32);
+            let zf = _mm256_add_ps(at(&z.plane, fx, fy), s(z.offset));
+            let zc = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(zf, zero), _mm256_min_ps(zf, one));
+            let q = _mm256_cvtps_epi32(_mm256_mul_ps(zc, s(PLAIN_DEPTH_MAX)));
+            // Both below 2^24: the signed comparison is the unsigned one.
+            let stored: __m256i = bytemuck::cast(*d);
+            let pass = if lequal {
+                _mm256_andnot_si256(_mm256_cmpgt_epi32(q, stored), in_span)
+            } else {
+                _mm256_and_si256(_mm256_cmpgt_epi32(stored, q), in_span)
+            };
+            if _mm256_testz_si256(pass, pass) == 0 {
+                *d = bytemuck::cast(_mm256_blendv_epi8(stored, q, pass));
+                let oow = _mm256_div_ps(one, at(&smooth.q, fx, fy));
+                let channel = |k: usize| {
+                    let p = _mm256_mul_ps(at(&smooth.prim[k], fx, fy), oow);
+                    match &smooth.sec {
+                        Some(sec) => _mm256_add_ps(p, _mm256_mul_ps(at(&sec[k], fx, fy), oow)),
+                        None => p,
+                    }
+                };
+                let rgba = _mm256_or_si256(
+                    _mm256_or_si256(unorm(channel(0)), _mm256_slli_epi32::<8>(unorm(channel(1)))),
+                    _mm256_or_si256(
+                        _mm256_slli_epi32::<16>(unorm(channel(2))),
+                        _mm256_slli_epi32::<24>(unorm(channel(3))),
+                    ),
+                );
+                let old: __m256i = bytemuck::cast(*c);
+                *c = bytemuck::cast(_mm256_blendv_epi8(old, rgba, pass));
+            }
+        }};
     }
     if x1 - x0 < L {
         // One group of columns holds the box: its first column at bit `shift`.
@@ -1150,34 +1262,31 @@ pub fn plain_spans_avx2(
         let shift = x0 - ws;
         let w = x1 - x0 + 1;
         let box_bits = ((1u32 << w) - 1) << shift;
-        match spans.mask {
-            Some(mut mask) => {
-                for py in by0..=by1 {
-                    let bits = (mask << shift) & box_bits;
-                    mask >>= w;
-                    if bits != 0
-                        && let Some((d, c)) = group(target, py, ws)
-                    {
-                        chunk(d, c, ws, py, bits);
-                    }
-                }
+        // Each edge's function at the group's eight centres of the box's first row,
+        // stepped a row at a time (unused with a mask).
+        let mut rows = [(_mm256_setzero_si256(), _mm256_setzero_si256()); 3];
+        let mut steps = [_mm256_setzero_si256(); 3];
+        if spans.mask.is_none() {
+            for ((row, step), e) in rows.iter_mut().zip(&mut steps).zip(&spans.edges) {
+                let f = e.at(ws as i64, by0);
+                let sx = 256 * e.dcdx;
+                *row = (
+                    _mm256_setr_epi64x(f, f - sx, f - 2 * sx, f - 3 * sx),
+                    _mm256_setr_epi64x(f - 4 * sx, f - 5 * sx, f - 6 * sx, f - 7 * sx),
+                );
+                *step = _mm256_set1_epi64x(256 * e.dcdy);
             }
-            None => {
-                // Each edge's function at the group's eight centres of the box's first
-                // row, stepped a row at a time.
-                let mut rows = [(_mm256_setzero_si256(), _mm256_setzero_si256()); 3];
-                let mut steps = [_mm256_setzero_si256(); 3];
-                for ((row, step), e) in rows.iter_mut().zip(&mut steps).zip(&spans.edges) {
-                    let f = e.at(ws as i64, by0);
-                    let sx = 256 * e.dcdx;
-                    *row = (
-                        _mm256_setr_epi64x(f, f - sx, f - 2 * sx, f - 3 * sx),
-                        _mm256_setr_epi64x(f - 4 * sx, f - 5 * sx, f - 6 * sx, f - 7 * sx),
-                    );
-                    *step = _mm256_set1_epi64x(256 * e.dcdy);
+        }
+        let zero = _mm256_setzero_si256();
+        let mut mask = spans.mask;
+        for py in by0..=by1 {
+            let bits = match &mut mask {
+                Some(m) => {
+                    let bits = (*m << shift) & box_bits;
+                    *m >>= w;
+                    bits
                 }
-                let zero = _mm256_setzero_si256();
-                for py in by0..=by1 {
+                None => {
                     let (mut lo, mut hi) = (_mm256_set1_epi64x(-1), _mm256_set1_epi64x(-1));
                     for (row, step) in rows.iter_mut().zip(&steps) {
                         lo = _mm256_and_si256(lo, _mm256_cmpgt_epi64(row.0, zero));
@@ -1187,16 +1296,16 @@ pub fn plain_spans_avx2(
                     }
                     let covered = _mm256_movemask_pd(_mm256_castsi256_pd(lo)) as u32
                         | (_mm256_movemask_pd(_mm256_castsi256_pd(hi)) as u32) << 4;
-                    let bits = covered & box_bits;
-                    if bits != 0
-                        && let Some((d, c)) = group(target, py, ws)
-                    {
-                        chunk(d, c, ws, py, bits);
-                    }
+                    covered & box_bits
                 }
+            };
+            if bits != 0
+                && let Some((d, c)) = group(target, py, ws)
+            {
+                fragments!(d, c, ws, py, bits);
             }
         }
-        return;
+        return true;
     }
     spans.for_each(|py, lo, hi| {
         let (Ok(lo), Ok(hi)) = (usize::try_from(lo), usize::try_from(hi)) else {
@@ -1209,11 +1318,12 @@ pub fn plain_spans_avx2(
             let bits = ((1u32 << (hi + 1 - ws).min(L)) - 1) & !((1u32 << (x - ws)) - 1);
             x = ws + L;
             match group(target, py, ws) {
-                Some((d, c)) => chunk(d, c, ws, py, bits),
+                Some((d, c)) => fragments!(d, c, ws, py, bits),
                 None => return,
             }
         }
     });
+    true
 }
 
 /// A triangle whose fragments' colours are computed in float and converted last: with
@@ -1402,8 +1512,8 @@ mod tests {
         assert_eq!(px[1], unorm8(0.5 / 4.0));
     }
 
-    /// The AVX2 span kernel (`plain_spans_avx2`, in `draw_placed` once installed) draws
-    /// the scalar loop's pixels: the same colour and depth bits, over random smooth
+    /// The AVX2 kernel (`smooth_plain_avx2`, in `draw_placed` once installed) draws the
+    /// scalar code's pixels: the same colour and depth bits, over random smooth
     /// triangles from a pixel to the whole buffer (small boxes with their mask, narrow
     /// ones with lane coverage, wide ones walked, at the right edge), GL_LESS and
     /// GL_LEQUAL, with and without a secondary colour and a polygon offset, colours and
@@ -1466,6 +1576,8 @@ mod tests {
                     };
                     let (x0, x1, _, _) = covered.spans.bounds;
                     match (covered.spans.mask, x1 - x0 < 8) {
+                        // The kernel leaves a pixel or two to the scalar code.
+                        (Some(m), _) if m.count_ones() <= 2 => {}
                         (Some(_), _) => masked += 1,
                         (None, true) => narrow += 1,
                         (None, false) => wide += 1,
