@@ -1085,8 +1085,9 @@ pub fn smooth_plain_avx2(target: &mut Target, spans: &Spans<3>, t: &SmoothTriang
         t.primary.min(MAX_ATTRS - 4),
         t.secondary.map(|s| s.min(MAX_ATTRS - 4)),
     );
-    let mut c = [_mm256_setzero_ps(); 3];
-    let mut zq = [_mm_setzero_ps(); 3];
+    // Per vertex: lanes 0-3 the primary colour's channels over w, 4-7 the secondary's
+    // (zero without one); and lanes 0 and 1 z and 1/w.
+    let mut vertex = [[_mm256_setzero_ps(); 3]; 2];
     for k in 0..3 {
         let (a, w) = (&v[k].attr, _mm_set1_ps(v[k].inv_w));
         let prim = _mm_mul_ps(_mm_setr_ps(a[p], a[p + 1], a[p + 2], a[p + 3]), w);
@@ -1094,65 +1095,59 @@ pub fn smooth_plain_avx2(target: &mut Target, spans: &Spans<3>, t: &SmoothTriang
             Some(s) => _mm_mul_ps(_mm_setr_ps(a[s], a[s + 1], a[s + 2], a[s + 3]), w),
             None => _mm_setzero_ps(),
         };
-        c[k] = _mm256_set_m128(second, prim);
-        zq[k] = _mm_setr_ps(v[k].z, v[k].inv_w, 0.0, 0.0);
+        vertex[0][k] = _mm256_set_m128(second, prim);
+        vertex[1][k] = _mm256_setr_ps(v[k].z, v[k].inv_w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     }
     let s = |x: f32| _mm256_set1_ps(x);
-    let (dc01, dc20) = (_mm256_sub_ps(c[0], c[1]), _mm256_sub_ps(c[2], c[0]));
-    let c_dx = _mm256_sub_ps(
-        _mm256_mul_ps(dc01, s(setup.dy20o)),
-        _mm256_mul_ps(dc20, s(setup.dy01o)),
-    );
-    let c_dy = _mm256_sub_ps(
-        _mm256_mul_ps(dc20, s(setup.dx01o)),
-        _mm256_mul_ps(dc01, s(setup.dx20o)),
-    );
-    let c_a0 = _mm256_sub_ps(
-        c[0],
-        _mm256_add_ps(
-            _mm256_mul_ps(c_dx, s(setup.x0c)),
-            _mm256_mul_ps(c_dy, s(setup.y0c)),
-        ),
-    );
-    let s4 = |x: f32| _mm_set1_ps(x);
-    let (dz01, dz20) = (_mm_sub_ps(zq[0], zq[1]), _mm_sub_ps(zq[2], zq[0]));
-    let zq_dx = _mm_sub_ps(
-        _mm_mul_ps(dz01, s4(setup.dy20o)),
-        _mm_mul_ps(dz20, s4(setup.dy01o)),
-    );
-    let zq_dy = _mm_sub_ps(
-        _mm_mul_ps(dz20, s4(setup.dx01o)),
-        _mm_mul_ps(dz01, s4(setup.dx20o)),
-    );
-    let zq_a0 = _mm_sub_ps(
-        zq[0],
-        _mm_add_ps(
-            _mm_mul_ps(zq_dx, s4(setup.x0c)),
-            _mm_mul_ps(zq_dy, s4(setup.y0c)),
-        ),
-    );
+    // Each set's planes as (a0, dadx, dady) lanes (a loop: an array map's closure was
+    // called).
+    let mut planes = [(
+        _mm256_setzero_ps(),
+        _mm256_setzero_ps(),
+        _mm256_setzero_ps(),
+    ); 2];
+    for (out, a) in planes.iter_mut().zip(&vertex) {
+        let (da01, da20) = (_mm256_sub_ps(a[0], a[1]), _mm256_sub_ps(a[2], a[0]));
+        let dadx = _mm256_sub_ps(
+            _mm256_mul_ps(da01, s(setup.dy20o)),
+            _mm256_mul_ps(da20, s(setup.dy01o)),
+        );
+        let dady = _mm256_sub_ps(
+            _mm256_mul_ps(da20, s(setup.dx01o)),
+            _mm256_mul_ps(da01, s(setup.dx20o)),
+        );
+        let a0 = _mm256_sub_ps(
+            a[0],
+            _mm256_add_ps(
+                _mm256_mul_ps(dadx, s(setup.x0c)),
+                _mm256_mul_ps(dady, s(setup.y0c)),
+            ),
+        );
+        *out = (a0, dadx, dady);
+    }
+    let [colour, zq] = planes;
     // The colour is constant when 1/w's and every summed channel's slopes are zero.
-    let flat_c = _mm256_movemask_ps(_mm256_and_ps(
-        _mm256_cmp_ps::<_CMP_EQ_OQ>(c_dx, _mm256_setzero_ps()),
-        _mm256_cmp_ps::<_CMP_EQ_OQ>(c_dy, _mm256_setzero_ps()),
-    ));
-    let flat_q = _mm_movemask_ps(_mm_and_ps(
-        _mm_cmpeq_ps(zq_dx, _mm_setzero_ps()),
-        _mm_cmpeq_ps(zq_dy, _mm_setzero_ps()),
-    ));
+    let mut flat = [0; 2];
+    for (f, (_, dadx, dady)) in flat.iter_mut().zip(planes) {
+        *f = _mm256_movemask_ps(_mm256_and_ps(
+            _mm256_cmp_ps::<_CMP_EQ_OQ>(dadx, _mm256_setzero_ps()),
+            _mm256_cmp_ps::<_CMP_EQ_OQ>(dady, _mm256_setzero_ps()),
+        ));
+    }
+    let [flat_c, flat_q] = flat;
     let summed = if t.secondary.is_some() { 0xff } else { 0x0f };
     if flat_q & 2 != 0 && flat_c & summed == summed {
         return false;
     }
     let (a0, dx, dy): ([f32; 8], [f32; 8], [f32; 8]) = (
-        bytemuck::cast(c_a0),
-        bytemuck::cast(c_dx),
-        bytemuck::cast(c_dy),
+        bytemuck::cast(colour.0),
+        bytemuck::cast(colour.1),
+        bytemuck::cast(colour.2),
     );
-    let (za0, zdx, zdy): ([f32; 4], [f32; 4], [f32; 4]) = (
-        bytemuck::cast(zq_a0),
-        bytemuck::cast(zq_dx),
-        bytemuck::cast(zq_dy),
+    let (za0, zdx, zdy): ([f32; 8], [f32; 8], [f32; 8]) = (
+        bytemuck::cast(zq.0),
+        bytemuck::cast(zq.1),
+        bytemuck::cast(zq.2),
     );
     let plane = |k: usize| FloatPlane {
         a0: a0[k],
