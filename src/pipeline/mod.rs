@@ -447,7 +447,11 @@ const PARALLEL_VERTICES: usize = 2048;
 const PARALLEL_PIXELS: f32 = 16384.0;
 /// ... unless they have this many vertices: then the per-triangle work alone pays for a
 /// second thread (each thread rejects the triangles outside its bands after the bounds).
-const PARALLEL_RASTER_VERTICES: usize = 16384;
+/// (16384 before: the lecture benchmark's sphere and torus, ~4900 and ~3700 vertices,
+/// drew on one thread in about a quarter of the frames, those where their box fell
+/// below PARALLEL_PIXELS; at 2048 the scene took 0.97 of the time, interleaved medians
+/// of 11.)
+const PARALLEL_RASTER_VERTICES: usize = 2048;
 /// Batches of at most this many vertices that cover PARALLEL_PIXELS are drawn band by
 /// band (`fragment::band_targets`): with so few primitives, setting each up once per
 /// band costs less than sweeping the whole framebuffer through the cache per primitive.
