@@ -866,12 +866,8 @@ fn draw_placed_with<F: FusedMulAdd>(
     }
     let shading = shading[if *front { 0 } else { 1 }];
     let zoffset = offset.map_or(0.0, |o| fill_offset(v, o));
-    // A triangle of a pixel or two (a fine mesh's) is cheaper in the scalar code: the
-    // kernel's setup and its group of eight cost more than the pixel (sphere_strip_1
-    // took 1.23x the instructions of its drawing through the kernel).
     if let (Some(kernel), &Shading::Smooth { primary, secondary }, None) =
         (kernel, shading, &target.state.fog)
-        && spans.mask().is_none_or(|m| m.count_ones() > 2)
         && let Some(f @ (DepthFunc::Less | DepthFunc::Lequal)) = target.state.plain_depth()
     {
         let t = SmoothTriangle {
@@ -1066,7 +1062,8 @@ pub fn install_native_spans(f: SmoothPlainFn) {
 ///   span by span: each row's coverage is the small box's mask, or the three edge
 ///   functions at the group's eight centres in i64 lanes (`Edge::at`'s integers, so the
 ///   same pixels).
-/// - A framebuffer narrower than eight pixels takes the scalar loop.
+/// - A framebuffer narrower than eight pixels, and a triangle of one or two pixels,
+///   take the scalar loop (with the planes set up here).
 ///
 /// # Safety
 /// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
@@ -1177,7 +1174,10 @@ pub fn smooth_plain_avx2(target: &mut Target, spans: &Spans<3>, t: &SmoothTriang
     let (Ok(x0), Ok(x1)) = (usize::try_from(bx0), usize::try_from(bx1)) else {
         return true;
     };
-    if width < L || x1 >= width {
+    // A pixel or two (a fine mesh's triangles) costs less in the scalar loop than a
+    // group of eight (through groups, sphere_strip_1's drawing took 1.23x the
+    // instructions).
+    if width < L || x1 >= width || spans.mask.is_some_and(|m| m.count_ones() <= 2) {
         plain_spans::<Native>(
             target,
             spans,
@@ -1571,7 +1571,7 @@ mod tests {
                     };
                     let (x0, x1, _, _) = covered.spans.bounds;
                     match (covered.spans.mask, x1 - x0 < 8) {
-                        // The kernel leaves a pixel or two to the scalar code.
+                        // A pixel or two take the scalar loop.
                         (Some(m), _) if m.count_ones() <= 2 => {}
                         (Some(_), _) => masked += 1,
                         (None, true) => narrow += 1,
