@@ -159,10 +159,18 @@ impl PowFast for f64 {
     }
 }
 
-/// Normalizes `v`, leaving a zero vector as it is.
+/// Normalizes `v`, leaving a zero vector as it is: multiplied by the reciprocal of
+/// its length, as Mesa's vertex program does (RSQ and MUL; a division per component
+/// was a third of the 8-light benchmark's lighting time), in double.
 fn unit(v: DVec3) -> DVec3 {
-    let len = v.length();
-    if len > 0.0 { v / len } else { v }
+    v * inverse_length(v.length())
+}
+
+/// What `unit` multiplies by for a vector of length `len`: 1/len, or 1 for a zero
+/// (or NaN) length, which leaves the vector as it is.
+#[inline(always)]
+fn inverse_length(len: f64) -> f64 {
+    if len > 0.0 { 1.0 / len } else { 1.0 }
 }
 
 /// Lights a vertex at eye position `eye` with (already transformed and, if asked,
@@ -308,7 +316,7 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
                 let d = to_light.length();
                 let [k0, k1, k2] = l.attenuation;
                 // unit(to_light), whose length is d: computed once.
-                let vp = if d > 0.0 { to_light / d } else { to_light };
+                let vp = to_light * inverse_length(d);
                 (vp, 1.0 / (k0 + k1 * d + k2 * d * d))
             }
             Some((vp, _)) => (vp, 1.0),
@@ -411,19 +419,13 @@ fn dot_lanes(a: &[Lane; 3], b: &[Lane; 3]) -> Lane {
     lane(|k| (a[0][k] * b[0][k]) + (a[1][k] * b[1][k]) + (a[2][k] * b[2][k]))
 }
 
-/// `unit` in every lane: divided by the length, a zero vector left as it is.
+/// `unit` in every lane: times the reciprocal of the length, a zero vector left as it
+/// is.
 #[inline(always)]
 fn unit_lanes(v: &[Lane; 3]) -> [Lane; 3] {
     let len = lane(|k| dot_lanes(v, v)[k].sqrt());
-    std::array::from_fn(|c| {
-        lane(|k| {
-            if len[k] > 0.0 {
-                v[c][k] / len[k]
-            } else {
-                v[c][k]
-            }
-        })
-    })
+    let inv = lane(|k| inverse_length(len[k]));
+    std::array::from_fn(|c| lane(|k| v[c][k] * inv[k]))
 }
 
 /// The spot factor in every lane, as `light_sides` computes it for one vertex: the cone
@@ -487,15 +489,8 @@ pub fn light_lanes<const S: usize>(
                 let to_light: [Lane; 3] = std::array::from_fn(|c| lane(|k| l.point[c] - eye[c][k]));
                 let d = lane(|k| dot_lanes(&to_light, &to_light)[k].sqrt());
                 let [k0, k1, k2] = l.attenuation;
-                let vp = std::array::from_fn(|c| {
-                    lane(|k| {
-                        if d[k] > 0.0 {
-                            to_light[c][k] / d[k]
-                        } else {
-                            to_light[c][k]
-                        }
-                    })
-                });
+                let inv = lane(|k| inverse_length(d[k]));
+                let vp = std::array::from_fn(|c| lane(|k| to_light[c][k] * inv[k]));
                 (vp, lane(|k| 1.0 / (k0 + k1 * d[k] + k2 * d[k] * d[k])))
             }
             Some((vp, _)) => (std::array::from_fn(|c| [vp[c]; LANES]), [1.0; LANES]),
