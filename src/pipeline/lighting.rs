@@ -57,6 +57,15 @@ pub struct LightingSetup {
     pub two_side: bool,
 }
 
+impl LightingSetup {
+    /// Whether lighting a vertex reads its eye-space position: for a local viewer or a
+    /// positional light (directional lights and an infinite viewer have their vectors
+    /// fixed for the batch).
+    pub fn uses_eye(&self) -> bool {
+        self.local_viewer || self.lights.iter().any(|l| l.directional.is_none())
+    }
+}
+
 fn d4(v: Vec4) -> DVec4 {
     v.as_dvec4()
 }

@@ -433,6 +433,8 @@ fn shade_run_with<F: FusedMulAdd>(
     // at once (`light_batch`); their slots are taken when they are met, so that the
     // output is laid out as if each were shaded there.
     let mut group = LitGroup::default();
+    // The eye-space position (a second matrix transform) only where something reads it.
+    let needs_eye = lit.setup.uses_eye() || ds.fog || ds.phong.is_some();
     cache.start(run.distinct, run.keep_cache, vertices.len());
     let mut hits = 0;
     for (offset, v) in vertices.iter().enumerate() {
@@ -460,7 +462,11 @@ fn shade_run_with<F: FusedMulAdd>(
             continue;
         }
         let clip = transform_point(&ds.mvp, v.position);
-        let eye = lit.eye_position(v.position);
+        let eye = if needs_eye {
+            lit.eye_position(v.position)
+        } else {
+            DVec3::ZERO
+        };
         let n = lit.eye_normal(v.normal);
         if let Some(terms) = &terms {
             let mask = clip_mask(&clip);
