@@ -1074,8 +1074,6 @@ pub fn smooth_plain_avx2(target: &mut Target, spans: &Spans<3>, t: &SmoothTriang
     use std::arch::x86_64::*;
     const L: usize = 8;
     let v = t.v;
-    // The planes: lanes 0-3 of `c` the primary colour's channels over w, 4-7 the
-    // secondary's (zero without one); lanes 0 and 1 of `zq` z and 1/w.
     let setup = PlaneSetup::new(v);
     // (Written out: closures and array maps here were called, not inlined.)
     let (p, sec) = (
