@@ -169,8 +169,10 @@ impl PowFast for f64 {
 }
 
 /// Normalizes `v`, leaving a zero vector as it is: multiplied by the reciprocal of
-/// its length, as Mesa's vertex program does (RSQ and MUL; a division per component
-/// was a third of the 8-light benchmark's lighting time), in double.
+/// its length (in double; Mesa's vertex program also multiplies, by RSQ's float
+/// result; a division per component was a third of the 8-light benchmark's lighting
+/// time). GL_NORMALIZE's normals are normalized the same way
+/// (`transform::VertexLighting::eye_normal`).
 fn unit(v: DVec3) -> DVec3 {
     v * inverse_length(v.length())
 }
@@ -178,7 +180,7 @@ fn unit(v: DVec3) -> DVec3 {
 /// What `unit` multiplies by for a vector of length `len`: 1/len, or 1 for a zero
 /// (or NaN) length, which leaves the vector as it is.
 #[inline(always)]
-fn inverse_length(len: f64) -> f64 {
+pub(crate) fn inverse_length(len: f64) -> f64 {
     if len > 0.0 { 1.0 / len } else { 1.0 }
 }
 
@@ -607,6 +609,55 @@ mod tests {
 
     fn close(a: DVec4, b: [f64; 4]) -> bool {
         (a - DVec4::from_array(b)).abs().max_element() < 1e-5
+    }
+
+    /// `LightingSetup::uses_eye` is false only where the eye position changes no colour:
+    /// random lights (directional or positional, spotlights, attenuation), local viewer
+    /// or not, each lit at two eye positions; shading skips the position then
+    /// (`transform::shade_run`), so a wrong answer would change pixels.
+    #[test]
+    fn uses_eye_only_when_the_eye_position_matters() {
+        let mut r = crate::pipeline::TestRng(0xE7E5);
+        let (mut skipped, mut used) = (0, 0);
+        for round in 0..400 {
+            let mut lights = Vec::new();
+            for i in 0..1 + r.below(3) as usize {
+                let mut l = Light::new(0);
+                let w = if r.below(2) == 0 { 0.0 } else { 1.0 };
+                l.position = Vec4::new(r.f(-3.0, 3.0), r.f(-3.0, 3.0), r.f(0.5, 3.0), w);
+                l.specular = Vec4::ONE;
+                if r.below(3) == 0 {
+                    l.spot_cutoff = r.f(10.0, 80.0);
+                    l.spot_exponent = r.f(0.0, 20.0);
+                    l.spot_direction = glam::Vec3::new(r.f(-1.0, 1.0), r.f(-1.0, 1.0), -1.0);
+                }
+                l.linear_attenuation = r.f(0.0, 0.5);
+                lights.push((i, l));
+            }
+            let mut s = state_with(&lights);
+            set_model(&mut s, round % 2 == 1, round % 3 == 0);
+            let setup = LightingSetup::new(&s);
+            let m = Material {
+                specular: Vec4::ONE,
+                shininess: 20.0,
+                ..Default::default()
+            };
+            let n = DVec3::new(0.3, 0.4, 0.866).normalize();
+            let at = |eye: DVec3| light_vertex(&setup, &m, eye, n);
+            let (a, b) = (
+                at(DVec3::new(0.5, -0.25, -4.0)),
+                at(DVec3::new(-1.0, 2.0, -9.0)),
+            );
+            if setup.uses_eye() {
+                // (Not asserted to differ: a spotlight's cone may leave both unlit.)
+                used += 1;
+            } else {
+                skipped += 1;
+                assert_eq!(a.primary, b.primary, "round {round}");
+                assert_eq!(a.secondary, b.secondary, "round {round}");
+            }
+        }
+        assert!(skipped > 50 && used > 50, "{skipped} {used}");
     }
 
     #[test]

@@ -188,8 +188,7 @@ impl VertexLighting {
     pub fn eye_normal(&self, n: glam::Vec3A) -> DVec3 {
         let n = self.normal_matrix * n.as_dvec3();
         if self.normalize {
-            let len = n.length();
-            if len > 0.0 { n / len } else { n }
+            n * super::lighting::inverse_length(n.length())
         } else if let Some(f) = self.rescale {
             n * f
         } else {

@@ -1075,7 +1075,8 @@ pub fn smooth_plain_avx2(target: &mut Target, spans: &Spans<3>, t: &SmoothTriang
     const L: usize = 8;
     let v = t.v;
     let setup = PlaneSetup::new(v);
-    // (Written out: closures and array maps here were called, not inlined.)
+    // (The vertices' lanes written out: built by closures and array maps, they were
+    // called, not inlined.)
     let (p, sec) = (
         t.primary.min(MAX_ATTRS - 4),
         t.secondary.map(|s| s.min(MAX_ATTRS - 4)),
@@ -1367,7 +1368,7 @@ fn float_color_triangle(
 mod tests {
     use super::*;
     use crate::framebuffer::Framebuffer;
-    use crate::pipeline::fragment::{FragmentState, split_targets, unorm8};
+    use crate::pipeline::fragment::{FragmentState, band_targets, split_targets, unorm8};
 
     const FACES: Faces = Faces {
         cull: None,
@@ -1510,12 +1511,21 @@ mod tests {
     /// triangles from a pixel to the whole buffer (small boxes with their mask, narrow
     /// ones with lane coverage, wide ones walked, at the right edge), GL_LESS and
     /// GL_LEQUAL, with and without a secondary colour and a polygon offset, colours and
-    /// depths beyond [0, 1], into one target or two of interleaved rows, and into a
+    /// depths beyond [0, 1] (NaN and infinities too), with and without a scissor
+    /// rectangle, into one target, two of interleaved rows or bands of rows, and into a
     /// buffer narrower than eight pixels (the scalar fallback). On a CPU without AVX2 and
     /// FMA nothing is installed and the scalar loop is compared with itself.
     #[test]
     fn span_kernel_draws_the_scalar_pixels() {
         crate::ffi::use_cpu_features();
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
+            && std::env::var_os("LITGL_NO_AVX2").is_none()
+        {
+            assert!(NATIVE_SPANS.get().is_some(), "the kernel is not installed");
+        }
+        let odd = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 1e30];
         let mut r = crate::pipeline::TestRng(0x5BA4_C0DE);
         let (mut masked, mut narrow, mut wide) = (0, 0, 0);
         for (w, h) in [(40, 30), (6, 12)] {
@@ -1528,6 +1538,15 @@ mod tests {
                 } else {
                     DepthFunc::Less
                 });
+                if round % 4 == 1 && w > 10 {
+                    // A scissor rectangle: boxes are cut to it, not to the buffer.
+                    state.clip_rect = PixelRect {
+                        x0: 3,
+                        y0: 2,
+                        x1: w - 5,
+                        y1: h - 3,
+                    };
+                }
                 let fill = r.below(1 << 24) as u32;
                 for fb in &mut fbs {
                     fb.clear_depth(fb.bounds(), fill);
@@ -1544,7 +1563,11 @@ mod tests {
                 let offset = (round % 5 == 0).then_some(&offset);
                 let [reference, kernel] = &mut fbs;
                 let mut whole = Target::new(reference, &state);
-                let mut split = split_targets(kernel, &state, 1 + round % 2, 2);
+                let mut split = match round % 3 {
+                    0 => split_targets(kernel, &state, 1, 2),
+                    1 => split_targets(kernel, &state, 2, 2),
+                    _ => band_targets(kernel, &state, 4),
+                };
                 for _ in 0..40 {
                     let spread = [2.0, 7.0, 40.0][r.below(3) as usize];
                     let (cx, cy) = (r.f(-2.0, w as f32 + 2.0), r.f(-2.0, h as f32 + 2.0));
@@ -1557,6 +1580,10 @@ mod tests {
                         v.inv_w = r.f(0.25, 2.0);
                         for a in &mut v.attr[..8] {
                             *a = r.f(-0.2, 1.2);
+                        }
+                        if r.below(16) == 0 {
+                            v.attr[r.below(8) as usize] = odd[r.below(5) as usize];
+                            v.z = [v.z, f32::NAN, -0.0][r.below(3) as usize];
                         }
                         v
                     });
