@@ -114,8 +114,13 @@ impl<const N: usize> Spans<N> {
     pub fn new(edges: [Edge; N], bounds: (i64, i64, i64, i64)) -> Spans<N> {
         let (x0, x1, y0, y1) = bounds;
         let (w, h) = (x1 - x0 + 1, y1 - y0 + 1);
-        let mask = tiny_mask(&edges, x0, y0, w, h)
-            .or_else(|| (w * h <= SMALL_BOX).then(|| stepped_mask(&edges, x0, y0, w, h)));
+        // (A match: through Option::or_else the stepped mask was called out of line, 3%
+        // of the lecture scene's samples in the call.)
+        let mask = match tiny_mask(&edges, x0, y0, w, h) {
+            Some(m) => Some(m),
+            None if w * h <= SMALL_BOX => Some(stepped_mask(&edges, x0, y0, w, h)),
+            None => None,
+        };
         Spans {
             edges,
             bounds,
