@@ -97,9 +97,15 @@ fn build(p: &Program, dir: &Path, flags: &[&str]) -> PathBuf {
     exe
 }
 
-/// Runs `exe` (through `wrapper`, if any) writing its image into `dir`; returns the
-/// failure, if any, with the program's stderr.
-fn run_checked(p: &Program, exe: &Path, dir: &Path, wrapper: &[&str]) -> Option<String> {
+/// Runs `exe` (through `wrapper`, if any, with the environment variables `env`) writing
+/// its image into `dir`; returns the failure, if any, with the program's stderr.
+fn run_checked(
+    p: &Program,
+    exe: &Path,
+    dir: &Path,
+    wrapper: &[&str],
+    env: &[(&str, &str)],
+) -> Option<String> {
     // The scenes write PAM (tests/scenes/scene.h), the examples PNG.
     let ext = if p.src.starts_with(root().join("tests")) {
         "pam"
@@ -115,6 +121,7 @@ fn run_checked(p: &Program, exe: &Path, dir: &Path, wrapper: &[&str]) -> Option<
         }
         None => Command::new(exe),
     };
+    cmd.envs(env.iter().copied());
     if p.glut {
         cmd.env("LITGL_OUTPUT", &image);
     } else {
@@ -185,9 +192,14 @@ fn programs_run_clean_under_valgrind_memcheck() {
         "--track-origins=yes",
         &supp,
     ];
+    // The portable code paths: Debian 12's valgrind (3.19) does not decode every AVX
+    // encoding LLVM emits (it stopped the programs with SIGILL on a vmovq between
+    // registers in its 0xD6 form, in the AVX2 copy of the vertex stage). Those copies are
+    // the same safe Rust compiled for more CPU features; AddressSanitizer below runs them.
+    let portable = [("LITGL_NO_AVX2", "1")];
     let failures = over_programs(|p| {
         let exe = build(p, &dir, &["-g"]);
-        run_checked(p, &exe, &dir, &wrapper)
+        run_checked(p, &exe, &dir, &wrapper, &portable)
     });
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
@@ -201,7 +213,7 @@ fn programs_run_clean_under_address_sanitizer() {
             &dir,
             &["-g", "-fsanitize=address", "-fno-omit-frame-pointer"],
         );
-        run_checked(p, &exe, &dir, &[])
+        run_checked(p, &exe, &dir, &[], &[])
     });
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
 }
