@@ -1488,13 +1488,16 @@ unsafe fn element<const N: usize>(
     out
 }
 
-/// The array element `i` as a draw uses it; None without a usable vertex array.
+/// Appends to `out` the array element `i` as a draw uses it; nothing without a usable
+/// vertex array. (It writes into the vector itself: returned as an Option, the vertex
+/// came back through memory and the caller's test of it waited on those stores, half of
+/// glDrawElements' own samples.)
 ///
 /// # Safety
 /// Every enabled, non-NULL array holds element `i`.
-unsafe fn array_vertex(a: &crate::context::ClientArrays, i: u32) -> Option<ArrayVertex> {
+unsafe fn push_array_vertex(a: &crate::context::ClientArrays, i: u32, out: &mut Vec<ArrayVertex>) {
     if !a.vertex.used() {
-        return None;
+        return;
     }
     // SAFETY: as the caller promises.
     unsafe {
@@ -1509,11 +1512,11 @@ unsafe fn array_vertex(a: &crate::context::ClientArrays, i: u32) -> Option<Array
             .used()
             .then(|| element(&a.color, i, true, [0.0, 0.0, 0.0, 1.0]))
             .map(glam::Vec4::from_array);
-        Some(ArrayVertex {
+        out.push(ArrayVertex {
             position: glam::Vec4::from_array(p),
             normal,
             color,
-        })
+        });
     }
 }
 
@@ -1539,12 +1542,11 @@ unsafe fn draw_elements_of(
     // The context's buffer, reused from draw to draw: a large draw then costs no fresh
     // pages (and their faults) every frame.
     let mut v = c.take_array_buffer();
-    // SAFETY: as the caller promises.
-    v.extend(
-        indices
-            .take(MAX_ARRAY_DRAW)
-            .filter_map(|i| unsafe { array_vertex(&arrays, i) }),
-    );
+    v.reserve(indices.size_hint().0.min(MAX_ARRAY_DRAW));
+    for i in indices.take(MAX_ARRAY_DRAW) {
+        // SAFETY: as the caller promises.
+        unsafe { push_array_vertex(&arrays, i, &mut v) };
+    }
     c.draw_array_vertices(mode, &v, indexed);
     c.return_array_buffer(v);
 }
@@ -1569,12 +1571,11 @@ unsafe fn draw_indexed(
     d.find(&indices);
     d.indices = indices;
     let mut v = c.take_array_buffer();
-    // SAFETY: as the caller promises (`distinct` holds only indices of `indices`).
-    v.extend(
-        d.distinct
-            .iter()
-            .filter_map(|&i| unsafe { array_vertex(&arrays, i) }),
-    );
+    v.reserve(d.distinct.len());
+    for &i in &d.distinct {
+        // SAFETY: as the caller promises (`distinct` holds only indices of `indices`).
+        unsafe { push_array_vertex(&arrays, i, &mut v) };
+    }
     c.draw_indexed_vertices(mode, &v, &d.elements);
     c.return_array_buffer(v);
 }
