@@ -41,9 +41,9 @@ pub struct DistinctElements {
 }
 
 impl DistinctElements {
-    /// Fills `distinct` and `elements` for `indices`.
-    pub fn find(&mut self, indices: &[u32]) {
-        let (distinct, elements) = (&mut self.distinct, &mut self.elements);
+    /// Fills `distinct` and `elements` for the draw's `indices`.
+    pub fn find(&mut self) {
+        let (distinct, elements, indices) = (&mut self.distinct, &mut self.elements, &self.indices);
         distinct.clear();
         elements.clear();
         let max = indices.iter().copied().max().unwrap_or(0) as usize;
@@ -613,8 +613,11 @@ mod tests {
             vec![3, 1, 3, 0, 1, 7, 3],
             vec![4_000_000_000, 5, 4_000_000_000, 9],
         ] {
-            let mut d = DistinctElements::default();
-            d.find(&indices);
+            let mut d = DistinctElements {
+                indices: indices.clone(),
+                ..Default::default()
+            };
+            d.find();
             let (distinct, elements) = (&d.distinct, &d.elements);
             let mut seen = Vec::new();
             for &i in &indices {
@@ -628,10 +631,14 @@ mod tests {
         }
         // Buffers reused from a larger draw hold only the new draw's values.
         let mut d = DistinctElements::default();
-        d.find(&[5, 6, 5, 7]);
-        d.find(&[2, 2]);
+        let find = |d: &mut DistinctElements, indices: &[u32]| {
+            d.indices = indices.to_vec();
+            d.find();
+        };
+        find(&mut d, &[5, 6, 5, 7]);
+        find(&mut d, &[2, 2]);
         assert_eq!((&d.distinct[..], &d.elements[..]), (&[2][..], &[0, 0][..]));
-        d.find(&[]);
+        find(&mut d, &[]);
         assert!(d.distinct.is_empty() && d.elements.is_empty());
     }
 }

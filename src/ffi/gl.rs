@@ -1567,9 +1567,7 @@ unsafe fn draw_indexed(
         unsafe { draw_elements_of(c, mode, std::iter::empty(), true) };
         return;
     }
-    let indices = std::mem::take(&mut d.indices);
-    d.find(&indices);
-    d.indices = indices;
+    d.find();
     let mut v = c.take_array_buffer();
     v.reserve(d.distinct.len());
     for &i in &d.distinct {
