@@ -25,12 +25,16 @@ use crate::pipeline::BatchVertex;
 use crate::query::QueryValue;
 use crate::types::GLenum;
 
-/// The distinct values of an indexed draw's indices and each index's position among them
-/// (`find`), in buffers kept from draw to draw: a large draw then costs no fresh pages
-/// (and their faults) every frame.
+/// The array elements an indexed draw reads, each once, and each index's position among
+/// them (`find`), in buffers kept from draw to draw: a large draw then costs no fresh
+/// pages (and their faults) every frame.
 #[derive(Debug, Default)]
 pub struct DistinctElements {
-    /// The distinct values in the order of their first use.
+    /// The elements to read, each once: the whole range of the indices, from the least
+    /// to the greatest, where that range is no longer than the draw (a mesh's indices
+    /// name nearly every element of their range); else the distinct indices in the order
+    /// of their first use. (Every element of the range lies in the arrays when the least
+    /// and the greatest do: an element's address grows with its index.)
     pub distinct: Vec<u32>,
     /// For each index, its position in `distinct`: `distinct[elements[k]] == indices[k]`.
     pub elements: Vec<u32>,
@@ -42,11 +46,28 @@ pub struct DistinctElements {
 
 impl DistinctElements {
     /// Fills `distinct` and `elements` for the draw's `indices`.
+    /// With the range, `indices` may be left empty (its buffer taken for `elements`).
     pub fn find(&mut self) {
-        let (distinct, elements, indices) = (&mut self.distinct, &mut self.elements, &self.indices);
+        let (distinct, elements, indices) =
+            (&mut self.distinct, &mut self.elements, &mut self.indices);
         distinct.clear();
         elements.clear();
-        let max = indices.iter().copied().max().unwrap_or(0) as usize;
+        let (min, max) = index_range(indices);
+        if !indices.is_empty() && ((max - min) as usize) < indices.len() {
+            // The range: no table and no test per index, and the elements read in order
+            // (the benchmark's sphere, 100k elements named by 1.2M indices: the search
+            // for first uses took half a millisecond, a tenth of the frame, on the
+            // calling thread alone).
+            distinct.extend(min..=max);
+            if min == 0 {
+                // The positions are the indices.
+                std::mem::swap(elements, indices);
+            } else {
+                elements.extend(indices.iter().map(|&i| i - min));
+            }
+            return;
+        }
+        let max = max as usize;
         // A table over the index range when it is not much larger than the draw (at most
         // 16 bytes per index), else a hash map.
         if max <= 4 * indices.len() + 1024 {
@@ -83,6 +104,46 @@ impl DistinctElements {
             *v = kept(std::mem::take(v));
         }
     }
+}
+
+/// The least and the greatest of `indices` ((0, 0) for none).
+fn index_range(indices: &[u32]) -> (u32, u32) {
+    match NATIVE_RANGE.get() {
+        Some(native) => native(indices),
+        None => index_range_with(indices),
+    }
+}
+
+#[inline(always)]
+fn index_range_with(indices: &[u32]) -> (u32, u32) {
+    // Two passes, each a vector loop where the instructions exist (a u32 minimum is not
+    // in the x86-64 baseline: its scalar loops took 0.6 ms for the benchmark's 1.2M
+    // indices, AVX2's 0.1 ms).
+    let min = indices.iter().copied().min().unwrap_or(0);
+    let max = indices.iter().copied().max().unwrap_or(0);
+    (min, max)
+}
+
+/// `index_range` compiled for AVX2.
+///
+/// # Safety
+/// Only on a CPU with AVX2: `install_native_range`'s caller checks.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+pub fn index_range_avx2(indices: &[u32]) -> (u32, u32) {
+    index_range_with(indices)
+}
+
+/// The signature of `index_range`.
+pub type IndexRangeFn = fn(&[u32]) -> (u32, u32);
+
+/// The index range `index_range` uses instead of its portable one, once installed.
+static NATIVE_RANGE: std::sync::OnceLock<IndexRangeFn> = std::sync::OnceLock::new();
+
+/// Makes `index_range` use `f`, which computes what it does (the C boundary installs
+/// `index_range_avx2` where the CPU has AVX2). The first installation stays.
+pub fn install_native_range(f: IndexRangeFn) {
+    let _ = NATIVE_RANGE.set(f);
 }
 
 /// One client array: where it is and how its elements are laid out.
@@ -191,7 +252,8 @@ pub struct ArrayVertex {
 
 impl ArrayVertex {
     /// The batch vertex: the current colour and normal where no array gives them.
-    fn with_current(&self, color: Vec4, normal: glam::Vec3A) -> BatchVertex {
+    #[inline(always)]
+    pub fn with_current(&self, color: Vec4, normal: glam::Vec3A) -> BatchVertex {
         BatchVertex {
             position: self.position,
             color: self.color.unwrap_or(color),
@@ -518,7 +580,50 @@ impl Context {
         }
         let batch_vertices = vertices.iter().map(|v| v.with_current(color, normal));
         // As `draw_array_vertices` with `indexed`: quads split as display lists do.
-        self.batch.push_indexed(mode, batch_vertices, elements);
+        let fill = |out: &mut Vec<BatchVertex>| out.extend(batch_vertices);
+        self.batch.push_indexed(mode, fill, &mut elements.to_vec());
+        self.flush_vertices();
+    }
+
+    /// Whether a display list is being compiled (array draws are then recorded written
+    /// out: `draw_indexed_vertices`).
+    pub fn compiling_list(&self) -> bool {
+        self.lists.recording()
+    }
+
+    /// The draw of glDrawElements of `d.indices` outside display lists: the array
+    /// elements `d.find` names are read once each, by `fill` (the `ffi` layer's reader
+    /// of the caller's arrays), which appends to the vector it is given, for each of the
+    /// elements it is given in order, its vertex with the current colour and normal it
+    /// is given where no array (`color_array`: the colour array is used) gives them
+    /// (`ArrayVertex::with_current`); each is then transformed and lit once, and the
+    /// pixels are those of `draw_indexed_vertices`. The vertices go straight into the
+    /// batch, and the draw's positions are handed over, not copied
+    /// (`Batch::push_indexed`): through a buffer of `ArrayVertex` and a copy of the
+    /// positions, the sphere benchmark's 100k elements and 1.2M positions took about
+    /// 1.2 ms of the calling thread's time, a fifth of its frame.
+    pub fn draw_elements(
+        &mut self,
+        mode: GLenum,
+        d: &mut DistinctElements,
+        color_array: bool,
+        fill: impl FnOnce(&[u32], Vec4, glam::Vec3A, &mut Vec<BatchVertex>),
+    ) {
+        let Some(mode) = self.array_draw_mode(mode) else {
+            return;
+        };
+        d.find();
+        if d.distinct.is_empty() {
+            return;
+        }
+        self.flush_vertices();
+        let (color, normal) = (self.state.current.color, self.state.current.normal);
+        if color_array {
+            self.batch.mark_color_varying();
+        }
+        let distinct = &d.distinct;
+        let fill = |out: &mut Vec<BatchVertex>| fill(distinct, color, normal, out);
+        self.batch.push_indexed(mode, fill, &mut d.elements);
         self.flush_vertices();
     }
 
@@ -640,5 +745,39 @@ mod tests {
         assert_eq!((&d.distinct[..], &d.elements[..]), (&[2][..], &[0, 0][..]));
         find(&mut d, &[]);
         assert!(d.distinct.is_empty() && d.elements.is_empty());
+    }
+
+    /// Indices whose range is no longer than the draw name the whole range, in order
+    /// (from 0 the positions are the indices themselves); one longer, only the indices
+    /// used: an element that no index names is read only between two that are.
+    #[test]
+    fn distinct_elements_are_the_range_where_it_is_no_longer_than_the_draw() {
+        let mut d = DistinctElements::default();
+        for (indices, range) in [
+            (vec![5, 6, 5, 7, 6], Some(5..=7)),
+            (vec![0, 2, 1, 2, 0, 1], Some(0..=2)),
+            (vec![9], Some(9..=9)),
+            (vec![4, 4], Some(4..=4)),
+            (vec![0, 2], None),
+            (vec![0, 3, 1], None),
+            (vec![u32::MAX, 0], None),
+        ] {
+            d.indices = indices.clone();
+            d.find();
+            match range {
+                Some(r) => assert_eq!(d.distinct, r.collect::<Vec<u32>>(), "{indices:?}"),
+                None => {
+                    let mut seen = Vec::new();
+                    for &i in &indices {
+                        if !seen.contains(&i) {
+                            seen.push(i);
+                        }
+                    }
+                    assert_eq!(d.distinct, seen);
+                }
+            }
+            let back: Vec<u32> = d.elements.iter().map(|&e| d.distinct[e as usize]).collect();
+            assert_eq!(back, indices);
+        }
     }
 }

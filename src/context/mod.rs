@@ -16,7 +16,9 @@ mod lists;
 mod pixels;
 mod raster;
 
-pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays, DistinctElements};
+#[cfg(target_arch = "x86_64")]
+pub use arrays::index_range_avx2;
+pub use arrays::{ArrayPointer, ArrayVertex, ClientArrays, DistinctElements, install_native_range};
 pub use attrib::MAX_ATTRIB_STACK_DEPTH;
 pub use lists::MAX_LIST_NESTING;
 use lists::{Command, IndexedDraw, record};

@@ -1461,14 +1461,18 @@ unsafe fn element<const N: usize>(
     let mut out = fill;
     let n = (a.size.max(0) as usize).min(N);
     if a.ty == GL_FLOAT && n >= 3 {
-        // The commonest arrays (3 or 4 floats): the first three read as one [f32; 3],
-        // then the fourth.
+        // The commonest arrays (3 or 4 floats): each component read on its own. (Read
+        // as one [f32; 3], the three went through the stack as an 8- and a 4-byte store
+        // and came back as one 8-byte load, which waited for both: half of
+        // glDrawElements' samples on reading its elements.)
+        let p = addr as *const f32;
         // SAFETY: as the caller promises (n components, n <= size).
         unsafe {
-            let v = (addr as *const [f32; 3]).read_unaligned();
-            out[..3].copy_from_slice(&v);
+            out[0] = p.read_unaligned();
+            out[1] = p.add(1).read_unaligned();
+            out[2] = p.add(2).read_unaligned();
             if n == 4 {
-                out[3] = (addr as *const f32).add(3).read_unaligned();
+                out[3] = p.add(3).read_unaligned();
             }
         }
         return out;
@@ -1496,9 +1500,19 @@ unsafe fn element<const N: usize>(
 /// # Safety
 /// Every enabled, non-NULL array holds element `i`.
 unsafe fn push_array_vertex(a: &crate::context::ClientArrays, i: u32, out: &mut Vec<ArrayVertex>) {
-    if !a.vertex.used() {
-        return;
+    if a.vertex.used() {
+        // SAFETY: as the caller promises.
+        out.push(unsafe { array_vertex(a, i) });
     }
+}
+
+/// The array element `i` as a draw uses it.
+///
+/// # Safety
+/// The vertex array is used (`ArrayPointer::used`), and every enabled, non-NULL array
+/// holds element `i`.
+#[inline(always)]
+unsafe fn array_vertex(a: &crate::context::ClientArrays, i: u32) -> ArrayVertex {
     // SAFETY: as the caller promises.
     unsafe {
         let p = element(&a.vertex, i, false, [0.0, 0.0, 0.0, 1.0]);
@@ -1512,11 +1526,11 @@ unsafe fn push_array_vertex(a: &crate::context::ClientArrays, i: u32, out: &mut 
             .used()
             .then(|| element(&a.color, i, true, [0.0, 0.0, 0.0, 1.0]))
             .map(glam::Vec4::from_array);
-        out.push(ArrayVertex {
+        ArrayVertex {
             position: glam::Vec4::from_array(p),
             normal,
             color,
-        });
+        }
     }
 }
 
@@ -1567,15 +1581,30 @@ unsafe fn draw_indexed(
         unsafe { draw_elements_of(c, mode, std::iter::empty(), true) };
         return;
     }
-    d.find();
-    let mut v = c.take_array_buffer();
-    v.reserve(d.distinct.len());
-    for &i in &d.distinct {
-        // SAFETY: as the caller promises (`distinct` holds only indices of `indices`).
-        unsafe { push_array_vertex(&arrays, i, &mut v) };
+    if c.compiling_list() {
+        d.find();
+        let mut v = c.take_array_buffer();
+        v.reserve(d.distinct.len());
+        for &i in &d.distinct {
+            // SAFETY: as the caller promises (`distinct` holds indices of `indices`, or
+            // elements between two of them, which lie in every array that holds both).
+            unsafe { push_array_vertex(&arrays, i, &mut v) };
+        }
+        c.draw_indexed_vertices(mode, &v, &d.elements);
+        c.return_array_buffer(v);
+        return;
     }
-    c.draw_indexed_vertices(mode, &v, &d.elements);
-    c.return_array_buffer(v);
+    // One loop here, `array_vertex` inlined into it: through a closure called for each
+    // element the vertex came back through memory (the stall `push_array_vertex`
+    // avoids), 1.09x glDrawElements' frame.
+    let fill = |distinct: &[u32], color, normal, out: &mut Vec<crate::pipeline::BatchVertex>| {
+        out.reserve(distinct.len());
+        for &i in distinct {
+            // SAFETY: the vertex array is used, and as for `push_array_vertex` above.
+            out.push(unsafe { array_vertex(&arrays, i) }.with_current(color, normal));
+        }
+    };
+    c.draw_elements(mode, d, arrays.color.used(), fill);
 }
 
 /// Defines the vertex array.

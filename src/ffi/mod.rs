@@ -99,6 +99,11 @@ pub(crate) fn use_cpu_features() {
                 // the features `smooth_plain_avx2` is compiled for.
                 unsafe { crate::pipeline::raster::triangle::smooth_plain_avx2(target, spans, t) }
             });
+            crate::context::install_native_range(|indices| {
+                // SAFETY: installed only once the CPU was found to have AVX2, the
+                // feature `index_range_avx2` is compiled for.
+                unsafe { crate::context::index_range_avx2(indices) }
+            });
             crate::pipeline::transform::install_native_avx2(|ds, run, out, map, masks, cache| {
                 // SAFETY: installed only once the CPU was found to have AVX2 and FMA,
                 // the features `shade_run_native` is compiled for.

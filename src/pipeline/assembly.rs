@@ -316,18 +316,19 @@ impl Batch {
         self.draws.push(Draw { mode, start, count });
     }
 
-    /// An indexed draw of `mode` into an empty batch: `vertices` once each, and the
-    /// draw's sequence of them as positions in `vertices`. Its quads are split as a
-    /// display list splits them (Mesa draws glDrawElements' quads so), a line loop is
-    /// closed by its first element.
+    /// An indexed draw of `mode` into an empty batch: the vertices `vertices` appends to
+    /// the vector it is given, once each, and the
+    /// draw's sequence of them as positions in `vertices`, taken from `elements` (which
+    /// is left empty). Its quads are split as a display list splits them (Mesa draws
+    /// glDrawElements' quads so), a line loop is closed by its first element.
     pub fn push_indexed(
         &mut self,
         mode: PrimitiveMode,
-        vertices: impl IntoIterator<Item = BatchVertex>,
-        elements: &[u32],
+        vertices: impl FnOnce(&mut Vec<BatchVertex>),
+        elements: &mut Vec<u32>,
     ) {
         debug_assert!(self.vertices.is_empty() && self.sealed.is_empty() && self.draws.is_empty());
-        self.vertices.extend(vertices);
+        vertices(&mut self.vertices);
         self.set_room();
         self.elements.clear();
         let mode = match mode {
@@ -335,6 +336,7 @@ impl Batch {
                 for q in elements.chunks_exact(4) {
                     self.elements.extend([q[0], q[1], q[3], q[1], q[2], q[3]]);
                 }
+                elements.clear();
                 PrimitiveMode::Triangles
             }
             PrimitiveMode::LineLoop => {
@@ -342,10 +344,13 @@ impl Batch {
                 if elements.len() >= 2 {
                     self.elements.push(elements[0]);
                 }
+                elements.clear();
                 PrimitiveMode::LineStrip
             }
             m => {
-                self.elements.extend_from_slice(elements);
+                // Taken as they are, the caller's buffer given this one's (empty) in
+                // return: a copy of the sphere benchmark's 1.2M positions took 0.15 ms.
+                std::mem::swap(&mut self.elements, elements);
                 m
             }
         };
@@ -729,7 +734,9 @@ mod tests {
             PrimitiveMode::Points,
         ] {
             let mut indexed = Batch::default();
-            indexed.push_indexed(mode, distinct.map(v), &elements);
+            let mut given = elements.to_vec();
+            indexed.push_indexed(mode, |out| out.extend(distinct.map(v)), &mut given);
+            assert!(given.is_empty(), "{mode:?}");
             // The same draw as glDrawElements expanded it: every element pushed, quads
             // split as display lists do.
             let mut expanded = Batch::default();
@@ -743,11 +750,19 @@ mod tests {
             assert_eq!(indexed.vertices().len(), distinct.len());
         }
         let mut empty = Batch::default();
-        empty.push_indexed(PrimitiveMode::Triangles, distinct.map(v), &[]);
+        empty.push_indexed(
+            PrimitiveMode::Triangles,
+            |out| out.extend(distinct.map(v)),
+            &mut Vec::new(),
+        );
         assert!(empty.is_empty() && empty.vertices().is_empty());
         // Three elements of quads make no quad, and leave no vertex behind.
         let mut none = Batch::default();
-        none.push_indexed(PrimitiveMode::Quads, distinct.map(v), &[0, 1, 2]);
+        none.push_indexed(
+            PrimitiveMode::Quads,
+            |out| out.extend(distinct.map(v)),
+            &mut vec![0, 1, 2],
+        );
         assert!(none.is_empty() && none.vertices().is_empty());
     }
 }

@@ -560,10 +560,21 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             Some(e) => {
                 let (m, k) = (&mut scratch.indexed_map, &mut scratch.indexed_masks);
                 k.clear();
-                k.extend(
-                    e.iter()
-                        .map(|&i| masks.get(i as usize).copied().unwrap_or(0)),
-                );
+                k.resize(e.len(), 0);
+                let gather = |(k, e): (&mut [u16], &[u32])| {
+                    for (k, &i) in k.iter_mut().zip(e) {
+                        *k = masks.get(i as usize).copied().unwrap_or(0);
+                    }
+                };
+                // On every thread for a large draw: on the calling thread alone, the
+                // gather of the sphere benchmark's 1.2M masks was 3% of its frame.
+                let threads = thread_count();
+                if threads > 1 && e.len() >= PARALLEL_VERTICES {
+                    let chunk = e.len().div_ceil(threads);
+                    run_parallel(k.chunks_mut(chunk).zip(e.chunks(chunk)), gather);
+                } else {
+                    gather((k, e));
+                }
                 // An indexed draw's vertices are distinct, shaded each in its own slot
                 // (no cache): the map is then the identity, and the positions are their
                 // own map (a pass over the map instead of a gather of every position).
