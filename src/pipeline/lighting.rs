@@ -392,14 +392,17 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
     out
 }
 
-/// How many vertices `light_lanes` lights at once: four f64 lanes, one AVX register.
-pub const LANES: usize = 4;
+/// How many vertices `light_lanes` lights at once: eight f64 lanes, two AVX registers
+/// (or four SSE ones). Two independent registers of each value hide each other's
+/// latency: with four lanes, one register, sphere_strip_8 took 1.06x the time with AVX2
+/// and with SSE2 alike.
+pub const LANES: usize = 8;
 
 /// One value for each of `LANES` vertices.
 type Lane = [f64; LANES];
 
 /// A lane value from a function of the lane index (unrolled, so that LLVM makes one
-/// vector operation of the four).
+/// vector operation of them).
 #[inline(always)]
 fn lane(f: impl Fn(usize) -> f64) -> Lane {
     std::array::from_fn(f)
@@ -434,7 +437,8 @@ fn dot_lanes(a: &[Lane; 3], b: &[Lane; 3]) -> Lane {
 /// is.
 #[inline(always)]
 fn unit_lanes(v: &[Lane; 3]) -> [Lane; 3] {
-    let len = lane(|k| dot_lanes(v, v)[k].sqrt());
+    let squared = dot_lanes(v, v);
+    let len = lane(|k| squared[k].sqrt());
     let inv = lane(|k| inverse_length(len[k]));
     std::array::from_fn(|c| lane(|k| v[c][k] * inv[k]))
 }
@@ -444,9 +448,25 @@ fn unit_lanes(v: &[Lane; 3]) -> [Lane; 3] {
 #[inline(always)]
 fn spot_lanes(l: &EyeLight, cos_cutoff: f32, vp: &[Lane; 3]) -> Lane {
     let d = l.spot_direction;
+    // `normalize_f32` and the dot product in f32 lanes, the same operations in order
+    // (through `normalize_f32` for each lane, each took a scalar square root and
+    // division).
+    let v: [[f32; LANES]; 3] = std::array::from_fn(|c| std::array::from_fn(|k| vp[c][k] as f32));
+    let squared: [f32; LANES] =
+        std::array::from_fn(|k| (v[0][k] * v[0][k]) + (v[1][k] * v[1][k]) + (v[2][k] * v[2][k]));
+    let len: [f32; LANES] = std::array::from_fn(|k| squared[k].sqrt());
+    let inv: [f32; LANES] = std::array::from_fn(|k| 1.0 / len[k]);
+    let unit: [[f32; LANES]; 3] = std::array::from_fn(|c| {
+        std::array::from_fn(|k| {
+            if len[k] > 0.0 {
+                v[c][k] * inv[k]
+            } else {
+                v[c][k]
+            }
+        })
+    });
     let inside: [bool; LANES] = std::array::from_fn(|k| {
-        let v = glam::Vec3::new(vp[0][k] as f32, vp[1][k] as f32, vp[2][k] as f32);
-        -normalize_f32(v).dot(d) > cos_cutoff
+        -((unit[0][k] * d.x) + (unit[1][k] * d.y) + (unit[2][k] * d.z)) > cos_cutoff
     });
     let d64 = d.as_dvec3();
     let cos = lane(|k| (-((vp[0][k] * d64.x) + (vp[1][k] * d64.y) + (vp[2][k] * d64.z))).abs());
@@ -498,7 +518,8 @@ pub fn light_lanes<const S: usize>(
         let (vp, attenuation) = match l.directional {
             None => {
                 let to_light: [Lane; 3] = std::array::from_fn(|c| lane(|k| l.point[c] - eye[c][k]));
-                let d = lane(|k| dot_lanes(&to_light, &to_light)[k].sqrt());
+                let squared = dot_lanes(&to_light, &to_light);
+                let d = lane(|k| squared[k].sqrt());
                 let [k0, k1, k2] = l.attenuation;
                 let inv = lane(|k| inverse_length(d[k]));
                 let vp = std::array::from_fn(|c| lane(|k| to_light[c][k] * inv[k]));
@@ -877,7 +898,7 @@ mod tests {
     }
 
     #[test]
-    fn four_lanes_light_as_one_vertex_does() {
+    fn lanes_light_as_one_vertex_does() {
         // `light_batch` against `light_sides`, bit for bit, on varied vertices: lights
         // of every kind (spot exponents integer and not), shininess 0, integer and not,
         // one side and two, both colour controls, a local viewer or not; among the
@@ -934,6 +955,8 @@ mod tests {
                         1 => eye[2] = DVec3::ZERO,
                         2 => n[3] = DVec3::ZERO,
                         3 => n[0] = DVec3::new(f64::NAN, 0.0, 1.0),
+                        // At the spotlights' position: a zero VP in the cone test.
+                        4 => eye[5] = DVec3::new(0.5, -1.0, 2.0),
                         _ => {}
                     }
                     for back in [None, Some(&t[1])] {

@@ -317,7 +317,7 @@ pub fn shade_run(
 }
 
 /// `shade_run` for a CPU with AVX2 and FMA: the same code, compiled so that the lighting
-/// of four vertices at once (`light_batch`) has its four f64 lanes in one register, and
+/// of eight vertices at once (`light_batch`) has its f64 lanes in four-lane registers, and
 /// the viewport mapping's fused multiply-adds are the instruction. The same operations
 /// on each lane, so the same results (the fused multiply-add's too, but for a window
 /// coordinate within 2^-126 of zero, which rounds to the same pixel and depth).
