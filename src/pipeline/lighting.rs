@@ -547,8 +547,18 @@ pub fn light_lanes<const S: usize>(
             let n_dot_h = dot_lanes(n, &h);
             let shininess = m.material().shininess;
             let power = pow_lanes(n_dot_h, shininess);
-            let specular_factor =
-                lane(|k| specular_factor(n_dot_vp[k], n_dot_h[k], shininess, || power[k]));
+            // `specular_factor` as two choices per lane (its branches on each lane were
+            // compiled as branches, a fifth of the 8-light benchmark's lighting
+            // instructions): where n·h ≤ 0 the factor is 0^0's 1 or 0, the same for all.
+            let unlit_power = if shininess == 0.0 { 1.0 } else { 0.0 };
+            let specular_factor = lane(|k| {
+                let f = if n_dot_h[k] > 0.0 {
+                    power[k]
+                } else {
+                    unlit_power
+                };
+                if n_dot_vp[k] > 0.0 { f } else { 0.0 }
+            });
             let [ambient, diffuse, specular] = m.products(i, l);
             let lambert = lane(|k| n_dot_vp[k].max(0.0));
             for c in 0..3 {
