@@ -15,7 +15,8 @@
 //! LITGL_NO_AVX2=1 and must be identical to the one drawn with the default thread count
 //! and, where the CPU has them, the rasterizer compiled for fused multiply-add and the
 //! vertex shading compiled for AVX2 (one thread and the portable code at once: any of
-//! the differences fails the scene).
+//! the differences fails the scene); and with LITGL_NO_AVX512=1, which keeps the AVX2
+//! kernels on a CPU with AVX-512.
 //!
 //! Tolerance (the core issue's target): a scene passes when at most 0.1% of its pixels
 //! differ and none by more than 1 in any channel. One level of difference is the
@@ -138,6 +139,16 @@ fn rerun_single_threaded(scene: &Scene, out: &Path) -> Image {
     read_pam(&pam)
 }
 
+/// Runs the litgl build of `scene` again with the AVX2 kernels where the CPU has AVX-512
+/// too (which adds registers to them: `ffi::use_cpu_features`); on another CPU the run
+/// is the default one again.
+fn rerun_without_avx512(scene: &Scene, out: &Path) -> Image {
+    let exe = out.join(format!("{}.litgl", scene.name));
+    let pam = out.join(format!("{}.litgl-avx2.pam", scene.name));
+    run_env(&exe, &[&pam], &[("LITGL_NO_AVX512", "1")]);
+    read_pam(&pam)
+}
+
 struct Outcome {
     name: String,
     line: String,
@@ -183,6 +194,9 @@ fn check_scene(
              default thread count and rasterizer"
                 .into(),
         );
+    }
+    if rerun_without_avx512(scene, &out) != ours {
+        failures.push("the AVX2 kernels draw a different image than the AVX-512 ones".into());
     }
     if osmesa {
         let abi = render(scene, Build::MesaHeadersLitgl, &out);

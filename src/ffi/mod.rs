@@ -84,6 +84,32 @@ pub(crate) fn use_cpu_features() {
                 }
             });
         }
+        // AVX-512 (F and VL) adds vector registers to the AVX2 kernels: the same
+        // operations, the same pixels (LITGL_NO_AVX512=1 keeps the AVX2 ones).
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2")
+            && std::is_x86_feature_detected!("fma")
+            && std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512vl")
+            && std::env::var_os("LITGL_NO_AVX2").is_none()
+            && std::env::var_os("LITGL_NO_AVX512").is_none()
+        {
+            crate::pipeline::raster::triangle::install_native_place(|clip, p| {
+                // SAFETY: installed only once the CPU was found to have AVX2, AVX-512F
+                // and AVX-512VL, the features `place_lanes_avx512` is compiled for.
+                unsafe { crate::pipeline::raster::triangle::place_lanes_avx512(clip, p) }
+            });
+            crate::pipeline::raster::triangle::install_native_spans(|target, spans, t| {
+                // SAFETY: as above, with FMA, for `smooth_plain_avx512`.
+                unsafe { crate::pipeline::raster::triangle::smooth_plain_avx512(target, spans, t) }
+            });
+            crate::pipeline::transform::install_native_avx2(|ds, run, out, map, masks, cache| {
+                // SAFETY: as above, for `shade_run_avx512`.
+                unsafe {
+                    crate::pipeline::transform::shade_run_avx512(ds, run, out, map, masks, cache)
+                }
+            });
+        }
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx2")
             && std::is_x86_feature_detected!("fma")
@@ -113,6 +139,63 @@ pub(crate) fn use_cpu_features() {
             });
         }
     });
+}
+
+/// Every span kernel (`triangle::install_native_spans`) this CPU can run, by name,
+/// whichever is installed: for the tests that check each against the scalar code.
+#[cfg(test)]
+pub(crate) fn span_kernels() -> Vec<(
+    &'static str,
+    crate::pipeline::raster::triangle::SmoothPlainFn,
+)> {
+    #[allow(unused_mut)]
+    let mut kernels: Vec<(&str, crate::pipeline::raster::triangle::SmoothPlainFn)> = Vec::new();
+    #[cfg(target_arch = "x86_64")]
+    {
+        use crate::pipeline::raster::triangle::{smooth_plain_avx2, smooth_plain_avx512};
+        let (avx2, fma) = (
+            std::is_x86_feature_detected!("avx2"),
+            std::is_x86_feature_detected!("fma"),
+        );
+        let avx512 =
+            std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl");
+        if avx2 && fma {
+            // SAFETY: the CPU has AVX2 and FMA, the features of `smooth_plain_avx2`.
+            kernels.push(("avx2", |tg, s, t| unsafe { smooth_plain_avx2(tg, s, t) }));
+            if avx512 {
+                // SAFETY: and AVX-512F and VL, those of `smooth_plain_avx512`.
+                kernels.push(("avx512", |tg, s, t| unsafe {
+                    smooth_plain_avx512(tg, s, t)
+                }));
+            }
+        }
+    }
+    kernels
+}
+
+/// Every triangle placement kernel (`triangle::install_native_place`) this CPU can run,
+/// by name, as `span_kernels`.
+#[cfg(test)]
+pub(crate) fn place_kernels() -> Vec<(
+    &'static str,
+    crate::pipeline::raster::triangle::PlaceLanesFn,
+)> {
+    #[allow(unused_mut)]
+    let mut kernels: Vec<(&str, crate::pipeline::raster::triangle::PlaceLanesFn)> = Vec::new();
+    #[cfg(target_arch = "x86_64")]
+    {
+        use crate::pipeline::raster::triangle::{place_lanes_avx512, place_lanes_native};
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, the feature of `place_lanes_native`.
+            kernels.push(("avx2", |c, p| unsafe { place_lanes_native(c, p) }));
+            if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl")
+            {
+                // SAFETY: and AVX-512F and VL, those of `place_lanes_avx512`.
+                kernels.push(("avx512", |c, p| unsafe { place_lanes_avx512(c, p) }));
+            }
+        }
+    }
+    kernels
 }
 
 /// The thread's current context pointer (null if none).

@@ -338,6 +338,25 @@ pub fn shade_run_native(
     shade_run_with::<super::Native>(ds, run, out, snapped, map, masks, cache)
 }
 
+/// `shade_run_native` compiled for AVX-512 as well: the same operations, with 32 vector
+/// registers instead of 16 (so fewer spills).
+///
+/// # Safety
+/// Only on a CPU with AVX2, FMA, AVX-512F and AVX-512VL: `install_native_avx2`'s caller
+/// checks.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+pub fn shade_run_avx512(
+    ds: &DrawState,
+    run: &ShadeRun,
+    (out, snapped): (&mut [ShadedVertex], &mut [[i32; 2]]),
+    map: &mut [u32],
+    masks: &mut [u16],
+    cache: &mut VertexCache,
+) -> usize {
+    shade_run_with::<super::Native>(ds, run, out, snapped, map, masks, cache)
+}
+
 /// The signature of `shade_run`.
 pub type ShadeRunFn = for<'d, 'r, 'v, 'o, 's, 'm, 'k, 'c> fn(
     &'d DrawState,

@@ -549,6 +549,18 @@ pub fn place_lanes_native(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLA
     place_lanes_with(clip, p, |i| corners_avx2(i))
 }
 
+/// `place_lanes_native` compiled for AVX-512 as well: the same operations, with 32
+/// vector registers instead of 16 (so fewer spills).
+///
+/// # Safety
+/// Only on a CPU with AVX2, AVX-512F and AVX-512VL: `install_native_place`'s caller
+/// checks.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,avx512f,avx512vl")]
+pub fn place_lanes_avx512(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
+    place_lanes_with(clip, p, |i| corners_avx2(i))
+}
+
 /// The signature of `place_lanes`.
 pub type PlaceLanesFn = fn(PixelRect, &LanePositions) -> [LanePlace; PLACE_LANES];
 
@@ -1045,280 +1057,308 @@ pub fn install_native_spans(f: SmoothPlainFn) {
     let _ = NATIVE_SPANS.set(f);
 }
 
-/// Draws a `SmoothTriangle` with AVX2 registers, or returns false, drawing nothing,
-/// when its colour is constant (the scalar path fills those).
-///
-/// - The planes of z, 1/w and the colour channels over w are set up side by side in
-///   lanes, each lane with `PlaneSetup::plane`'s operations in its order, unfused.
-/// - Fragments are done eight columns of a row at a time, each lane with the scalar
-///   code's operations in its order (the planes' fused multiply-adds, the true division
-///   for 1/w, `unorm8`'s separate multiply and add), so every lane's depth and colour
-///   are the scalar ones' bits. The depth is rounded by the CPU's conversion, to
-///   nearest even like `quantize_depth`'s double addition (z·(2^24 − 1) is below 2^24).
-/// - Each group of eight columns is read whole and written back whole, the columns
-///   outside the triangle or failing the depth test with their own values: the rows are
-///   this thread's alone.
-/// - A box at most eight pixels wide (most of a lecture mesh's triangles) is not walked
-///   span by span: each row's coverage is the small box's mask, or the three edge
-///   functions at the group's eight centres in i64 lanes (`Edge::at`'s integers, so the
-///   same pixels).
-/// - A framebuffer narrower than eight pixels, and a triangle of one or two pixels,
-///   take the scalar loop (with the planes set up here).
-///
-/// # Safety
-/// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
-/// `install_native_spans`'s caller checks before it installs it.
+/// Defines a kernel drawing a `SmoothTriangle` (see `smooth_plain_avx2`) compiled for
+/// `$features`: one body for AVX2 and for AVX-512, whose 32 vector registers save
+/// spills. (`$dol` is a `$` for the macro inside.)
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-pub fn smooth_plain_avx2(target: &mut Target, spans: &Spans<3>, t: &SmoothTriangle) -> bool {
-    use std::arch::x86_64::*;
-    const L: usize = 8;
-    let v = t.v;
-    let setup = PlaneSetup::new(v);
-    // (The vertices' lanes written out: built by closures and array maps, they were
-    // called, not inlined.)
-    let (p, sec) = (
-        t.primary.min(MAX_ATTRS - 4),
-        t.secondary.map(|s| s.min(MAX_ATTRS - 4)),
-    );
-    // Per vertex: lanes 0-3 the primary colour's channels over w, 4-7 the secondary's
-    // (zero without one); and lanes 0 and 1 z and 1/w.
-    let mut vertex = [[_mm256_setzero_ps(); 3]; 2];
-    for k in 0..3 {
-        let (a, w) = (&v[k].attr, _mm_set1_ps(v[k].inv_w));
-        let prim = _mm_mul_ps(_mm_setr_ps(a[p], a[p + 1], a[p + 2], a[p + 3]), w);
-        let second = match sec {
-            Some(s) => _mm_mul_ps(_mm_setr_ps(a[s], a[s + 1], a[s + 2], a[s + 3]), w),
-            None => _mm_setzero_ps(),
-        };
-        vertex[0][k] = _mm256_set_m128(second, prim);
-        vertex[1][k] = _mm256_setr_ps(v[k].z, v[k].inv_w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    }
-    let s = |x: f32| _mm256_set1_ps(x);
-    // Each set's planes as (a0, dadx, dady) lanes (a loop: an array map's closure was
-    // called).
-    let mut planes = [(
-        _mm256_setzero_ps(),
-        _mm256_setzero_ps(),
-        _mm256_setzero_ps(),
-    ); 2];
-    for (out, a) in planes.iter_mut().zip(&vertex) {
-        let (da01, da20) = (_mm256_sub_ps(a[0], a[1]), _mm256_sub_ps(a[2], a[0]));
-        let dadx = _mm256_sub_ps(
-            _mm256_mul_ps(da01, s(setup.dy20o)),
-            _mm256_mul_ps(da20, s(setup.dy01o)),
-        );
-        let dady = _mm256_sub_ps(
-            _mm256_mul_ps(da20, s(setup.dx01o)),
-            _mm256_mul_ps(da01, s(setup.dx20o)),
-        );
-        let a0 = _mm256_sub_ps(
-            a[0],
-            _mm256_add_ps(
-                _mm256_mul_ps(dadx, s(setup.x0c)),
-                _mm256_mul_ps(dady, s(setup.y0c)),
-            ),
-        );
-        *out = (a0, dadx, dady);
-    }
-    let [colour, zq] = planes;
-    // The colour is constant when 1/w's and every summed channel's slopes are zero.
-    let mut flat = [0; 2];
-    for (f, (_, dadx, dady)) in flat.iter_mut().zip(planes) {
-        *f = _mm256_movemask_ps(_mm256_and_ps(
-            _mm256_cmp_ps::<_CMP_EQ_OQ>(dadx, _mm256_setzero_ps()),
-            _mm256_cmp_ps::<_CMP_EQ_OQ>(dady, _mm256_setzero_ps()),
-        ));
-    }
-    let [flat_c, flat_q] = flat;
-    let summed = if t.secondary.is_some() { 0xff } else { 0x0f };
-    if flat_q & 2 != 0 && flat_c & summed == summed {
-        return false;
-    }
-    let (a0, dx, dy): ([f32; 8], [f32; 8], [f32; 8]) = (
-        bytemuck::cast(colour.0),
-        bytemuck::cast(colour.1),
-        bytemuck::cast(colour.2),
-    );
-    let (za0, zdx, zdy): ([f32; 8], [f32; 8], [f32; 8]) = (
-        bytemuck::cast(zq.0),
-        bytemuck::cast(zq.1),
-        bytemuck::cast(zq.2),
-    );
-    let plane = |k: usize| FloatPlane {
-        a0: a0[k],
-        dadx: dx[k],
-        dady: dy[k],
-    };
-    let z = DepthPlane {
-        plane: FloatPlane {
-            a0: za0[0],
-            dadx: zdx[0],
-            dady: zdy[0],
-        },
-        offset: t.z_offset,
-    };
-    let smooth = SmoothColor {
-        q: FloatPlane {
-            a0: za0[1],
-            dadx: zdx[1],
-            dady: zdy[1],
-        },
-        prim: [0, 1, 2, 3].map(plane),
-        sec: t.secondary.map(|_| [4, 5, 6, 7].map(plane)),
-    };
-    let lequal = t.lequal;
-    let width = target.width();
-    let (bx0, bx1, by0, by1) = spans.bounds;
-    let (Ok(x0), Ok(x1)) = (usize::try_from(bx0), usize::try_from(bx1)) else {
-        return true;
-    };
-    // A pixel or two (a fine mesh's triangles) costs less in the scalar loop than a
-    // group of eight (through groups, sphere_strip_1's drawing took 1.23x the
-    // instructions).
-    if width < L || x1 >= width || spans.mask.is_some_and(|m| m.count_ones() <= 2) {
-        plain_spans::<Native>(
-            target,
-            spans,
-            &z,
-            |q, d| q < d || (lequal && q == d),
-            |x, y| smooth.at::<Native>(x, y).0,
-        );
-        return true;
-    }
-    let lane_f = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
-    let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
-    let (zero, one) = (_mm256_setzero_ps(), s(1.0));
-    let at = |p: &FloatPlane, fx: __m256, fy: __m256| {
-        _mm256_fmadd_ps(s(p.dady), fy, _mm256_fmadd_ps(s(p.dadx), fx, s(p.a0)))
-    };
-    // unorm8 of each lane: not above 0 (NaN included) is 0; the low byte of
-    // x·255 + 2^23.
-    let unorm = |c: __m256| {
-        let x = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(c, zero), _mm256_min_ps(c, one));
-        let v = _mm256_add_ps(_mm256_mul_ps(x, s(255.0)), s(8_388_608.0));
-        _mm256_and_si256(_mm256_castps_si256(v), _mm256_set1_epi32(0xff))
-    };
-    // Row py's columns ws..ws + 8, when it is this target's and holds them.
-    type Group<'g> = (&'g mut [u32; L], &'g mut [[u8; 4]; L]);
-    fn group<'g>(target: &'g mut Target, py: i64, ws: usize) -> Option<Group<'g>> {
-        let (depth, color) = target.row(py)?.plain_row();
-        let d = depth.get_mut(ws..ws + L)?.try_into().ok()?;
-        let c = color.get_mut(ws..ws + L)?.try_into().ok()?;
-        Some((d, c))
-    }
-    // The fragments of columns ws..ws + 8 of row py whose bit (column − ws) is set in
-    // `bits`. (A macro: as a closure called from three places it was not inlined.)
-    macro_rules! fragments {
-        ($d:expr, $c:expr, $ws:expr, $py:expr, $bits:expr) => {{
-            let (d, c): Group = ($d, $c);
-            let in_span = _mm256_cmpeq_epi32(
-                _mm256_and_si256(_mm256_set1_epi32($bits as i32), lane_bit),
-                lane_bit,
+macro_rules! smooth_plain_kernel {
+    ($dol:tt, $(#[$doc:meta])* $name:ident, $features:literal) => {
+        $(#[$doc])*
+        #[target_feature(enable = $features)]
+        pub fn $name(target: &mut Target, spans: &Spans<3>, t: &SmoothTriangle) -> bool {
+            use std::arch::x86_64::*;
+            const L: usize = 8;
+            let v = t.v;
+            let setup = PlaneSetup::new(v);
+            // (The vertices' lanes written out: built by closures and array maps, they were
+            // called, not inlined.)
+            let (p, sec) = (
+                t.primary.min(MAX_ATTRS - 4),
+                t.secondary.map(|s| s.min(MAX_ATTRS - 4)),
             );
-            let fx = _mm256_add_ps(s($ws as f32), lane_f);
-            let fy = s($py as f32);
-            let zf = _mm256_add_ps(at(&z.plane, fx, fy), s(z.offset));
-            let zc = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(zf, zero), _mm256_min_ps(zf, one));
-            let q = _mm256_cvtps_epi32(_mm256_mul_ps(zc, s(PLAIN_DEPTH_MAX)));
-            // Both below 2^24: the signed comparison is the unsigned one.
-            let stored: __m256i = bytemuck::cast(*d);
-            let pass = if lequal {
-                _mm256_andnot_si256(_mm256_cmpgt_epi32(q, stored), in_span)
-            } else {
-                _mm256_and_si256(_mm256_cmpgt_epi32(stored, q), in_span)
-            };
-            if _mm256_testz_si256(pass, pass) == 0 {
-                *d = bytemuck::cast(_mm256_blendv_epi8(stored, q, pass));
-                let oow = _mm256_div_ps(one, at(&smooth.q, fx, fy));
-                let channel = |k: usize| {
-                    let p = _mm256_mul_ps(at(&smooth.prim[k], fx, fy), oow);
-                    match &smooth.sec {
-                        Some(sec) => _mm256_add_ps(p, _mm256_mul_ps(at(&sec[k], fx, fy), oow)),
-                        None => p,
-                    }
+            // Per vertex: lanes 0-3 the primary colour's channels over w, 4-7 the secondary's
+            // (zero without one); and lanes 0 and 1 z and 1/w.
+            let mut vertex = [[_mm256_setzero_ps(); 3]; 2];
+            for k in 0..3 {
+                let (a, w) = (&v[k].attr, _mm_set1_ps(v[k].inv_w));
+                let prim = _mm_mul_ps(_mm_setr_ps(a[p], a[p + 1], a[p + 2], a[p + 3]), w);
+                let second = match sec {
+                    Some(s) => _mm_mul_ps(_mm_setr_ps(a[s], a[s + 1], a[s + 2], a[s + 3]), w),
+                    None => _mm_setzero_ps(),
                 };
-                let rgba = _mm256_or_si256(
-                    _mm256_or_si256(unorm(channel(0)), _mm256_slli_epi32::<8>(unorm(channel(1)))),
-                    _mm256_or_si256(
-                        _mm256_slli_epi32::<16>(unorm(channel(2))),
-                        _mm256_slli_epi32::<24>(unorm(channel(3))),
+                vertex[0][k] = _mm256_set_m128(second, prim);
+                vertex[1][k] = _mm256_setr_ps(v[k].z, v[k].inv_w, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            }
+            let s = |x: f32| _mm256_set1_ps(x);
+            // Each set's planes as (a0, dadx, dady) lanes (a loop: an array map's closure was
+            // called).
+            let mut planes = [(
+                _mm256_setzero_ps(),
+                _mm256_setzero_ps(),
+                _mm256_setzero_ps(),
+            ); 2];
+            for (out, a) in planes.iter_mut().zip(&vertex) {
+                let (da01, da20) = (_mm256_sub_ps(a[0], a[1]), _mm256_sub_ps(a[2], a[0]));
+                let dadx = _mm256_sub_ps(
+                    _mm256_mul_ps(da01, s(setup.dy20o)),
+                    _mm256_mul_ps(da20, s(setup.dy01o)),
+                );
+                let dady = _mm256_sub_ps(
+                    _mm256_mul_ps(da20, s(setup.dx01o)),
+                    _mm256_mul_ps(da01, s(setup.dx20o)),
+                );
+                let a0 = _mm256_sub_ps(
+                    a[0],
+                    _mm256_add_ps(
+                        _mm256_mul_ps(dadx, s(setup.x0c)),
+                        _mm256_mul_ps(dady, s(setup.y0c)),
                     ),
                 );
-                let old: __m256i = bytemuck::cast(*c);
-                *c = bytemuck::cast(_mm256_blendv_epi8(old, rgba, pass));
+                *out = (a0, dadx, dady);
             }
-        }};
-    }
-    if x1 - x0 < L {
-        // One group of columns holds the box: its first column at bit `shift`.
-        let ws = x0.min(width - L);
-        let shift = x0 - ws;
-        let w = x1 - x0 + 1;
-        let box_bits = ((1u32 << w) - 1) << shift;
-        // Each edge's function at the group's eight centres of the box's first row,
-        // stepped a row at a time (unused with a mask).
-        let mut rows = [(_mm256_setzero_si256(), _mm256_setzero_si256()); 3];
-        let mut steps = [_mm256_setzero_si256(); 3];
-        if spans.mask.is_none() {
-            for ((row, step), e) in rows.iter_mut().zip(&mut steps).zip(&spans.edges) {
-                let f = e.at(ws as i64, by0);
-                let sx = 256 * e.dcdx;
-                *row = (
-                    _mm256_setr_epi64x(f, f - sx, f - 2 * sx, f - 3 * sx),
-                    _mm256_setr_epi64x(f - 4 * sx, f - 5 * sx, f - 6 * sx, f - 7 * sx),
-                );
-                *step = _mm256_set1_epi64x(256 * e.dcdy);
+            let [colour, zq] = planes;
+            // The colour is constant when 1/w's and every summed channel's slopes are zero.
+            let mut flat = [0; 2];
+            for (f, (_, dadx, dady)) in flat.iter_mut().zip(planes) {
+                *f = _mm256_movemask_ps(_mm256_and_ps(
+                    _mm256_cmp_ps::<_CMP_EQ_OQ>(dadx, _mm256_setzero_ps()),
+                    _mm256_cmp_ps::<_CMP_EQ_OQ>(dady, _mm256_setzero_ps()),
+                ));
             }
-        }
-        let zero = _mm256_setzero_si256();
-        let mut mask = spans.mask;
-        for py in by0..=by1 {
-            let bits = match &mut mask {
-                Some(m) => {
-                    let bits = (*m << shift) & box_bits;
-                    *m >>= w;
-                    bits
-                }
-                None => {
-                    let (mut lo, mut hi) = (_mm256_set1_epi64x(-1), _mm256_set1_epi64x(-1));
-                    for (row, step) in rows.iter_mut().zip(&steps) {
-                        lo = _mm256_and_si256(lo, _mm256_cmpgt_epi64(row.0, zero));
-                        hi = _mm256_and_si256(hi, _mm256_cmpgt_epi64(row.1, zero));
-                        row.0 = _mm256_add_epi64(row.0, *step);
-                        row.1 = _mm256_add_epi64(row.1, *step);
-                    }
-                    let covered = _mm256_movemask_pd(_mm256_castsi256_pd(lo)) as u32
-                        | (_mm256_movemask_pd(_mm256_castsi256_pd(hi)) as u32) << 4;
-                    covered & box_bits
-                }
+            let [flat_c, flat_q] = flat;
+            let summed = if t.secondary.is_some() { 0xff } else { 0x0f };
+            if flat_q & 2 != 0 && flat_c & summed == summed {
+                return false;
+            }
+            let (a0, dx, dy): ([f32; 8], [f32; 8], [f32; 8]) = (
+                bytemuck::cast(colour.0),
+                bytemuck::cast(colour.1),
+                bytemuck::cast(colour.2),
+            );
+            let (za0, zdx, zdy): ([f32; 8], [f32; 8], [f32; 8]) = (
+                bytemuck::cast(zq.0),
+                bytemuck::cast(zq.1),
+                bytemuck::cast(zq.2),
+            );
+            let plane = |k: usize| FloatPlane {
+                a0: a0[k],
+                dadx: dx[k],
+                dady: dy[k],
             };
-            if bits != 0
-                && let Some((d, c)) = group(target, py, ws)
-            {
-                fragments!(d, c, ws, py, bits);
+            let z = DepthPlane {
+                plane: FloatPlane {
+                    a0: za0[0],
+                    dadx: zdx[0],
+                    dady: zdy[0],
+                },
+                offset: t.z_offset,
+            };
+            let smooth = SmoothColor {
+                q: FloatPlane {
+                    a0: za0[1],
+                    dadx: zdx[1],
+                    dady: zdy[1],
+                },
+                prim: [0, 1, 2, 3].map(plane),
+                sec: t.secondary.map(|_| [4, 5, 6, 7].map(plane)),
+            };
+            let lequal = t.lequal;
+            let width = target.width();
+            let (bx0, bx1, by0, by1) = spans.bounds;
+            let (Ok(x0), Ok(x1)) = (usize::try_from(bx0), usize::try_from(bx1)) else {
+                return true;
+            };
+            // A pixel or two (a fine mesh's triangles) costs less in the scalar loop than a
+            // group of eight (through groups, sphere_strip_1's drawing took 1.23x the
+            // instructions).
+            if width < L || x1 >= width || spans.mask.is_some_and(|m| m.count_ones() <= 2) {
+                plain_spans::<Native>(
+                    target,
+                    spans,
+                    &z,
+                    |q, d| q < d || (lequal && q == d),
+                    |x, y| smooth.at::<Native>(x, y).0,
+                );
+                return true;
             }
-        }
-        return true;
-    }
-    spans.for_each(|py, lo, hi| {
-        let (Ok(lo), Ok(hi)) = (usize::try_from(lo), usize::try_from(hi)) else {
-            return;
-        };
-        let mut x = lo;
-        while x <= hi {
-            // Columns ws..ws + 8, of which x..=hi are the span's.
-            let ws = x.min(width - L);
-            let bits = ((1u32 << (hi + 1 - ws).min(L)) - 1) & !((1u32 << (x - ws)) - 1);
-            x = ws + L;
-            match group(target, py, ws) {
-                Some((d, c)) => fragments!(d, c, ws, py, bits),
-                None => return,
+            let lane_f = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+            let lane_bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+            let (zero, one) = (_mm256_setzero_ps(), s(1.0));
+            let at = |p: &FloatPlane, fx: __m256, fy: __m256| {
+                _mm256_fmadd_ps(s(p.dady), fy, _mm256_fmadd_ps(s(p.dadx), fx, s(p.a0)))
+            };
+            // unorm8 of each lane: not above 0 (NaN included) is 0; the low byte of
+            // x·255 + 2^23.
+            let unorm = |c: __m256| {
+                let x = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(c, zero), _mm256_min_ps(c, one));
+                let v = _mm256_add_ps(_mm256_mul_ps(x, s(255.0)), s(8_388_608.0));
+                _mm256_and_si256(_mm256_castps_si256(v), _mm256_set1_epi32(0xff))
+            };
+            // Row py's columns ws..ws + 8, when it is this target's and holds them.
+            type Group<'g> = (&'g mut [u32; L], &'g mut [[u8; 4]; L]);
+            fn group<'g>(target: &'g mut Target, py: i64, ws: usize) -> Option<Group<'g>> {
+                let (depth, color) = target.row(py)?.plain_row();
+                let d = depth.get_mut(ws..ws + L)?.try_into().ok()?;
+                let c = color.get_mut(ws..ws + L)?.try_into().ok()?;
+                Some((d, c))
             }
+            // The fragments of columns ws..ws + 8 of row py whose bit (column − ws) is set in
+            // `bits`. (A macro: as a closure called from three places it was not inlined.)
+            macro_rules! fragments {
+                ($dol d:expr, $dol c:expr, $dol ws:expr, $dol py:expr, $dol bits:expr) => {{
+                    let (d, c): Group = ($dol d, $dol c);
+                    let in_span = _mm256_cmpeq_epi32(
+                        _mm256_and_si256(_mm256_set1_epi32($dol bits as i32), lane_bit),
+                        lane_bit,
+                    );
+                    let fx = _mm256_add_ps(s($dol ws as f32), lane_f);
+                    let fy = s($dol py as f32);
+                    let zf = _mm256_add_ps(at(&z.plane, fx, fy), s(z.offset));
+                    let zc = _mm256_and_ps(_mm256_cmp_ps::<_CMP_GT_OQ>(zf, zero), _mm256_min_ps(zf, one));
+                    let q = _mm256_cvtps_epi32(_mm256_mul_ps(zc, s(PLAIN_DEPTH_MAX)));
+                    // Both below 2^24: the signed comparison is the unsigned one.
+                    let stored: __m256i = bytemuck::cast(*d);
+                    let pass = if lequal {
+                        _mm256_andnot_si256(_mm256_cmpgt_epi32(q, stored), in_span)
+                    } else {
+                        _mm256_and_si256(_mm256_cmpgt_epi32(stored, q), in_span)
+                    };
+                    if _mm256_testz_si256(pass, pass) == 0 {
+                        *d = bytemuck::cast(_mm256_blendv_epi8(stored, q, pass));
+                        let oow = _mm256_div_ps(one, at(&smooth.q, fx, fy));
+                        let channel = |k: usize| {
+                            let p = _mm256_mul_ps(at(&smooth.prim[k], fx, fy), oow);
+                            match &smooth.sec {
+                                Some(sec) => _mm256_add_ps(p, _mm256_mul_ps(at(&sec[k], fx, fy), oow)),
+                                None => p,
+                            }
+                        };
+                        let rgba = _mm256_or_si256(
+                            _mm256_or_si256(unorm(channel(0)), _mm256_slli_epi32::<8>(unorm(channel(1)))),
+                            _mm256_or_si256(
+                                _mm256_slli_epi32::<16>(unorm(channel(2))),
+                                _mm256_slli_epi32::<24>(unorm(channel(3))),
+                            ),
+                        );
+                        let old: __m256i = bytemuck::cast(*c);
+                        *c = bytemuck::cast(_mm256_blendv_epi8(old, rgba, pass));
+                    }
+                }};
+            }
+            if x1 - x0 < L {
+                // One group of columns holds the box: its first column at bit `shift`.
+                let ws = x0.min(width - L);
+                let shift = x0 - ws;
+                let w = x1 - x0 + 1;
+                let box_bits = ((1u32 << w) - 1) << shift;
+                // Each edge's function at the group's eight centres of the box's first row,
+                // stepped a row at a time (unused with a mask).
+                let mut rows = [(_mm256_setzero_si256(), _mm256_setzero_si256()); 3];
+                let mut steps = [_mm256_setzero_si256(); 3];
+                if spans.mask.is_none() {
+                    for ((row, step), e) in rows.iter_mut().zip(&mut steps).zip(&spans.edges) {
+                        let f = e.at(ws as i64, by0);
+                        let sx = 256 * e.dcdx;
+                        *row = (
+                            _mm256_setr_epi64x(f, f - sx, f - 2 * sx, f - 3 * sx),
+                            _mm256_setr_epi64x(f - 4 * sx, f - 5 * sx, f - 6 * sx, f - 7 * sx),
+                        );
+                        *step = _mm256_set1_epi64x(256 * e.dcdy);
+                    }
+                }
+                let zero = _mm256_setzero_si256();
+                let mut mask = spans.mask;
+                for py in by0..=by1 {
+                    let bits = match &mut mask {
+                        Some(m) => {
+                            let bits = (*m << shift) & box_bits;
+                            *m >>= w;
+                            bits
+                        }
+                        None => {
+                            let (mut lo, mut hi) = (_mm256_set1_epi64x(-1), _mm256_set1_epi64x(-1));
+                            for (row, step) in rows.iter_mut().zip(&steps) {
+                                lo = _mm256_and_si256(lo, _mm256_cmpgt_epi64(row.0, zero));
+                                hi = _mm256_and_si256(hi, _mm256_cmpgt_epi64(row.1, zero));
+                                row.0 = _mm256_add_epi64(row.0, *step);
+                                row.1 = _mm256_add_epi64(row.1, *step);
+                            }
+                            let covered = _mm256_movemask_pd(_mm256_castsi256_pd(lo)) as u32
+                                | (_mm256_movemask_pd(_mm256_castsi256_pd(hi)) as u32) << 4;
+                            covered & box_bits
+                        }
+                    };
+                    if bits != 0
+                        && let Some((d, c)) = group(target, py, ws)
+                    {
+                        fragments!(d, c, ws, py, bits);
+                    }
+                }
+                return true;
+            }
+            spans.for_each(|py, lo, hi| {
+                let (Ok(lo), Ok(hi)) = (usize::try_from(lo), usize::try_from(hi)) else {
+                    return;
+                };
+                let mut x = lo;
+                while x <= hi {
+                    // Columns ws..ws + 8, of which x..=hi are the span's.
+                    let ws = x.min(width - L);
+                    let bits = ((1u32 << (hi + 1 - ws).min(L)) - 1) & !((1u32 << (x - ws)) - 1);
+                    x = ws + L;
+                    match group(target, py, ws) {
+                        Some((d, c)) => fragments!(d, c, ws, py, bits),
+                        None => return,
+                    }
+                }
+            });
+            true
         }
-    });
-    true
+    };
 }
+
+#[cfg(target_arch = "x86_64")]
+smooth_plain_kernel!(
+    $,
+    /// Draws a `SmoothTriangle` with AVX2 registers, or returns false, drawing nothing,
+    /// when its colour is constant (the scalar path fills those).
+    ///
+    /// - The planes of z, 1/w and the colour channels over w are set up side by side in
+    ///   lanes, each lane with `PlaneSetup::plane`'s operations in its order, unfused.
+    /// - Fragments are done eight columns of a row at a time, each lane with the scalar
+    ///   code's operations in its order (the planes' fused multiply-adds, the true division
+    ///   for 1/w, `unorm8`'s separate multiply and add), so every lane's depth and colour
+    ///   are the scalar ones' bits. The depth is rounded by the CPU's conversion, to
+    ///   nearest even like `quantize_depth`'s double addition (z·(2^24 − 1) is below 2^24).
+    /// - Each group of eight columns is read whole and written back whole, the columns
+    ///   outside the triangle or failing the depth test with their own values: the rows are
+    ///   this thread's alone.
+    /// - A box at most eight pixels wide (most of a lecture mesh's triangles) is not walked
+    ///   span by span: each row's coverage is the small box's mask, or the three edge
+    ///   functions at the group's eight centres in i64 lanes (`Edge::at`'s integers, so the
+    ///   same pixels).
+    /// - A framebuffer narrower than eight pixels, and a triangle of one or two pixels,
+    ///   take the scalar loop (with the planes set up here).
+    ///
+    /// # Safety
+    /// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
+    /// `install_native_spans`'s caller checks before it installs it.
+    smooth_plain_avx2,
+    "avx2,fma"
+);
+
+#[cfg(target_arch = "x86_64")]
+smooth_plain_kernel!(
+    $,
+    /// `smooth_plain_avx2` compiled for AVX-512 as well: the same operations, with 32
+    /// vector registers instead of 16 (so fewer spills).
+    ///
+    /// # Safety
+    /// Only on a CPU with AVX2, FMA, AVX-512F and AVX-512VL: `install_native_spans`'s
+    /// caller checks.
+    smooth_plain_avx512,
+    "avx2,fma,avx512f,avx512vl"
+);
 
 /// A triangle whose fragments' colours are computed in float and converted last: with
 /// fog (fogged at the interpolated eye-space z) or per-fragment (Phong) shading.
@@ -1513,11 +1553,14 @@ mod tests {
     /// GL_LEQUAL, with and without a secondary colour and a polygon offset, colours and
     /// depths beyond [0, 1] (NaN and infinities too), with and without a scissor
     /// rectangle, into one target, two of interleaved rows or bands of rows, and into a
-    /// buffer narrower than eight pixels (the scalar fallback). On a CPU without AVX2 and
-    /// FMA nothing is installed and the scalar loop is compared with itself.
+    /// buffer narrower than eight pixels (the scalar fallback); the installed kernel and
+    /// each other one the CPU can run (AVX2, AVX-512). On a CPU without AVX2 and FMA
+    /// nothing is installed and the scalar loop is compared with itself.
     #[test]
     fn span_kernel_draws_the_scalar_pixels() {
         crate::ffi::use_cpu_features();
+        // Every kernel the CPU can run, besides the installed one (`draw_placed`).
+        let kernels = crate::ffi::span_kernels();
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx2")
             && std::is_x86_feature_detected!("fma")
@@ -1551,6 +1594,15 @@ mod tests {
                 for fb in &mut fbs {
                     fb.clear_depth(fb.bounds(), fill);
                 }
+                // Each kernel the CPU can run draws too, each into its own buffer.
+                let mut others: Vec<Framebuffer> = kernels
+                    .iter()
+                    .map(|_| {
+                        let mut fb = Framebuffer::new(w, h, 24).unwrap();
+                        fb.clear_depth(fb.bounds(), fill);
+                        fb
+                    })
+                    .collect();
                 let secondary = (round % 3 == 0).then_some(4);
                 let shading = Shading::Smooth {
                     primary: 0,
@@ -1563,11 +1615,13 @@ mod tests {
                 let offset = (round % 5 == 0).then_some(&offset);
                 let [reference, kernel] = &mut fbs;
                 let mut whole = Target::new(reference, &state);
-                let mut split = match round % 3 {
-                    0 => split_targets(kernel, &state, 1, 2),
-                    1 => split_targets(kernel, &state, 2, 2),
-                    _ => band_targets(kernel, &state, 4),
+                let split_of = |fb| match round % 3 {
+                    0 => split_targets(fb, &state, 1, 2),
+                    1 => split_targets(fb, &state, 2, 2),
+                    _ => band_targets(fb, &state, 4),
                 };
+                let mut split = split_of(kernel);
+                let mut other_splits: Vec<_> = others.iter_mut().map(split_of).collect();
                 for _ in 0..40 {
                     let spread = [2.0, 7.0, 40.0][r.below(3) as usize];
                     let (cx, cy) = (r.f(-2.0, w as f32 + 2.0), r.f(-2.0, h as f32 + 2.0));
@@ -1612,10 +1666,20 @@ mod tests {
                     for target in &mut split {
                         draw_placed(target, &t);
                     }
+                    for (targets, (_, k)) in other_splits.iter_mut().zip(&kernels) {
+                        for target in targets {
+                            draw_placed_with::<Native>(target, &t, Some(*k));
+                        }
+                    }
                 }
-                drop((whole, split));
+                drop((whole, split, other_splits));
                 assert_eq!(reference.color(), kernel.color(), "{w}x{h} round {round}");
                 assert_eq!(reference.depth(), kernel.depth(), "{w}x{h} round {round}");
+                for (fb, (name, _)) in others.iter().zip(&kernels) {
+                    let at = format!("{w}x{h} round {round}, {name}");
+                    assert_eq!(reference.color(), fb.color(), "{at}");
+                    assert_eq!(reference.depth(), fb.depth(), "{at}");
+                }
             }
         }
         assert!(
@@ -1624,7 +1688,8 @@ mod tests {
         );
     }
 
-    /// `place_lanes` (the portable kernel, and the AVX2 one where the CPU has it) finds
+    /// `place_lanes` (the portable kernel, and the AVX2 and AVX-512 ones where the CPU has
+    /// them) finds
     /// what `Placed::in_rect` and `Covered::new` do: the same empty triangles, and for a
     /// box of at most 2 x 2 pixels the same bounds, mask and facing (`Kept`), on random
     /// triangles of about a pixel, some of zero area, some beyond the lanes' exact range
@@ -1632,6 +1697,8 @@ mod tests {
     #[test]
     fn place_lanes_is_placed_and_covered() {
         crate::ffi::use_cpu_features();
+        // Every kernel the CPU can run, not only the installed one.
+        let kernels = crate::ffi::place_kernels();
         let mut r = crate::pipeline::TestRng(0x5EED_1A7E);
         let faces = [
             Faces {
@@ -1680,6 +1747,9 @@ mod tests {
                 portable,
                 "round {round}: the kernels differ"
             );
+            for (name, kernel) in &kernels {
+                assert_eq!(kernel(clip, &p), portable, "round {round}: {name} differs");
+            }
             for (l, place) in portable.iter().enumerate() {
                 let f = std::array::from_fn(|k| [p.x[k][l], p.y[k][l]]);
                 let placed = Placed::in_rect(clip, f, |_, _| true);
