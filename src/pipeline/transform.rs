@@ -659,7 +659,12 @@ pub struct VertexCache {
 /// from the vertex, and compared without a call to memcmp).
 type Key = [u64; 6];
 
+/// (A cache line each: at 56 bytes an entry could straddle two lines, and with AVX-512
+/// its key was read back by one masked 64-byte load, which waits for the stores of an
+/// entry written just before to retire instead of taking their values: the API scenes,
+/// every vertex the one three before, took 2.3x the time.)
 #[derive(Clone, Copy, Debug, Default)]
+#[repr(C, align(64))]
 struct Entry {
     key: Key,
     /// What `map` holds for the vertex: where it was shaded (`ShadeRun::base` + its
@@ -667,12 +672,12 @@ struct Entry {
     at: u32,
     /// What `masks` holds for it (its clip mask against the view volume).
     mask: u16,
-    /// (16 bits, so that an entry stays 56 bytes with `mask`.)
+    /// (16 bits: with `mask`, 56 bytes of the entry's 64 are used.)
     stamp: u16,
 }
 
 impl VertexCache {
-    /// Slots for batches of many vertices: 8192 (448 KiB). A strip of a mesh meets its
+    /// Slots for batches of many vertices: 8192 (512 KiB). A strip of a mesh meets its
     /// vertices again one strip later, a triangle list one row of quads later (about 800
     /// distinct vertices on for the benchmark's sphere); with 1024 slots fewer than half
     /// of those were still there, with 8192 about nine in ten (sphere_strip_8 did 20%
@@ -767,9 +772,7 @@ impl VertexCache {
         }
         for v in next.iter().take(Self::BLOCK) {
             if let Some(e) = self.slot(&Self::key(v)).and_then(|s| self.entries.get(s)) {
-                // (Both ends: a 56-byte entry may straddle two cache lines.)
                 super::prefetch(&e.key[0]);
-                super::prefetch(&e.stamp);
             }
         }
     }
@@ -779,8 +782,13 @@ impl VertexCache {
     #[inline(always)]
     fn get(&self, key: &Key) -> Option<(usize, u16)> {
         let e = self.entries.get(self.slot(key)?)?;
-        let differ = e.key.iter().zip(key).fold(0, |d, (a, b)| d | (a ^ b));
-        (e.stamp == self.stamp && differ == 0).then_some((e.at as usize, e.mask))
+        // Word by word, each compare a branch (as a fold of the differences without one,
+        // it was vectorized: with AVX-512 into one masked load of the key, which waits
+        // for the stores of an entry written just before to retire rather than taking
+        // their values, and the API scenes, every vertex a hit on the one three before,
+        // took 1.3x the time).
+        let same = e.key.iter().zip(key).all(|(a, b)| a == b);
+        (e.stamp == self.stamp && same).then_some((e.at as usize, e.mask))
     }
 
     #[inline(always)]
