@@ -76,11 +76,15 @@ pub(crate) fn use_cpu_features() {
         }
         #[cfg(target_arch = "x86_64")]
         if std::env::var_os("LITGL_NO_PREFETCH").is_none() {
-            crate::pipeline::install_prefetch(|p| {
-                // SAFETY: SSE is part of x86-64; a prefetch reads nothing and cannot
-                // fault, whatever the address.
-                unsafe {
-                    std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(p.cast())
+            crate::pipeline::install_prefetch(|lines| {
+                for p in lines {
+                    // SAFETY: SSE is part of x86-64; a prefetch reads nothing and cannot
+                    // fault, whatever the address.
+                    unsafe {
+                        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(
+                            p.cast(),
+                        )
+                    }
                 }
             });
         }

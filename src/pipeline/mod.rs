@@ -294,12 +294,17 @@ pub struct Scratch {
 }
 
 /// The CPU's prefetch hint, once the C boundary installs it (`install_prefetch`).
-static PREFETCH: std::sync::OnceLock<fn(*const u8)> = std::sync::OnceLock::new();
+static PREFETCH: std::sync::OnceLock<PrefetchFn> = std::sync::OnceLock::new();
+
+/// The signature of the prefetch hint: the lines of all the addresses given, in one
+/// call (a call of its own for each of a triangle's three vertices was an indirect call
+/// each).
+pub type PrefetchFn = fn(&[*const u8]);
 
 /// Makes `prefetch` call `f`, which must only hint the CPU to load the cache line at its
 /// address (the C boundary installs the x86 PREFETCHT0 instruction, whose intrinsic
 /// takes a raw pointer). The first installation stays.
-pub fn install_prefetch(f: fn(*const u8)) {
+pub fn install_prefetch(f: PrefetchFn) {
     let _ = PREFETCH.set(f);
 }
 
@@ -308,8 +313,14 @@ pub fn install_prefetch(f: fn(*const u8)) {
 /// known ahead and its loads would wait on memory.
 #[inline(always)]
 pub(crate) fn prefetch<T>(x: &T) {
+    prefetch_all([x]);
+}
+
+/// `prefetch` for each of `xs`, in one call of the hint.
+#[inline(always)]
+pub(crate) fn prefetch_all<T, const N: usize>(xs: [&T; N]) {
     if let Some(f) = PREFETCH.get() {
-        f((x as *const T).cast())
+        f(&xs.map(|x| (x as *const T).cast()))
     }
 }
 

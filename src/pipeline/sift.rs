@@ -321,9 +321,7 @@ pub(super) fn draw_lists<'a, 'l, V: VertexSource<'a>>(
         for (k, s) in list.iter().enumerate() {
             if let Some(next) = list.get(k + AHEAD) {
                 // (The line of each window position: its colour mostly shares it.)
-                for &id in &next.ids {
-                    super::prefetch(&v.at(id).win);
-                }
+                super::prefetch_all(next.ids.map(|id| &v.at(id).win));
             }
             draw_survivor(ds, target, v, s, offset);
         }
