@@ -141,3 +141,110 @@ fn array_draws_leave_the_current_colour_and_normal() {
     assert_eq!(c, [0.5; 4]);
     assert_eq!(n, [0.25; 3]);
 }
+
+/// glDrawElements draws what its elements written out between glBegin and glEnd draw,
+/// whichever way it reads them (`DistinctElements::find`): the range of indices from 0
+/// (the positions are the indices), a range from further on, indices spread wider than
+/// the draw (a table of first uses), each with and without a colour array, and
+/// compiled into a display list with GL_COMPILE and GL_COMPILE_AND_EXECUTE.
+#[test]
+fn indexed_draws_draw_their_elements_written_out() {
+    let mut c = Current::new(48, 48);
+    // A lit 9 x 9 grid of vertices with normals and colours, drawn as triangles.
+    let (mut pos, mut nrm, mut col) = (Vec::new(), Vec::new(), Vec::new());
+    for y in 0..9 {
+        for x in 0..9 {
+            let (fx, fy) = (x as f32 / 4.0 - 1.0, y as f32 / 4.0 - 1.0);
+            pos.extend([fx * 0.9, fy * 0.9, 0.3 * (fx * 2.0).sin() * fy]);
+            nrm.extend([-0.5 * fx, 0.4 * fy, 1.0]);
+            col.extend([(x as f32) / 8.0, (y as f32) / 8.0, 0.5, 1.0]);
+        }
+    }
+    // The quads of rows `rows` of the grid, every `step`th in each direction.
+    let quads = |rows: std::ops::Range<u32>, step: usize| {
+        let mut idx = Vec::new();
+        for y in rows.step_by(step) {
+            for x in (0..8).step_by(step) {
+                let a = y * 9 + x;
+                idx.extend([a, a + 9, a + 10, a, a + 10, a + 1]);
+            }
+        }
+        idx
+    };
+    let light = [0.3f32, 0.5, 1.0, 0.0];
+    let draw = |c: &mut Current, idx: &[u32], colors: bool, how: u32| -> Vec<u8> {
+        c.clear();
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glEnable(GL_NORMALIZE);
+        unsafe { glLightfv(GL_LIGHT0, GL_POSITION, light.as_ptr()) };
+        if colors {
+            glEnable(GL_COLOR_MATERIAL);
+        }
+        glVertexPointer(3, GL_FLOAT, 0, pos.as_ptr().cast());
+        glNormalPointer(GL_FLOAT, 0, nrm.as_ptr().cast());
+        glColorPointer(4, GL_FLOAT, 0, col.as_ptr().cast());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        if colors {
+            glEnableClientState(GL_COLOR_ARRAY);
+        }
+        let n = idx.len() as i32;
+        let elements =
+            || unsafe { glDrawElements(GL_TRIANGLES, n, GL_UNSIGNED_INT, idx.as_ptr().cast()) };
+        match how {
+            // Immediate mode, element by element.
+            0 => {
+                glBegin(GL_TRIANGLES);
+                for &i in idx {
+                    unsafe { glArrayElement(i as i32) };
+                }
+                glEnd();
+            }
+            1 => elements(),
+            2 | 3 => {
+                let list = glGenLists(1);
+                glNewList(
+                    list,
+                    if how == 2 {
+                        GL_COMPILE
+                    } else {
+                        GL_COMPILE_AND_EXECUTE
+                    },
+                );
+                elements();
+                glEndList();
+                if how == 2 {
+                    glCallList(list);
+                }
+                glDeleteLists(list, 1);
+            }
+            _ => unreachable!(),
+        }
+        glDisableClientState(GL_COLOR_ARRAY);
+        glDisable(GL_COLOR_MATERIAL);
+        glFinish();
+        c.buf.clone()
+    };
+    // The range from 0, a range from further on (the grid's upper rows), and every
+    // fourth quad each way, whose indices span more than the draw's 24.
+    for idx in [quads(0..8, 1), quads(3..8, 1), quads(0..8, 4)] {
+        for colors in [false, true] {
+            let written = draw(&mut c, &idx, colors, 0);
+            let lit = written
+                .chunks_exact(4)
+                .filter(|p| p[..3] != [0, 0, 0])
+                .count();
+            assert!(lit > 60, "{lit} pixels drawn");
+            for how in 1..4 {
+                assert!(
+                    draw(&mut c, &idx, colors, how) == written,
+                    "indices from {}, colours {colors}, way {how}",
+                    idx[0]
+                );
+            }
+        }
+    }
+}
