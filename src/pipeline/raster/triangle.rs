@@ -487,8 +487,9 @@ impl Covered {
     }
 }
 
-/// How many triangles `place_lanes` places at once.
-pub const PLACE_LANES: usize = 4;
+/// How many triangles `place_lanes` places at once: eight f64 lanes, two AVX2 registers
+/// or one AVX-512 register (each call an indirect one through an installed kernel).
+pub const PLACE_LANES: usize = 8;
 
 /// Snapped positions of up to PLACE_LANES triangles inside the view volume, in the
 /// order they were assembled: `x[vertex][lane]`, `y[vertex][lane]`.
@@ -558,7 +559,7 @@ pub fn place_lanes_native(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLA
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,avx512f,avx512vl")]
 pub fn place_lanes_avx512(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
-    place_lanes_with(clip, p, |i| corners_avx2(i))
+    place_lanes_with(clip, p, |i| corners_avx512(i))
 }
 
 /// The signature of `place_lanes`.
@@ -701,8 +702,23 @@ fn corners_portable((p, ox, oy): LaneInput) -> Corners {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn corners_avx2((p, ox, oy): LaneInput) -> Corners {
+    // Two halves of four lanes, one register each.
+    let [low, high] = [0, 4].map(|h| corners_avx2_half((p, ox, oy), h));
+    Corners {
+        ccw: low.ccw | high.ccw << 4,
+        zero: low.zero | high.zero << 4,
+        covered: std::array::from_fn(|k| low.covered[k] | high.covered[k] << 4),
+    }
+}
+
+/// `corners_avx2` for the four lanes from `h` on (their bits from bit 0).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn corners_avx2_half((p, ox, oy): LaneInput, h: usize) -> Corners {
     use std::arch::x86_64::*;
-    let lanes = |v: &[i32; 4]| _mm256_cvtepi32_pd(_mm_setr_epi32(v[0], v[1], v[2], v[3]));
+    let lanes = |v: &[i32; PLACE_LANES]| {
+        _mm256_cvtepi32_pd(_mm_setr_epi32(v[h], v[h + 1], v[h + 2], v[h + 3]))
+    };
     let (x0, x1, x2) = (lanes(&p.x[0]), lanes(&p.x[1]), lanes(&p.x[2]));
     let (y0, y1, y2) = (lanes(&p.y[0]), lanes(&p.y[1]), lanes(&p.y[2]));
     let zero = _mm256_setzero_pd();
@@ -758,6 +774,68 @@ fn corners_avx2((p, ox, oy): LaneInput) -> Corners {
         ccw,
         zero: zero_area,
         covered: least.map(|m| bits(_mm256_cmp_pd::<_CMP_GT_OQ>(m, zero))),
+    }
+}
+
+/// `corners_avx2` on the eight lanes at once in one AVX-512 register each, the compares
+/// giving their lanes' bits directly: the same operations on each lane, on exact
+/// integers, so the same bits.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,avx512f,avx512vl")]
+fn corners_avx512((p, ox, oy): LaneInput) -> Corners {
+    use std::arch::x86_64::*;
+    let lanes = |v: &[i32; PLACE_LANES]| _mm512_cvtepi32_pd(bytemuck::cast::<_, __m256i>(*v));
+    let (x0, x1, x2) = (lanes(&p.x[0]), lanes(&p.x[1]), lanes(&p.x[2]));
+    let (y0, y1, y2) = (lanes(&p.y[0]), lanes(&p.y[1]), lanes(&p.y[2]));
+    let zero = _mm512_setzero_pd();
+    let area = _mm512_sub_pd(
+        _mm512_mul_pd(_mm512_sub_pd(x0, x1), _mm512_sub_pd(y2, y0)),
+        _mm512_mul_pd(_mm512_sub_pd(x2, x0), _mm512_sub_pd(y0, y1)),
+    );
+    let ccw = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(area, zero);
+    let zero_area = _mm512_cmp_pd_mask::<_CMP_EQ_OQ>(area, zero);
+    let swap = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(area, zero);
+    // (mask_blend(k, a, b): b where k is set, as blendv's third operand chooses.)
+    let (sx0, sx1) = (
+        _mm512_mask_blend_pd(swap, x0, x1),
+        _mm512_mask_blend_pd(swap, x1, x0),
+    );
+    let (sy0, sy1) = (
+        _mm512_mask_blend_pd(swap, y0, y1),
+        _mm512_mask_blend_pd(swap, y1, y0),
+    );
+    let (ox, oy) = (lanes(&ox), lanes(&oy));
+    let (one, step) = (_mm512_set1_pd(1.0), _mm512_set1_pd(256.0));
+    let mut least = [_mm512_set1_pd(f64::INFINITY); 4];
+    for ((xa, ya), (xb, yb)) in [
+        ((sx0, sy0), (sx1, sy1)),
+        ((sx1, sy1), (x2, y2)),
+        ((x2, y2), (sx0, sy0)),
+    ] {
+        let dcdx = _mm512_sub_pd(ya, yb);
+        let dcdy = _mm512_sub_pd(xa, xb);
+        let biased = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(dcdx, zero)
+            | (_mm512_cmp_pd_mask::<_CMP_EQ_OQ>(dcdx, zero)
+                & _mm512_cmp_pd_mask::<_CMP_LT_OQ>(dcdy, zero));
+        let c = _mm512_add_pd(
+            _mm512_sub_pd(_mm512_mul_pd(dcdx, xa), _mm512_mul_pd(dcdy, ya)),
+            _mm512_maskz_mov_pd(biased, one),
+        );
+        let f00 = _mm512_add_pd(
+            _mm512_sub_pd(c, _mm512_mul_pd(dcdx, ox)),
+            _mm512_mul_pd(dcdy, oy),
+        );
+        let (sx, sy) = (_mm512_mul_pd(step, dcdx), _mm512_mul_pd(step, dcdy));
+        let f10 = _mm512_sub_pd(f00, sx);
+        let f = [f00, f10, _mm512_add_pd(f00, sy), _mm512_add_pd(f10, sy)];
+        for (m, f) in least.iter_mut().zip(f) {
+            *m = _mm512_min_pd(*m, f);
+        }
+    }
+    Corners {
+        ccw: ccw.into(),
+        zero: zero_area.into(),
+        covered: least.map(|m| _mm512_cmp_pd_mask::<_CMP_GT_OQ>(m, zero).into()),
     }
 }
 
