@@ -62,11 +62,28 @@ pub(crate) fn use_cpu_features() {
     ONCE.call_once(|| {
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("fma") && std::env::var_os("LITGL_NO_FMA").is_none() {
-            crate::pipeline::raster::triangle::install_native_fma(|target, t| {
+            use crate::pipeline::raster::triangle::{
+                draw_placed_avx2, draw_placed_avx512, draw_placed_native, install_native_fma,
+            };
+            let avx2 = std::is_x86_feature_detected!("avx2")
+                && std::env::var_os("LITGL_NO_AVX2").is_none();
+            let avx512 = avx2
+                && std::is_x86_feature_detected!("avx512f")
+                && std::is_x86_feature_detected!("avx512vl")
+                && std::env::var_os("LITGL_NO_AVX512").is_none();
+            // With AVX2 (and AVX-512), the rasterizer that calls the span kernel itself.
+            if avx512 {
+                // SAFETY: the CPU has FMA, AVX2, AVX-512F and AVX-512VL, the features
+                // `draw_placed_avx512` is compiled for.
+                install_native_fma(|target, t| unsafe { draw_placed_avx512(target, t) });
+            } else if avx2 {
+                // SAFETY: the CPU has FMA and AVX2, those of `draw_placed_avx2`.
+                install_native_fma(|target, t| unsafe { draw_placed_avx2(target, t) });
+            } else {
                 // SAFETY: installed only once the CPU was found to have FMA, the one
                 // feature `draw_placed_native` is compiled for.
-                unsafe { crate::pipeline::raster::triangle::draw_placed_native(target, t) }
-            });
+                install_native_fma(|target, t| unsafe { draw_placed_native(target, t) });
+            }
             crate::pipeline::raster::line::install_native_fma(|target, a, b, width, shading| {
                 // SAFETY: as above, for `draw_line_native`.
                 unsafe {

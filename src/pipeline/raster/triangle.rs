@@ -904,7 +904,7 @@ pub struct PlacedTriangle<'a, 's> {
 pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
     match NATIVE_FMA.get() {
         Some(native) => native(target, t),
-        None => draw_placed_with::<Emulated>(target, t, None),
+        None => draw_placed_with::<Emulated, SmoothPlainFn>(target, t, None),
     }
 }
 
@@ -918,7 +918,32 @@ pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
 pub fn draw_placed_native(target: &mut Target, t: &PlacedTriangle) {
-    draw_placed_with::<Native>(target, t, NATIVE_SPANS.get().copied())
+    draw_placed_with::<Native, SmoothPlainFn>(target, t, NATIVE_SPANS.get().copied())
+}
+
+/// `draw_placed_native` for a CPU with AVX2 and FMA, calling `smooth_plain_avx2` itself
+/// (not through the installed kernel's trampoline, a second indirect call per
+/// triangle drawn).
+///
+/// # Safety
+/// Only on a CPU with AVX2 and FMA: `install_native_fma`'s caller checks.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+pub fn draw_placed_avx2(target: &mut Target, t: &PlacedTriangle) {
+    let kernel = |tg: &mut Target, s: &Spans<3>, t: &SmoothTriangle| smooth_plain_avx2(tg, s, t);
+    draw_placed_with::<Native, _>(target, t, Some(kernel))
+}
+
+/// `draw_placed_avx2` with `smooth_plain_avx512`, compiled for AVX-512 as well.
+///
+/// # Safety
+/// Only on a CPU with AVX2, FMA, AVX-512F and AVX-512VL: `install_native_fma`'s caller
+/// checks.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+pub fn draw_placed_avx512(target: &mut Target, t: &PlacedTriangle) {
+    let kernel = |tg: &mut Target, s: &Spans<3>, t: &SmoothTriangle| smooth_plain_avx512(tg, s, t);
+    draw_placed_with::<Native, _>(target, t, Some(kernel))
 }
 
 /// The signature of `draw_placed`.
@@ -938,10 +963,10 @@ pub fn install_native_fma(f: DrawPlaced) {
 /// evaluation of the planes (inlined whole, so that a caller compiled for FMA has it
 /// in every loop), and `kernel` for a smooth triangle's plain spans when given.
 #[inline(always)]
-fn draw_placed_with<F: FusedMulAdd>(
+fn draw_placed_with<F: FusedMulAdd, K: Fn(&mut Target, &Spans<3>, &SmoothTriangle) -> bool>(
     target: &mut Target,
     t: &PlacedTriangle,
-    kernel: Option<SmoothPlainFn>,
+    kernel: Option<K>,
 ) {
     let &PlacedTriangle {
         v,
@@ -1740,13 +1765,13 @@ mod tests {
                         shading: [&shading, &shading],
                         offset,
                     };
-                    draw_placed_with::<Emulated>(&mut whole, &t, None);
+                    draw_placed_with::<Emulated, SmoothPlainFn>(&mut whole, &t, None);
                     for target in &mut split {
                         draw_placed(target, &t);
                     }
                     for (targets, (_, k)) in other_splits.iter_mut().zip(&kernels) {
                         for target in targets {
-                            draw_placed_with::<Native>(target, &t, Some(*k));
+                            draw_placed_with::<Native, _>(target, &t, Some(*k));
                         }
                     }
                 }
