@@ -248,3 +248,47 @@ fn indexed_draws_draw_their_elements_written_out() {
         }
     }
 }
+
+#[cfg(target_os = "linux")]
+unsafe extern "C" {
+    fn mmap(addr: *mut c_void, len: usize, prot: i32, flags: i32, fd: i32, off: i64)
+    -> *mut c_void;
+    fn mprotect(addr: *mut c_void, len: usize, prot: i32) -> i32;
+    fn munmap(addr: *mut c_void, len: usize) -> i32;
+}
+
+/// glDrawElements reads only the elements its indices name: with a stride of a page,
+/// elements 0 and 2 readable and element 1 on a page that cannot be read, indices
+/// 0, 2, 0, 2, ... (a range no longer than the draw, with a hole) draw without a fault.
+#[cfg(target_os = "linux")]
+#[test]
+fn indexed_draws_read_only_the_elements_they_name() {
+    const PAGE: usize = 4096;
+    // PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS (Linux).
+    let (rw, private_anonymous) = (3, 0x22);
+    let _c = Current::new(16, 16);
+    unsafe {
+        let base = mmap(ptr::null_mut(), 3 * PAGE, rw, private_anonymous, -1, 0).cast::<u8>();
+        assert!(!base.is_null() && base as isize != -1, "mmap failed");
+        assert_eq!(
+            mprotect(base.add(PAGE).cast(), PAGE, 0),
+            0,
+            "mprotect failed"
+        );
+        // Element k at first + k pages: 0 at the end of the first page, 2 in the third.
+        let first = base.add(PAGE - 12);
+        for k in [0usize, 2] {
+            let p = first.add(k * PAGE).cast::<f32>();
+            for (c, v) in [0.5f32, -0.5, 0.0].into_iter().enumerate() {
+                p.add(c).write_unaligned(v);
+            }
+        }
+        glVertexPointer(3, GL_FLOAT, PAGE as i32, first.cast());
+        glEnableClientState(GL_VERTEX_ARRAY);
+        let idx: [u32; 6] = [0, 2, 0, 2, 0, 2];
+        glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_INT, idx.as_ptr().cast());
+        glFinish();
+        glDisableClientState(GL_VERTEX_ARRAY);
+        assert_eq!(munmap(base.cast(), 3 * PAGE), 0);
+    }
+}

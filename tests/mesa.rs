@@ -139,9 +139,8 @@ fn rerun_single_threaded(scene: &Scene, out: &Path) -> Image {
     read_pam(&pam)
 }
 
-/// Runs the litgl build of `scene` again with the AVX2 kernels where the CPU has AVX-512
-/// too (which adds registers to them: `ffi::use_cpu_features`); on another CPU the run
-/// is the default one again.
+/// Runs the litgl build of `scene` again with the AVX2 kernels on a CPU with AVX-512
+/// (which adds registers to them: `ffi::use_cpu_features`).
 fn rerun_without_avx512(scene: &Scene, out: &Path) -> Image {
     let exe = out.join(format!("{}.litgl", scene.name));
     let pam = out.join(format!("{}.litgl-avx2.pam", scene.name));
@@ -195,7 +194,13 @@ fn check_scene(
                 .into(),
         );
     }
-    if rerun_without_avx512(scene, &out) != ours {
+    #[cfg(target_arch = "x86_64")]
+    let avx512 =
+        std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl");
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx512 = false;
+    // (Elsewhere the run would be the default one again.)
+    if avx512 && rerun_without_avx512(scene, &out) != ours {
         failures.push("the AVX2 kernels draw a different image than the AVX-512 ones".into());
     }
     if osmesa {

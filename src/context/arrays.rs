@@ -30,16 +30,19 @@ use crate::types::GLenum;
 /// pages (and their faults) every frame.
 #[derive(Debug, Default)]
 pub struct DistinctElements {
-    /// The elements to read, each once: the whole range of the indices, from the least
-    /// to the greatest, where that range is no longer than the draw (a mesh's indices
-    /// name nearly every element of their range); else the distinct indices in the order
-    /// of their first use. (Every element of the range lies in the arrays when the least
-    /// and the greatest do: an element's address grows with its index.)
+    /// The elements to read, each once, every one of them named by an index (the C
+    /// caller promises that those, and no others, lie in its arrays): the whole range
+    /// of the indices, from the least to the greatest, where every element of it is
+    /// named (a mesh's indices name every element of their range); else the distinct
+    /// indices in the order of their first use.
     pub distinct: Vec<u32>,
-    /// For each index, its position in `distinct`: `distinct[elements[k]] == indices[k]`.
+    /// For each index, its position in `distinct`: `distinct[elements[k]]` is the k-th
+    /// index as read.
     pub elements: Vec<u32>,
     /// The table over the index range.
     slot: Vec<u32>,
+    /// Which elements of the range are named (1) and which not (0).
+    named: Vec<u8>,
     /// The draw's indices as read (the ffi layer's buffer, kept with the others).
     pub indices: Vec<u32>,
 }
@@ -53,11 +56,14 @@ impl DistinctElements {
         distinct.clear();
         elements.clear();
         let (min, max) = index_range(indices);
-        if !indices.is_empty() && ((max - min) as usize) < indices.len() {
-            // The range: no table and no test per index, and the elements read in order
-            // (the benchmark's sphere, 100k elements named by 1.2M indices: the search
-            // for first uses took half a millisecond, a tenth of the frame, on the
-            // calling thread alone).
+        if !indices.is_empty()
+            && ((max - min) as usize) < indices.len()
+            && every_element_named(&mut self.named, indices, min, max)
+        {
+            // The range: no table of first uses and no test per index, and the elements
+            // read in order (the benchmark's sphere, 100k elements named by 1.2M
+            // indices: the search for first uses took 0.6 ms on the calling thread
+            // alone, the marks of named elements 0.3 ms).
             distinct.extend(min..=max);
             if min == 0 {
                 // The positions are the indices.
@@ -95,6 +101,9 @@ impl DistinctElements {
 
     /// Drops buffers grown past `KEPT_ARRAY_ELEMENTS` (`kept`).
     fn trim(&mut self) {
+        if self.named.capacity() > KEPT_ARRAY_ELEMENTS {
+            self.named = Vec::new();
+        }
         for v in [
             &mut self.distinct,
             &mut self.elements,
@@ -104,6 +113,22 @@ impl DistinctElements {
             *v = kept(std::mem::take(v));
         }
     }
+}
+
+/// Whether `indices`, all in `min..=max`, name every element of that range (`named`
+/// holds the marks, a buffer kept between draws). Elements between two named ones
+/// need not lie in the caller's memory (a stride can step over pages that are not
+/// mapped), so the range is read only when none is left out.
+fn every_element_named(named: &mut Vec<u8>, indices: &[u32], min: u32, max: u32) -> bool {
+    named.clear();
+    named.resize((max - min) as usize + 1, 0);
+    for &i in indices {
+        if let Some(n) = named.get_mut((i - min) as usize) {
+            *n = 1;
+        }
+    }
+    // (The least mark, a vector loop.)
+    named.iter().copied().min() == Some(1)
 }
 
 /// The least and the greatest of `indices` ((0, 0) for none).
@@ -546,7 +571,7 @@ impl Context {
     }
 
     /// The draw of glDrawElements with its repeated indices read once: `vertices` are
-    /// the distinct array elements the draw names (see `DistinctElements`), `elements`
+    /// the array elements the draw reads (see `DistinctElements`), `elements`
     /// the draw's sequence of positions in `vertices`. Each distinct element is then
     /// transformed and lit once; the pixels are those of `draw_array_vertices` with the
     /// elements written out (vertex processing is a pure function of the vertex).
@@ -622,8 +647,18 @@ impl Context {
             self.batch.mark_color_varying();
         }
         let distinct = &d.distinct;
-        let fill = |out: &mut Vec<BatchVertex>| fill(distinct, color, normal, out);
+        let mut pushed = 0;
+        let fill = |out: &mut Vec<BatchVertex>| {
+            fill(distinct, color, normal, out);
+            pushed = out.len();
+        };
         self.batch.push_indexed(mode, fill, &mut d.elements);
+        if pushed != distinct.len() {
+            // A reader that did not give one vertex per element (never the ffi layer's):
+            // the positions could name vertices that are not there, so nothing is drawn.
+            self.batch.clear();
+            return;
+        }
         self.flush_vertices();
     }
 
@@ -747,9 +782,10 @@ mod tests {
         assert!(d.distinct.is_empty() && d.elements.is_empty());
     }
 
-    /// Indices whose range is no longer than the draw name the whole range, in order
-    /// (from 0 the positions are the indices themselves); one longer, only the indices
-    /// used: an element that no index names is read only between two that are.
+    /// Indices whose range is no longer than the draw and who name every element of it
+    /// give the whole range, in order (from 0 the positions are the indices
+    /// themselves); otherwise only the indices used, in the order of first use: an
+    /// element that no index names is never read.
     #[test]
     fn distinct_elements_are_the_range_where_it_is_no_longer_than_the_draw() {
         let mut d = DistinctElements::default();
@@ -760,6 +796,10 @@ mod tests {
             (vec![4, 4], Some(4..=4)),
             (vec![0, 2], None),
             (vec![0, 3, 1], None),
+            // A range shorter than the draw with an element no index names: only the
+            // named ones are read.
+            (vec![0, 2, 0, 2, 0, 2], None),
+            (vec![7, 9, 7, 9, 9, 7, 9], None),
             (vec![u32::MAX, 0], None),
         ] {
             d.indices = indices.clone();
@@ -779,5 +819,47 @@ mod tests {
             let back: Vec<u32> = d.elements.iter().map(|&e| d.distinct[e as usize]).collect();
             assert_eq!(back, indices);
         }
+    }
+
+    /// `Context::draw_elements` draws nothing, and does not panic, when its reader gives
+    /// fewer vertices than the draw names; with every vertex it draws.
+    #[test]
+    fn a_reader_short_of_vertices_draws_nothing() {
+        let draw = |short: bool| {
+            let mut c = Context::new(super::super::ContextConfig {
+                depth_bits: 24,
+                stencil_bits: 0,
+                accum_bits: 0,
+            });
+            c.bind_framebuffer(8, 8).unwrap();
+            let corners = [(-1.0, -1.0), (1.0, -1.0), (0.0, 1.0)];
+            let mut d = DistinctElements {
+                indices: vec![0, 1, 2],
+                ..Default::default()
+            };
+            c.draw_elements(
+                GL_TRIANGLES,
+                &mut d,
+                false,
+                |distinct, color, normal, out| {
+                    for &i in &distinct[usize::from(short)..] {
+                        let (x, y) = corners[i as usize];
+                        out.push(BatchVertex {
+                            position: Vec4::new(x, y, 0.0, 1.0),
+                            color,
+                            normal,
+                        });
+                    }
+                },
+            );
+            c.finish();
+            c.framebuffer()
+                .color()
+                .iter()
+                .filter(|p| p[..3] != [0, 0, 0])
+                .count()
+        };
+        assert!(draw(false) > 10);
+        assert_eq!(draw(true), 0);
     }
 }

@@ -1565,8 +1565,9 @@ unsafe fn draw_elements_of(
     c.return_array_buffer(v);
 }
 
-/// Draws the array elements named by `d.indices`, each distinct element read once (`d`
-/// holds the buffers, kept between draws).
+/// Draws the array elements named by `d.indices`, each element named read once (`d`
+/// holds the buffers, kept between draws; `DistinctElements::find` says which are
+/// read: only named ones).
 ///
 /// # Safety
 /// Every enabled, non-NULL array holds every element in `d.indices`.

@@ -301,8 +301,8 @@ static PREFETCH: std::sync::OnceLock<PrefetchFn> = std::sync::OnceLock::new();
 /// each).
 pub type PrefetchFn = fn(&[*const u8]);
 
-/// Makes `prefetch` call `f`, which must only hint the CPU to load the cache line at its
-/// address (the C boundary installs the x86 PREFETCHT0 instruction, whose intrinsic
+/// Makes `prefetch` call `f`, which must only hint the CPU to load the cache line at
+/// each address it is given (the C boundary installs the x86 PREFETCHT0 instruction, whose intrinsic
 /// takes a raw pointer). The first installation stays.
 pub fn install_prefetch(f: PrefetchFn) {
     let _ = PREFETCH.set(f);
@@ -590,8 +590,9 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
                 // (no cache): the map is then the identity, and the positions are their
                 // own map (a pass over the map instead of a gather of every position).
                 if map.iter().enumerate().all(|(i, &slot)| slot as usize == i) {
-                    // (Every position names a vertex: `draw_indexed_vertices` draws
-                    // nothing otherwise.)
+                    // (Every position names a vertex: `Context::draw_indexed_vertices`
+                    // draws nothing otherwise, and `Context::draw_elements` has it from
+                    // `DistinctElements::find`, with one vertex per element.)
                     debug_assert!(e.iter().all(|&i| (i as usize) < total));
                     map = e;
                 } else {

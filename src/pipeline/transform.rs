@@ -371,7 +371,8 @@ pub type ShadeRunFn = for<'d, 'r, 'v, 'o, 's, 'm, 'k, 'c> fn(
 static NATIVE_AVX2: std::sync::OnceLock<ShadeRunFn> = std::sync::OnceLock::new();
 
 /// Makes `shade_run` use `f`, which shades as it does (the C boundary installs
-/// `shade_run_native` where the CPU has AVX2). The first installation stays.
+/// `shade_run_native` where the CPU has AVX2 and FMA, `shade_run_avx512` where it has
+/// AVX-512 too). The first installation stays.
 pub fn install_native_avx2(f: ShadeRunFn) {
     let _ = NATIVE_AVX2.set(f);
 }

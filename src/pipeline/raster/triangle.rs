@@ -569,7 +569,8 @@ pub type PlaceLanesFn = fn(PixelRect, &LanePositions) -> [LanePlace; PLACE_LANES
 static NATIVE_PLACE: std::sync::OnceLock<PlaceLanesFn> = std::sync::OnceLock::new();
 
 /// Makes `place_lanes` use `f`, which places as it does (the C boundary installs
-/// `place_lanes_native` where the CPU has AVX2). The first installation stays.
+/// `place_lanes_native` where the CPU has AVX2, `place_lanes_avx512` where it has
+/// AVX-512 too). The first installation stays.
 pub fn install_native_place(f: PlaceLanesFn) {
     let _ = NATIVE_PLACE.set(f);
 }
@@ -697,7 +698,8 @@ fn corners_portable((p, ox, oy): LaneInput) -> Corners {
     out
 }
 
-/// `corners_portable` on the four lanes at once in AVX2 registers: the same operations
+/// `corners_portable` in AVX2 registers, four lanes at once (the eight in two halves,
+/// `corners_avx2_half`): the same operations
 /// on each lane (no fused multiply-add), on exact integers, so the same bits.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
@@ -953,8 +955,9 @@ pub type DrawPlaced = for<'t, 'f, 'r, 'a, 's> fn(&'t mut Target<'f>, &'r PlacedT
 static NATIVE_FMA: std::sync::OnceLock<DrawPlaced> = std::sync::OnceLock::new();
 
 /// Makes `draw_placed` use `f`, a rasterizer that draws the pixels it would draw (the
-/// C boundary installs `draw_placed_native` where the CPU has FMA). The first
-/// installation stays.
+/// C boundary installs `draw_placed_native` where the CPU has FMA, `draw_placed_avx2`
+/// where it has AVX2 as well and `draw_placed_avx512` where it has AVX-512 too). The
+/// first installation stays.
 pub fn install_native_fma(f: DrawPlaced) {
     let _ = NATIVE_FMA.set(f);
 }
@@ -1155,7 +1158,9 @@ static NATIVE_SPANS: std::sync::OnceLock<SmoothPlainFn> = std::sync::OnceLock::n
 
 /// Makes `draw_placed` draw a `SmoothTriangle` with `f`, which writes what the scalar
 /// path would, or returns false having drawn nothing (the C boundary installs
-/// `smooth_plain_avx2` where the CPU has AVX2 and FMA). The first installation stays.
+/// `smooth_plain_avx2` where the CPU has AVX2 and FMA, `smooth_plain_avx512` where it
+/// has AVX-512 too; `draw_placed_native` uses it, the AVX2 and AVX-512 rasterizers
+/// call their own). The first installation stays.
 pub fn install_native_spans(f: SmoothPlainFn) {
     let _ = NATIVE_SPANS.set(f);
 }
