@@ -1587,8 +1587,8 @@ unsafe fn draw_indexed(
         let mut v = c.take_array_buffer();
         v.reserve(d.distinct.len());
         for &i in &d.distinct {
-            // SAFETY: as the caller promises (`distinct` holds indices of `indices`, or
-            // elements between two of them, which lie in every array that holds both).
+            // SAFETY: as the caller promises (`distinct` holds only indices of
+            // `indices`: `DistinctElements::find`).
             unsafe { push_array_vertex(&arrays, i, &mut v) };
         }
         c.draw_indexed_vertices(mode, &v, &d.elements);

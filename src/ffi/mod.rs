@@ -56,9 +56,9 @@ pub(crate) fn boundary<R: Default>(what: &str, f: impl FnOnce() -> R) -> R {
 /// Lets the core use what this CPU offers beyond the x86-64 baseline: the triangle and
 /// line rasterizers compiled for fused multiply-add, and the vertex shading, triangle
 /// placement, triangle rasterizer, span kernel and index range compiled for AVX2 (and
-/// all but the last for AVX-512 too), where the CPU has them (the pixels are the same; LITGL_NO_FMA=1 and LITGL_NO_AVX2=1 keep the
-/// portable ones, LITGL_NO_AVX512=1 the AVX2 ones, for comparing them). Once per
-/// process.
+/// all but the last for AVX-512 too), where the CPU has them (the pixels are the same;
+/// LITGL_NO_FMA=1 and LITGL_NO_AVX2=1 keep the portable ones, LITGL_NO_AVX512=1 the AVX2
+/// ones, for comparing them). Once per process.
 pub(crate) fn use_cpu_features() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {

@@ -317,10 +317,10 @@ impl Batch {
     }
 
     /// An indexed draw of `mode` into an empty batch: the vertices `vertices` appends to
-    /// the vector it is given, once each, and the
-    /// draw's sequence of them as positions in `vertices`, taken from `elements` (which
-    /// is left empty). Its quads are split as a display list splits them (Mesa draws
-    /// glDrawElements' quads so), a line loop is closed by its first element.
+    /// the vector it is given, once each, and the draw's sequence of them as positions
+    /// in those vertices, taken from `elements` (which is left empty). Its quads are
+    /// split as a display list splits them (Mesa draws glDrawElements' quads so), a line
+    /// loop is closed by its first element.
     pub fn push_indexed(
         &mut self,
         mode: PrimitiveMode,

@@ -302,8 +302,8 @@ static PREFETCH: std::sync::OnceLock<PrefetchFn> = std::sync::OnceLock::new();
 pub type PrefetchFn = fn(&[*const u8]);
 
 /// Makes `prefetch` call `f`, which must only hint the CPU to load the cache line at
-/// each address it is given (the C boundary installs the x86 PREFETCHT0 instruction, whose intrinsic
-/// takes a raw pointer). The first installation stays.
+/// each address it is given (the C boundary installs the x86 PREFETCHT0 instruction,
+/// whose intrinsic takes a raw pointer). The first installation stays.
 pub fn install_prefetch(f: PrefetchFn) {
     let _ = PREFETCH.set(f);
 }
