@@ -221,6 +221,32 @@ pub(crate) fn place_kernels() -> Vec<(
     kernels
 }
 
+/// Every copy of the vertex stage (`transform::install_native_avx2`) this CPU can run,
+/// by name, as `span_kernels`.
+#[cfg(test)]
+pub(crate) fn shade_kernels() -> Vec<(&'static str, crate::pipeline::transform::ShadeRunFn)> {
+    #[allow(unused_mut)]
+    let mut kernels: Vec<(&str, crate::pipeline::transform::ShadeRunFn)> = Vec::new();
+    #[cfg(target_arch = "x86_64")]
+    {
+        use crate::pipeline::transform::{shade_run_avx512, shade_run_native};
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has AVX2 and FMA, the features of `shade_run_native`.
+            kernels.push(("avx2", |ds, run, out, map, masks, cache| unsafe {
+                shade_run_native(ds, run, out, map, masks, cache)
+            }));
+            if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl")
+            {
+                // SAFETY: and AVX-512F and VL, those of `shade_run_avx512`.
+                kernels.push(("avx512", |ds, run, out, map, masks, cache| unsafe {
+                    shade_run_avx512(ds, run, out, map, masks, cache)
+                }));
+            }
+        }
+    }
+    kernels
+}
+
 /// The thread's current context pointer (null if none).
 #[inline]
 pub(crate) fn current_ptr() -> *mut osmesa_context {

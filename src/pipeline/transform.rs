@@ -950,4 +950,124 @@ mod tests {
         cache.put(z, 1, 0);
         assert_eq!(cache.get(&nz), None);
     }
+
+    /// The vertex stage's copies compiled for AVX2 and for AVX-512 (each the CPU can
+    /// run: `ffi::shade_kernels`) shade as the portable one does, bit for bit: random
+    /// vertices inside the view volume and around it, a third of them repeated (the
+    /// cache), unlit, lit by one directional light, and by eight lights (positional with
+    /// attenuation, two spotlights, a local viewer, two-sided).
+    #[test]
+    fn shade_kernels_shade_as_the_portable_stage() {
+        use crate::state::State;
+        use crate::state::lighting::Light;
+        crate::ffi::use_cpu_features();
+        let kernels = crate::ffi::shade_kernels();
+        let fb = crate::framebuffer::Framebuffer::new(64, 48, 24).unwrap();
+        let mut r = crate::pipeline::TestRng(0x5AAD_E0FF);
+        let bits = |v: &ShadedVertex| {
+            let w = &v.win;
+            let mut b: Vec<u32> = [w.x, w.y, w.z, w.inv_w].map(f32::to_bits).to_vec();
+            b.extend(w.attr.map(f32::to_bits));
+            b.extend(v.clip.map(f32::to_bits));
+            b.extend(v.user.map(f32::to_bits));
+            b.push(u32::from(v.clip_mask));
+            b
+        };
+        let mut compared = 0;
+        for setup in 0..3 {
+            let mut state = State::default();
+            state.transform.viewport.width = 64;
+            state.transform.viewport.height = 48;
+            *state.transform.projection.top_mut() =
+                crate::matrix::frustum(-0.6, 0.6, -0.45, 0.45, 1.0, 10.0);
+            *state.transform.modelview.top_mut() =
+                Mat4::from_translation(glam::Vec3::new(0.0, 0.0, -4.0))
+                    * Mat4::from_rotation_x(0.4);
+            let l = &mut state.lighting;
+            if setup > 0 {
+                l.enabled = true;
+                l.light_enabled[0] = true;
+                l.lights[0].position = Vec4::new(0.3, 0.5, 1.0, 0.0);
+                for m in &mut l.materials {
+                    m.specular = Vec4::new(0.8, 0.8, 0.8, 1.0);
+                    m.shininess = 30.0;
+                }
+            }
+            if setup == 2 {
+                l.model.local_viewer = true;
+                l.model.two_side = true;
+                l.materials[1].diffuse = Vec4::new(0.2, 0.3, 0.9, 1.0);
+                for i in 1..8 {
+                    let a = i as f32;
+                    let mut light = Light::new(i);
+                    light.position = Vec4::new(3.0 * a.cos(), 3.0 * a.sin(), 1.5, 1.0);
+                    light.diffuse = Vec4::new(0.3, 0.2 + 0.05 * a, 0.4, 1.0);
+                    light.specular = Vec4::ONE;
+                    light.linear_attenuation = 0.1;
+                    light.quadratic_attenuation = 0.02;
+                    if i <= 2 {
+                        light.spot_direction = -light.position.truncate();
+                        light.spot_cutoff = 30.0;
+                        light.spot_exponent = 8.0;
+                    }
+                    l.lights[i] = light;
+                    l.light_enabled[i] = true;
+                }
+            }
+            let ds = DrawState::new(&state, &fb);
+            let mut vertices: Vec<BatchVertex> = Vec::new();
+            for i in 0..3000 {
+                if i % 3 == 2 {
+                    let again = vertices[r.below(i as u64) as usize];
+                    vertices.push(again);
+                    continue;
+                }
+                let n = glam::Vec3A::new(r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0));
+                vertices.push(BatchVertex {
+                    position: Vec4::new(r.f(-1.5, 1.5), r.f(-1.5, 1.5), r.f(-1.5, 1.5), 1.0),
+                    color: Vec4::new(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0),
+                    normal: n.normalize_or_zero(),
+                });
+            }
+            let run = ShadeRun {
+                vertices: &vertices,
+                first: 0,
+                base: 0,
+                materials_at_start: None,
+                changes: &[],
+                distinct: false,
+                keep_cache: false,
+            };
+            let shade = |kernel: Option<ShadeRunFn>| {
+                let n = vertices.len();
+                let mut out = vec![ShadedVertex::default(); n];
+                let mut snapped = vec![NOT_SNAPPED; n];
+                let (mut map, mut masks) = (vec![0u32; n], vec![0u16; n]);
+                let mut cache = VertexCache::default();
+                let (o, s) = (&mut out[..], &mut snapped[..]);
+                let written = match kernel {
+                    Some(k) => k(&ds, &run, (o, s), &mut map, &mut masks, &mut cache),
+                    None => shade_run_with::<Emulated>(
+                        &ds, &run, o, s, &mut map, &mut masks, &mut cache,
+                    ),
+                };
+                let shaded: Vec<Vec<u32>> = out[..written].iter().map(bits).collect();
+                (shaded, snapped[..written].to_vec(), map, masks)
+            };
+            let portable = shade(None);
+            assert!(portable.0.len() < 2500, "the repeats were shaded again");
+            // (Most inside the view volume: clip mask, the last word, 0.)
+            let inside = portable.0.iter().filter(|b| b.last() == Some(&0)).count();
+            assert!(inside > 1000, "{inside} vertices inside");
+            for (name, kernel) in &kernels {
+                assert!(shade(Some(*kernel)) == portable, "{name}, setup {setup}");
+                compared += 1;
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
+            assert!(compared >= 3, "{compared} kernels compared");
+        }
+        let _ = compared;
+    }
 }
