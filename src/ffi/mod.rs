@@ -63,188 +63,191 @@ pub(crate) fn use_cpu_features() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("fma") && std::env::var_os("LITGL_NO_FMA").is_none() {
-            use crate::pipeline::raster::triangle::{
-                draw_placed_avx2, draw_placed_avx512, draw_placed_native, install_native_fma,
-            };
-            let avx2 = std::is_x86_feature_detected!("avx2")
-                && std::env::var_os("LITGL_NO_AVX2").is_none();
-            let avx512 = avx2
-                && std::is_x86_feature_detected!("avx512f")
-                && std::is_x86_feature_detected!("avx512vl")
-                && std::env::var_os("LITGL_NO_AVX512").is_none();
-            // With AVX2 (and AVX-512), the rasterizer that calls the span kernel itself.
-            if avx512 {
-                // SAFETY: the CPU has FMA, AVX2, AVX-512F and AVX-512VL, the features
-                // `draw_placed_avx512` is compiled for.
-                install_native_fma(|target, t| unsafe { draw_placed_avx512(target, t) });
-            } else if avx2 {
-                // SAFETY: the CPU has FMA and AVX2, those of `draw_placed_avx2`.
-                install_native_fma(|target, t| unsafe { draw_placed_avx2(target, t) });
-            } else {
-                // SAFETY: installed only once the CPU was found to have FMA, the one
-                // feature `draw_placed_native` is compiled for.
-                install_native_fma(|target, t| unsafe { draw_placed_native(target, t) });
-            }
-            crate::pipeline::raster::line::install_native_fma(|target, a, b, width, shading| {
-                // SAFETY: as above, for `draw_line_native`.
-                unsafe {
-                    crate::pipeline::raster::line::draw_line_native(target, a, b, width, shading)
-                }
-            });
-        }
-        #[cfg(target_arch = "x86_64")]
-        if std::env::var_os("LITGL_NO_PREFETCH").is_none() {
-            crate::pipeline::install_prefetch(|lines| {
-                for p in lines {
-                    // SAFETY: SSE is part of x86-64; a prefetch reads nothing and cannot
-                    // fault, whatever the address.
-                    unsafe {
-                        std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(
-                            p.cast(),
-                        )
-                    }
-                }
-            });
-        }
-        // AVX-512 (F and VL) adds vector registers to the AVX2 kernels: the same
-        // operations, the same pixels (LITGL_NO_AVX512=1 keeps the AVX2 ones).
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2")
-            && std::is_x86_feature_detected!("fma")
-            && std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512vl")
-            && std::env::var_os("LITGL_NO_AVX2").is_none()
-            && std::env::var_os("LITGL_NO_AVX512").is_none()
-        {
-            crate::pipeline::raster::triangle::install_native_place(|clip, p| {
-                // SAFETY: installed only once the CPU was found to have AVX2, AVX-512F
-                // and AVX-512VL, the features `place_lanes_avx512` is compiled for.
-                unsafe { crate::pipeline::raster::triangle::place_lanes_avx512(clip, p) }
-            });
-            crate::pipeline::raster::triangle::install_native_spans(|target, spans, t| {
-                // SAFETY: as above, with FMA, for `smooth_plain_avx512`.
-                unsafe { crate::pipeline::raster::triangle::smooth_plain_avx512(target, spans, t) }
-            });
-            crate::pipeline::transform::install_native_avx2(|ds, run, out, map, masks, cache| {
-                // SAFETY: as above, for `shade_run_avx512`.
-                unsafe {
-                    crate::pipeline::transform::shade_run_avx512(ds, run, out, map, masks, cache)
-                }
-            });
-        }
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2")
-            && std::is_x86_feature_detected!("fma")
-            && std::env::var_os("LITGL_NO_AVX2").is_none()
-        {
-            crate::pipeline::raster::triangle::install_native_place(|clip, p| {
-                // SAFETY: installed only once the CPU was found to have AVX2, the
-                // feature `place_lanes_native` is compiled for.
-                unsafe { crate::pipeline::raster::triangle::place_lanes_native(clip, p) }
-            });
-            crate::pipeline::raster::triangle::install_native_spans(|target, spans, t| {
-                // SAFETY: installed only once the CPU was found to have AVX2 and FMA,
-                // the features `smooth_plain_avx2` is compiled for.
-                unsafe { crate::pipeline::raster::triangle::smooth_plain_avx2(target, spans, t) }
-            });
-            crate::context::install_native_range(|indices| {
-                // SAFETY: installed only once the CPU was found to have AVX2, the
-                // feature `index_range_avx2` is compiled for.
-                unsafe { crate::context::index_range_avx2(indices) }
-            });
-            crate::pipeline::transform::install_native_avx2(|ds, run, out, map, masks, cache| {
-                // SAFETY: installed only once the CPU was found to have AVX2 and FMA,
-                // the features `shade_run_native` is compiled for.
-                unsafe {
-                    crate::pipeline::transform::shade_run_native(ds, run, out, map, masks, cache)
-                }
-            });
-        }
+        install_kernels(Cpu::detect(true));
     });
 }
 
-/// Every span kernel (`triangle::install_native_spans`) this CPU can run, by name,
-/// whichever is installed: for the tests that check each against the scalar code.
+/// What the kernels are compiled for, as this CPU has it: fused multiply-add; AVX2 with
+/// FMA (every AVX2 kernel needs both); AVX-512 F and VL besides (the AVX-512 copies).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+struct Cpu {
+    fma: bool,
+    avx2: bool,
+    avx512: bool,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Cpu {
+    /// The CPU's features; with `env`, less what LITGL_NO_FMA, LITGL_NO_AVX2 and
+    /// LITGL_NO_AVX512 turn off (LITGL_NO_AVX2 the AVX-512 copies too).
+    fn detect(env: bool) -> Cpu {
+        let off = |name: &str| env && std::env::var_os(name).is_some();
+        let fma = std::is_x86_feature_detected!("fma");
+        let avx2 = fma && std::is_x86_feature_detected!("avx2") && !off("LITGL_NO_AVX2");
+        let avx512 = avx2
+            && std::is_x86_feature_detected!("avx512f")
+            && std::is_x86_feature_detected!("avx512vl")
+            && !off("LITGL_NO_AVX512");
+        Cpu {
+            fma: fma && !off("LITGL_NO_FMA"),
+            avx2,
+            avx512,
+        }
+    }
+}
+
+/// Installs the kernels `cpu` allows (the first installation of each stays).
+#[cfg(target_arch = "x86_64")]
+fn install_kernels(cpu: Cpu) {
+    use crate::pipeline::raster::{line, triangle};
+    use crate::pipeline::transform;
+    if cpu.fma {
+        // The rasterizer: with AVX2 (and AVX-512) the copy that calls the span kernel
+        // itself, else the FMA one with the portable spans.
+        if cpu.avx512 {
+            // SAFETY: the CPU has FMA, AVX2, AVX-512F and AVX-512VL, the features
+            // `draw_placed_avx512` is compiled for.
+            triangle::install_native_fma(|tg, t| unsafe { triangle::draw_placed_avx512(tg, t) });
+        } else if cpu.avx2 {
+            // SAFETY: the CPU has FMA and AVX2, those of `draw_placed_avx2`.
+            triangle::install_native_fma(|tg, t| unsafe { triangle::draw_placed_avx2(tg, t) });
+        } else {
+            // SAFETY: the CPU has FMA, the one feature `draw_placed_native` is compiled
+            // for.
+            triangle::install_native_fma(|tg, t| unsafe { triangle::draw_placed_native(tg, t) });
+        }
+        line::install_native_fma(|target, a, b, width, shading| {
+            // SAFETY: as above, for `draw_line_native`.
+            unsafe { line::draw_line_native(target, a, b, width, shading) }
+        });
+    }
+    if std::env::var_os("LITGL_NO_PREFETCH").is_none() {
+        crate::pipeline::install_prefetch(|lines| {
+            for p in lines {
+                // SAFETY: SSE is part of x86-64; a prefetch reads nothing and cannot
+                // fault, whatever the address.
+                unsafe {
+                    std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(p.cast())
+                }
+            }
+        });
+    }
+    if cpu.avx2 {
+        // (AVX-512 adds vector registers to the AVX2 kernels: the same operations, the
+        // same pixels.)
+        if let Some((_, place)) = place_kernel_list(cpu).pop() {
+            triangle::install_native_place(place);
+        }
+        if let Some((_, shade)) = shade_kernel_list(cpu).pop() {
+            transform::install_native_avx2(shade);
+        }
+        crate::context::install_native_range(|indices| {
+            // SAFETY: the CPU has AVX2, the feature `index_range_avx2` is compiled for.
+            unsafe { crate::context::index_range_avx2(indices) }
+        });
+    }
+}
+
+/// The span kernels `cpu` can run, by name, the widest last (for the tests: the AVX2
+/// and AVX-512 rasterizers call theirs directly).
+#[cfg(all(test, target_arch = "x86_64"))]
+fn span_kernel_list(
+    cpu: Cpu,
+) -> Vec<(
+    &'static str,
+    crate::pipeline::raster::triangle::SmoothPlainFn,
+)> {
+    use crate::pipeline::raster::triangle::{
+        SmoothPlainFn, smooth_plain_avx2, smooth_plain_avx512,
+    };
+    let mut kernels: Vec<(&str, SmoothPlainFn)> = Vec::new();
+    if cpu.avx2 {
+        // SAFETY: the CPU has AVX2 and FMA, the features of `smooth_plain_avx2`.
+        kernels.push(("avx2", |tg, s, t| unsafe { smooth_plain_avx2(tg, s, t) }));
+    }
+    if cpu.avx512 {
+        // SAFETY: and AVX-512F and VL, those of `smooth_plain_avx512`.
+        kernels.push(("avx512", |tg, s, t| unsafe {
+            smooth_plain_avx512(tg, s, t)
+        }));
+    }
+    kernels
+}
+
+/// The triangle placement kernels `cpu` can run, by name, the widest last.
+#[cfg(target_arch = "x86_64")]
+fn place_kernel_list(
+    cpu: Cpu,
+) -> Vec<(
+    &'static str,
+    crate::pipeline::raster::triangle::PlaceLanesFn,
+)> {
+    use crate::pipeline::raster::triangle::{PlaceLanesFn, place_lanes_avx512, place_lanes_native};
+    let mut kernels: Vec<(&str, PlaceLanesFn)> = Vec::new();
+    if cpu.avx2 {
+        // SAFETY: the CPU has AVX2, the feature of `place_lanes_native`.
+        kernels.push(("avx2", |c, p| unsafe { place_lanes_native(c, p) }));
+    }
+    if cpu.avx512 {
+        // SAFETY: and AVX-512F and VL, those of `place_lanes_avx512`.
+        kernels.push(("avx512", |c, p| unsafe { place_lanes_avx512(c, p) }));
+    }
+    kernels
+}
+
+/// The copies of the vertex stage `cpu` can run, by name, the widest last.
+#[cfg(target_arch = "x86_64")]
+fn shade_kernel_list(cpu: Cpu) -> Vec<(&'static str, crate::pipeline::transform::ShadeRunFn)> {
+    use crate::pipeline::transform::{ShadeRunFn, shade_run_avx512, shade_run_native};
+    let mut kernels: Vec<(&str, ShadeRunFn)> = Vec::new();
+    if cpu.avx2 {
+        // SAFETY: the CPU has AVX2 and FMA, the features of `shade_run_native`.
+        kernels.push(("avx2", |ds, run, out, map, masks, cache| unsafe {
+            shade_run_native(ds, run, out, map, masks, cache)
+        }));
+    }
+    if cpu.avx512 {
+        // SAFETY: and AVX-512F and VL, those of `shade_run_avx512`.
+        kernels.push(("avx512", |ds, run, out, map, masks, cache| unsafe {
+            shade_run_avx512(ds, run, out, map, masks, cache)
+        }));
+    }
+    kernels
+}
+
+/// Every span kernel this CPU can run (whatever the environment asks), by name: for the
+/// tests that check each against the scalar code.
 #[cfg(test)]
 pub(crate) fn span_kernels() -> Vec<(
     &'static str,
     crate::pipeline::raster::triangle::SmoothPlainFn,
 )> {
-    #[allow(unused_mut)]
-    let mut kernels: Vec<(&str, crate::pipeline::raster::triangle::SmoothPlainFn)> = Vec::new();
     #[cfg(target_arch = "x86_64")]
-    {
-        use crate::pipeline::raster::triangle::{smooth_plain_avx2, smooth_plain_avx512};
-        let (avx2, fma) = (
-            std::is_x86_feature_detected!("avx2"),
-            std::is_x86_feature_detected!("fma"),
-        );
-        let avx512 =
-            std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl");
-        if avx2 && fma {
-            // SAFETY: the CPU has AVX2 and FMA, the features of `smooth_plain_avx2`.
-            kernels.push(("avx2", |tg, s, t| unsafe { smooth_plain_avx2(tg, s, t) }));
-            if avx512 {
-                // SAFETY: and AVX-512F and VL, those of `smooth_plain_avx512`.
-                kernels.push(("avx512", |tg, s, t| unsafe {
-                    smooth_plain_avx512(tg, s, t)
-                }));
-            }
-        }
-    }
-    kernels
+    return span_kernel_list(Cpu::detect(false));
+    #[cfg(not(target_arch = "x86_64"))]
+    Vec::new()
 }
 
-/// Every triangle placement kernel (`triangle::install_native_place`) this CPU can run,
-/// by name, as `span_kernels`.
+/// Every triangle placement kernel this CPU can run, by name, as `span_kernels`.
 #[cfg(test)]
 pub(crate) fn place_kernels() -> Vec<(
     &'static str,
     crate::pipeline::raster::triangle::PlaceLanesFn,
 )> {
-    #[allow(unused_mut)]
-    let mut kernels: Vec<(&str, crate::pipeline::raster::triangle::PlaceLanesFn)> = Vec::new();
     #[cfg(target_arch = "x86_64")]
-    {
-        use crate::pipeline::raster::triangle::{place_lanes_avx512, place_lanes_native};
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2, the feature of `place_lanes_native`.
-            kernels.push(("avx2", |c, p| unsafe { place_lanes_native(c, p) }));
-            if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl")
-            {
-                // SAFETY: and AVX-512F and VL, those of `place_lanes_avx512`.
-                kernels.push(("avx512", |c, p| unsafe { place_lanes_avx512(c, p) }));
-            }
-        }
-    }
-    kernels
+    return place_kernel_list(Cpu::detect(false));
+    #[cfg(not(target_arch = "x86_64"))]
+    Vec::new()
 }
 
-/// Every copy of the vertex stage (`transform::install_native_avx2`) this CPU can run,
-/// by name, as `span_kernels`.
+/// Every copy of the vertex stage this CPU can run, by name, as `span_kernels`.
 #[cfg(test)]
 pub(crate) fn shade_kernels() -> Vec<(&'static str, crate::pipeline::transform::ShadeRunFn)> {
-    #[allow(unused_mut)]
-    let mut kernels: Vec<(&str, crate::pipeline::transform::ShadeRunFn)> = Vec::new();
     #[cfg(target_arch = "x86_64")]
-    {
-        use crate::pipeline::transform::{shade_run_avx512, shade_run_native};
-        if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-            // SAFETY: the CPU has AVX2 and FMA, the features of `shade_run_native`.
-            kernels.push(("avx2", |ds, run, out, map, masks, cache| unsafe {
-                shade_run_native(ds, run, out, map, masks, cache)
-            }));
-            if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl")
-            {
-                // SAFETY: and AVX-512F and VL, those of `shade_run_avx512`.
-                kernels.push(("avx512", |ds, run, out, map, masks, cache| unsafe {
-                    shade_run_avx512(ds, run, out, map, masks, cache)
-                }));
-            }
-        }
-    }
-    kernels
+    return shade_kernel_list(Cpu::detect(false));
+    #[cfg(not(target_arch = "x86_64"))]
+    Vec::new()
 }
 
 /// The thread's current context pointer (null if none).

@@ -911,8 +911,8 @@ pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
 }
 
 /// `draw_placed` for a CPU with fused multiply-add: the same code compiled with the
-/// instruction, whose result is the emulation's (`crate::pipeline::fma`), and the
-/// smooth plain spans drawn by the installed kernel (`install_native_spans`), if any.
+/// instruction, whose result is the emulation's (`crate::pipeline::fma`), for a CPU
+/// without AVX2 (the AVX2 and AVX-512 copies below draw with their span kernels).
 ///
 /// # Safety
 /// Only on a CPU with FMA (running it elsewhere is undefined): `install_native_fma`'s
@@ -920,7 +920,7 @@ pub fn draw_placed(target: &mut Target, t: &PlacedTriangle) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
 pub fn draw_placed_native(target: &mut Target, t: &PlacedTriangle) {
-    draw_placed_with::<Native, SmoothPlainFn>(target, t, NATIVE_SPANS.get().copied())
+    draw_placed_with::<Native, SmoothPlainFn>(target, t, None)
 }
 
 /// `draw_placed_native` for a CPU with AVX2 and FMA, calling `smooth_plain_avx2` itself
@@ -1152,18 +1152,6 @@ pub struct SmoothTriangle<'a> {
 /// The signature of `smooth_plain_avx2`.
 pub type SmoothPlainFn =
     for<'t, 'f, 's, 'r, 'a> fn(&'t mut Target<'f>, &'s Spans<3>, &'r SmoothTriangle<'a>) -> bool;
-
-/// The kernel `draw_placed` draws smooth plain triangles with, once installed.
-static NATIVE_SPANS: std::sync::OnceLock<SmoothPlainFn> = std::sync::OnceLock::new();
-
-/// Makes `draw_placed` draw a `SmoothTriangle` with `f`, which writes what the scalar
-/// path would, or returns false having drawn nothing (the C boundary installs
-/// `smooth_plain_avx2` where the CPU has AVX2 and FMA, `smooth_plain_avx512` where it
-/// has AVX-512 too; `draw_placed_native` uses it, the AVX2 and AVX-512 rasterizers
-/// call their own). The first installation stays.
-pub fn install_native_spans(f: SmoothPlainFn) {
-    let _ = NATIVE_SPANS.set(f);
-}
 
 /// Defines a kernel drawing a `SmoothTriangle` (see `smooth_plain_avx2`) compiled for
 /// `$features`: one body for AVX2 and for AVX-512, whose 32 vector registers save
@@ -1450,7 +1438,7 @@ smooth_plain_kernel!(
     ///
     /// # Safety
     /// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
-    /// `install_native_spans`'s caller checks before it installs it.
+    /// `install_native_fma`'s caller checks before it installs `draw_placed_avx2`.
     smooth_plain_avx2,
     "avx2,fma"
 );
@@ -1462,8 +1450,8 @@ smooth_plain_kernel!(
     /// vector registers instead of 16 (so fewer spills).
     ///
     /// # Safety
-    /// Only on a CPU with AVX2, FMA, AVX-512F and AVX-512VL: `install_native_spans`'s
-    /// caller checks.
+    /// Only on a CPU with AVX2, FMA, AVX-512F and AVX-512VL (`draw_placed_avx512`, the
+    /// caller, is installed only there).
     smooth_plain_avx512,
     "avx2,fma,avx512f,avx512vl"
 );
@@ -1674,7 +1662,7 @@ mod tests {
             && std::is_x86_feature_detected!("fma")
             && std::env::var_os("LITGL_NO_AVX2").is_none()
         {
-            assert!(NATIVE_SPANS.get().is_some(), "the kernel is not installed");
+            assert!(!kernels.is_empty(), "no span kernel for this CPU");
         }
         let odd = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 1e30];
         let mut r = crate::pipeline::TestRng(0x5BA4_C0DE);
