@@ -396,18 +396,28 @@ fn shade_run_with<F: FusedMulAdd>(
         // result is as pure a function of the vertex.
         cache.start(run.distinct, run.keep_cache, vertices.len());
         let mut hits = 0;
-        for (offset, v) in vertices.iter().enumerate() {
+        let mut offset = 0;
+        while offset < vertices.len() {
             if offset % VertexCache::BLOCK == 0 {
                 cache.touch(&vertices[offset..], hits);
                 hits = 0;
             }
-            let key = VertexCache::key(v);
-            if let Some((hit, mask)) = cache.get(&key) {
-                map[offset] = hit as u32;
-                masks[offset] = mask;
-                hits += 1;
+            // The hits up to the block's end, in a loop of their own.
+            let end = vertices
+                .len()
+                .min(offset - offset % VertexCache::BLOCK + VertexCache::BLOCK);
+            let found = cache.take_hits(
+                &vertices[offset..end],
+                &mut map[offset..end],
+                &mut masks[offset..end],
+            );
+            hits += found;
+            offset += found;
+            if offset == end {
                 continue;
             }
+            let v = &vertices[offset];
+            let key = VertexCache::key(v);
             let clip = transform_point(&ds.mvp, v.position);
             let mut attr = [0.0; MAX_ATTRS];
             put(&mut attr, slots::FRONT, v.color.as_dvec4());
@@ -421,6 +431,7 @@ fn shade_run_with<F: FusedMulAdd>(
             masks[offset] = mask;
             cache.put(key, start + written, mask);
             written += 1;
+            offset += 1;
         }
         return written;
     };
@@ -778,6 +789,31 @@ impl VertexCache {
         }
     }
 
+    /// Writes the `map` and `masks` entries of the first of `vertices` that the cache
+    /// holds, up to the first it does not (or all); returns how many it wrote. (Its own
+    /// loop: within the shading loop, whose misses take many registers, a hit took ~68
+    /// instructions, with its pointers reloaded from the stack.)
+    #[inline(always)]
+    fn take_hits(&self, vertices: &[BatchVertex], map: &mut [u32], masks: &mut [u16]) -> usize {
+        if self.used == 0 {
+            return 0;
+        }
+        let outputs = map.iter_mut().zip(masks.iter_mut());
+        for (found, (v, (m, k))) in vertices.iter().zip(outputs).enumerate() {
+            let key = Self::key(v);
+            let Some(e) = self.slot(&key).and_then(|s| self.entries.get(s)) else {
+                return found;
+            };
+            // (Word by word, as in `get`.)
+            if e.stamp != self.stamp || !e.key.iter().zip(&key).all(|(a, b)| a == b) {
+                return found;
+            }
+            *m = e.at;
+            *k = e.mask;
+        }
+        vertices.len().min(map.len()).min(masks.len())
+    }
+
     /// The `map` and `masks` entries of a vertex with this key (`Entry::at`,
     /// `Entry::mask`), if the cache holds it.
     #[inline(always)]
@@ -949,6 +985,29 @@ mod tests {
         let (z, nz) = (VertexCache::key(&v(0.0)), VertexCache::key(&v(-0.0)));
         cache.put(z, 1, 0);
         assert_eq!(cache.get(&nz), None);
+    }
+
+    #[test]
+    fn take_hits_stops_at_the_first_vertex_not_cached() {
+        let v = |x: f32| BatchVertex {
+            position: Vec4::new(x, 2.0, 3.0, 1.0),
+            color: Vec4::ONE,
+            normal: glam::Vec3A::Z,
+        };
+        let mut cache = VertexCache::default();
+        cache.start(false, false, 100);
+        cache.put(VertexCache::key(&v(1.0)), 7, 0b10);
+        cache.put(VertexCache::key(&v(2.0)), 8, 0b01);
+        let vertices = [v(1.0), v(2.0), v(1.0), v(3.0), v(2.0)];
+        let (mut map, mut masks) = ([0; 5], [0; 5]);
+        assert_eq!(cache.take_hits(&vertices, &mut map, &mut masks), 3);
+        assert_eq!((map, masks), ([7, 8, 7, 0, 0], [0b10, 0b01, 0b10, 0, 0]));
+        // All found: all written; none at the start: none.
+        assert_eq!(cache.take_hits(&vertices[..3], &mut map, &mut masks), 3);
+        assert_eq!(cache.take_hits(&vertices[3..], &mut map, &mut masks), 0);
+        // With the cache off (an indexed draw's distinct vertices), nothing is found.
+        cache.start(true, false, 100);
+        assert_eq!(cache.take_hits(&vertices, &mut map, &mut masks), 0);
     }
 
     /// The vertex stage's copies compiled for AVX2 and for AVX-512 (each the CPU can
