@@ -68,6 +68,68 @@ pub struct ShadedRun {
     /// The clip mask of each vertex of the run (`Scratch::masks`).
     pub(super) masks: Vec<u16>,
     pub(super) written: usize,
+    /// The generation of the `BatchMaps` that `map` and `masks` were copied into, if
+    /// they were.
+    pub(super) placed: Option<u64>,
+}
+
+/// One map and one set of masks for a whole batch with sealed runs (what its draw looks
+/// its vertices up by, `super::RunVertices`): the thread that shades a run copies the
+/// run's in at its place, while they are in its cache. (Copied together at the draw, on
+/// the drawing thread, the off-screen API scene's 6 MB took 0.5-1 ms of a 7 ms frame.)
+/// Entries past the batch's length are left from earlier batches (the vectors only grow,
+/// so that nothing is written twice), and never read.
+#[derive(Debug, Default)]
+pub struct BatchMaps {
+    pub(super) map: Vec<u32>,
+    pub(super) masks: Vec<u16>,
+}
+
+impl BatchMaps {
+    /// Writes `map` and `masks` from entry `at` on.
+    pub(super) fn place(&mut self, at: usize, map: &[u32], masks: &[u16]) {
+        let end = at + map.len();
+        if self.map.len() < end {
+            self.map.resize(end, 0);
+        }
+        self.map[at..end].copy_from_slice(map);
+        let end = at + masks.len();
+        if self.masks.len() < end {
+            self.masks.resize(end, 0);
+        }
+        self.masks[at..end].copy_from_slice(masks);
+    }
+}
+
+/// A context's `BatchMaps`, with its generation (unique in the process) and the process
+/// that made it: after fork() a thread of the parent may have held its lock, so a child
+/// makes its own.
+#[derive(Debug)]
+struct SharedMaps {
+    generation: u64,
+    process: u32,
+    maps: Arc<Mutex<BatchMaps>>,
+}
+
+impl Default for SharedMaps {
+    fn default() -> SharedMaps {
+        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+        SharedMaps {
+            generation: NEXT.fetch_add(1, Ordering::Relaxed),
+            process: std::process::id(),
+            maps: Arc::default(),
+        }
+    }
+}
+
+impl SharedMaps {
+    /// This process's maps (new ones in a child made by fork()).
+    fn current(&mut self) -> &SharedMaps {
+        if self.process != std::process::id() {
+            *self = SharedMaps::default();
+        }
+        self
+    }
 }
 
 thread_local! {
@@ -97,6 +159,9 @@ struct RunInput {
     changes: Vec<MaterialChange>,
     /// The buffers to shade into.
     out: ShadedRun,
+    /// Where its map and masks are copied to, and that one's generation.
+    maps: Arc<Mutex<BatchMaps>>,
+    generation: u64,
 }
 
 /// Where a run's shading stands.
@@ -144,6 +209,8 @@ impl RunJob {
             materials_at_start,
             changes,
             mut out,
+            maps,
+            generation,
         } = *input;
         // A panic here would end a pool thread's process; caught, the run is shaded
         // again on the drawing thread, inside its C boundary.
@@ -170,6 +237,13 @@ impl RunJob {
                 let (shaded, map, masks) = (&mut out.shaded, &mut out.map, &mut out.masks);
                 shade_run(&ds, &run, shaded, &mut out.snapped, map, masks, cache)
             });
+            // (Not in a child made by fork(): a thread of the parent may have held the
+            // lock; the draw copies the run's map then.)
+            out.placed = None;
+            if self.process == std::process::id() {
+                lock(&maps).place(part * SEALED_RUN, &out.map, &out.masks);
+                out.placed = Some(generation);
+            }
             out
         }))
         .ok();
@@ -215,6 +289,8 @@ pub struct EarlyShading {
     changes_applied: usize,
     /// Buffers of shaded runs, kept for the next ones.
     spare: Vec<ShadedRun>,
+    /// The batch-wide map the runs are copied into.
+    maps: SharedMaps,
 }
 
 impl std::fmt::Debug for EarlyShading {
@@ -269,6 +345,8 @@ impl EarlyShading {
             changes: within.copied().collect(),
             out: self.spare.pop().unwrap_or_default(),
             ds,
+            maps: self.maps.current().maps.clone(),
+            generation: self.maps.current().generation,
         };
         let job = Arc::new(RunJob {
             claimed: AtomicBool::new(false),
@@ -303,6 +381,22 @@ impl EarlyShading {
         runs
     }
 
+    /// The batch-wide map and masks, taken (until `put_maps`) with the generation that
+    /// `ShadedRun::placed` names for a run copied into them. Only once the runs are done
+    /// (`finish`): no thread copies into them then.
+    pub(super) fn take_maps(&mut self) -> (u64, BatchMaps) {
+        let current = self.maps.current();
+        (
+            current.generation,
+            std::mem::take(&mut *lock(&current.maps)),
+        )
+    }
+
+    /// Gives back what `take_maps` took, for the next batch.
+    pub(super) fn put_maps(&mut self, maps: BatchMaps) {
+        *lock(&self.maps.current().maps) = maps;
+    }
+
     /// Keeps the buffers of drawn runs for the next ones.
     pub(super) fn recycle(&mut self, runs: Vec<ShadedRun>) {
         self.spare.extend(runs);
@@ -332,3 +426,35 @@ impl EarlyShading {
 /// A batch index's run is the index >> RUN_SHIFT, its place in the run the low bits.
 pub(super) const RUN_SHIFT: u32 = SEALED_RUN.trailing_zeros();
 const _: () = assert!(SEALED_RUN.is_power_of_two());
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn batch_maps_take_each_run_at_its_place_and_only_grow() {
+        let mut maps = BatchMaps::default();
+        maps.place(4, &[7, 8], &[1, 2]);
+        assert_eq!(
+            (&maps.map[..], &maps.masks[..]),
+            (&[0, 0, 0, 0, 7, 8][..], &[0, 0, 0, 0, 1, 2][..])
+        );
+        maps.place(0, &[5, 6], &[3, 4]);
+        // A shorter batch later leaves the entries past it as they were.
+        assert_eq!(maps.map, [5, 6, 0, 0, 7, 8]);
+        assert_eq!(maps.masks, [3, 4, 0, 0, 1, 2]);
+    }
+
+    #[test]
+    fn maps_taken_are_the_ones_runs_were_placed_in() {
+        let mut early = EarlyShading::default();
+        let generation = early.maps.current().generation;
+        lock(&early.maps.current().maps).place(0, &[9], &[1]);
+        let (taken_generation, taken) = early.take_maps();
+        assert_eq!((taken_generation, &taken.map[..]), (generation, &[9][..]));
+        early.put_maps(taken);
+        assert_eq!(lock(&early.maps.current().maps).map, [9]);
+        // Another context's maps are another generation.
+        assert_ne!(EarlyShading::default().take_maps().0, generation);
+    }
+}

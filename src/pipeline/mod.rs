@@ -277,7 +277,8 @@ pub struct Scratch {
     /// vertices would hold 192 GiB of them, far beyond what one can be given).
     map: Vec<u32>,
     /// For each position of an indexed draw, the slot of `shaded` that holds it; for a
-    /// batch with sealed runs, each vertex's part and slot (`RunVertices`).
+    /// batch with sealed runs, each vertex of the tail's part and slot (`RunVertices`),
+    /// before they are copied after the runs' (`early::BatchMaps`).
     indexed_map: Vec<u32>,
     /// Beside `map`, each batch vertex's clip mask against the view volume (the user
     /// planes left out): read with the map, it lets a triangle of a list (GL_TRIANGLES)
@@ -645,22 +646,23 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     let first = batch.len() - batch.vertices().len();
     let written = shade_parallel(ds, batch, batch.vertices(), first, scratch);
     let tail = batch.vertices().len();
-    // One map for the whole batch, each entry naming a part and a slot there (a copy of
-    // 4 bytes a vertex: looking each vertex up through its run's own map cost ~30
-    // instructions a triangle per thread). The runs' maps name them so already.
-    let map = &mut scratch.indexed_map;
-    map.clear();
-    for r in &runs {
-        map.extend_from_slice(&r.map);
+    // One map for the whole batch, each entry naming a part and a slot there (looking
+    // each vertex up through its run's own map cost ~30 instructions a triangle per
+    // thread). The runs' maps name them so already, and were copied in by the threads
+    // that shaded them (a run that was not, after fork(), is copied here); the tail's
+    // entries follow.
+    let (generation, mut maps) = scratch.early.take_maps();
+    for (part, r) in runs.iter().enumerate() {
+        if r.placed != Some(generation) {
+            maps.place(part * SEALED_RUN, &r.map, &r.masks);
+        }
     }
+    let sealed = runs.len() * SEALED_RUN;
     let tag = (runs.len() as u32) << early::RUN_SHIFT;
-    map.extend(scratch.map[..tail].iter().map(|&slot| slot | tag));
-    let masks = &mut scratch.indexed_masks;
-    masks.clear();
-    for r in &runs {
-        masks.extend_from_slice(&r.masks);
-    }
-    masks.extend_from_slice(&scratch.masks[..tail]);
+    let tail_map = &mut scratch.indexed_map;
+    tail_map.clear();
+    tail_map.extend(scratch.map[..tail].iter().map(|&slot| slot | tag));
+    maps.place(sealed, tail_map, &scratch.masks[..tail]);
     // Every part a whole run long (the tail's buffer grown to one if need be), so that
     // a map entry's slot, its low bits, needs no bounds check: `RunVertices::at` is
     // made for every vertex of every triangle on every drawing thread.
@@ -688,7 +690,7 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         sealed.chain(written.iter().map(|r| &scratch.shaded[r.clone()]))
     };
     let layout = choose_layout(batch.len(), distinct, thread_count());
-    let (map, masks) = (&scratch.indexed_map[..], &scratch.indexed_masks[..]);
+    let (map, masks) = (&maps.map[..batch.len()], &maps.masks[..batch.len()]);
     let vertices = |d: &Draw| RunVertices {
         parts: &parts,
         snapped: &snapped,
@@ -697,6 +699,7 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     };
     rasterize(ds, fb, batch, layout, vertices, &mut scratch.sifted);
     drop((parts, snapped));
+    scratch.early.put_maps(maps);
     scratch.early.recycle(runs);
 }
 
