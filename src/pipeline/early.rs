@@ -179,6 +179,11 @@ struct RunJob {
     claimed: AtomicBool,
     state: Mutex<RunState>,
     done: Condvar,
+    /// A thread waits on `done` (set and read with `state` locked): only then is it
+    /// notified. A notification is a system call each time, waited for or not (the
+    /// off-screen API scene made ~64 a frame, one a run, on the shading thread; with
+    /// this, 12 calls to futex a frame in all).
+    waited: AtomicBool,
     /// The process that made the job: a child made by fork() has none of the parent's
     /// drawing threads, so a run one of them claimed will never be done there.
     process: u32,
@@ -250,8 +255,13 @@ impl RunJob {
         // The run's vertices are let go before it is done: the batch's share is then the
         // last, and its vector is kept for the next run (`Batch::clear`).
         drop((ds, vertices));
-        *lock(&self.state) = RunState::Done(shaded);
-        self.done.notify_all();
+        let mut state = lock(&self.state);
+        *state = RunState::Done(shaded);
+        let waited = self.waited.load(Ordering::Relaxed);
+        drop(state);
+        if waited {
+            self.done.notify_all();
+        }
         true
     }
 
@@ -270,6 +280,7 @@ impl RunJob {
                 return run.take();
             }
             // Claimed by another thread, which is shading it or about to take it.
+            self.waited.store(true, Ordering::Relaxed);
             state = self.done.wait(state).unwrap_or_else(|e| e.into_inner());
         }
     }
@@ -352,6 +363,7 @@ impl EarlyShading {
             claimed: AtomicBool::new(false),
             state: Mutex::new(RunState::Waiting(Box::new(input))),
             done: Condvar::new(),
+            waited: AtomicBool::new(false),
             process: std::process::id(),
         });
         self.jobs.push(job.clone());
