@@ -123,9 +123,9 @@ impl Default for SharedMaps {
 }
 
 impl SharedMaps {
-    /// This process's maps (new ones in a child made by fork()).
-    fn current(&mut self) -> &SharedMaps {
-        if self.process != std::process::id() {
+    /// The maps of process `process` (new ones in a child made by fork()).
+    fn current(&mut self, process: u32) -> &SharedMaps {
+        if self.process != process {
             *self = SharedMaps::default();
         }
         self
@@ -242,13 +242,20 @@ impl RunJob {
                 let (shaded, map, masks) = (&mut out.shaded, &mut out.map, &mut out.masks);
                 shade_run(&ds, &run, shaded, &mut out.snapped, map, masks, cache)
             });
-            // (Not in a child made by fork(): a thread of the parent may have held the
-            // lock; the draw copies the run's map then.)
-            out.placed = None;
-            if self.process == std::process::id() {
-                lock(&maps).place(part * SEALED_RUN, &out.map, &out.masks);
-                out.placed = Some(generation);
-            }
+            // (Not in a child made by fork() if the lock is held: a thread of the parent
+            // held it, and the draw copies the run's map. The process is asked only
+            // then: std::process::id() is a system call each time.)
+            let held = match maps.try_lock() {
+                Ok(held) => Some(held),
+                Err(std::sync::TryLockError::Poisoned(e)) => Some(e.into_inner()),
+                Err(std::sync::TryLockError::WouldBlock) => {
+                    (self.process == std::process::id()).then(|| lock(&maps))
+                }
+            };
+            out.placed = held.map(|mut held| {
+                held.place(part * SEALED_RUN, &out.map, &out.masks);
+                generation
+            });
             out
         }))
         .ok();
@@ -269,10 +276,24 @@ impl RunJob {
     /// thread that has otherwise; None if its shading failed or cannot finish (claimed
     /// by a thread of the parent process, after fork()).
     fn finish(&self) -> Option<ShadedRun> {
-        // Claimed by a thread of the parent process (after fork()), the run can never be
-        // done here, and that thread may even have held the lock at the fork.
-        if !self.claim_and_run() && self.process != std::process::id() {
-            return None;
+        if !self.claim_and_run() {
+            // Claimed by another thread: mostly done already. Claimed by a thread of the
+            // parent process (after fork()) and not done, the run can never be done
+            // here, and that thread may even have held the lock at the fork. (The
+            // process is asked only then: std::process::id() is a system call.)
+            let state = match self.state.try_lock() {
+                Ok(state) => Some(state),
+                Err(std::sync::TryLockError::Poisoned(e)) => Some(e.into_inner()),
+                Err(std::sync::TryLockError::WouldBlock) => None,
+            };
+            if let Some(mut state) = state
+                && let RunState::Done(run) = &mut *state
+            {
+                return run.take();
+            }
+            if self.process != std::process::id() {
+                return None;
+            }
         }
         let mut state = lock(&self.state);
         loop {
@@ -336,6 +357,8 @@ impl EarlyShading {
         // with a glMaterial per vertex).
         let (at_start, changes) = batch.material_changes();
         let end = first + vertices.len();
+        // (Asked once: a system call each time.)
+        let process = std::process::id();
         let mut next = self.changes_applied;
         while let Some(c) = changes.get(next).filter(|c| c.vertex <= first) {
             let m = self
@@ -356,19 +379,19 @@ impl EarlyShading {
             changes: within.copied().collect(),
             out: self.spare.pop().unwrap_or_default(),
             ds,
-            maps: self.maps.current().maps.clone(),
-            generation: self.maps.current().generation,
+            maps: self.maps.current(process).maps.clone(),
+            generation: self.maps.current(process).generation,
         };
         let job = Arc::new(RunJob {
             claimed: AtomicBool::new(false),
             state: Mutex::new(RunState::Waiting(Box::new(input))),
             done: Condvar::new(),
             waited: AtomicBool::new(false),
-            process: std::process::id(),
+            process,
         });
         self.jobs.push(job.clone());
         RUNS_SEALED.fetch_add(1, Ordering::Relaxed);
-        if let Some(pool) = super::drawing_pool() {
+        if let Some(pool) = super::drawing_pool_of(process) {
             pool.pool.spawn(move || {
                 job.claim_and_run();
             });
@@ -397,7 +420,7 @@ impl EarlyShading {
     /// `ShadedRun::placed` names for a run copied into them. Only once the runs are done
     /// (`finish`): no thread copies into them then.
     pub(super) fn take_maps(&mut self) -> (u64, BatchMaps) {
-        let current = self.maps.current();
+        let current = self.maps.current(std::process::id());
         (
             current.generation,
             std::mem::take(&mut *lock(&current.maps)),
@@ -406,7 +429,7 @@ impl EarlyShading {
 
     /// Gives back what `take_maps` took, for the next batch.
     pub(super) fn put_maps(&mut self, maps: BatchMaps) {
-        *lock(&self.maps.current().maps) = maps;
+        *lock(&self.maps.current(std::process::id()).maps) = maps;
     }
 
     /// Keeps the buffers of drawn runs for the next ones.
@@ -460,12 +483,12 @@ mod tests {
     #[test]
     fn maps_taken_are_the_ones_runs_were_placed_in() {
         let mut early = EarlyShading::default();
-        let generation = early.maps.current().generation;
-        lock(&early.maps.current().maps).place(0, &[9], &[1]);
+        let generation = early.maps.current(std::process::id()).generation;
+        lock(&early.maps.current(std::process::id()).maps).place(0, &[9], &[1]);
         let (taken_generation, taken) = early.take_maps();
         assert_eq!((taken_generation, &taken.map[..]), (generation, &[9][..]));
         early.put_maps(taken);
-        assert_eq!(lock(&early.maps.current().maps).map, [9]);
+        assert_eq!(lock(&early.maps.current(std::process::id()).maps).map, [9]);
         // Another context's maps are another generation.
         assert_ne!(EarlyShading::default().take_maps().0, generation);
     }

@@ -378,8 +378,8 @@ impl DrawingPool {
 /// Forgets a pool inherited through fork(): its threads live only in the parent, so it
 /// can neither run work nor be joined here (waiting on it would hang, joining it panics);
 /// its memory is left as it is.
-fn forget_if_inherited(state: &mut PoolState) {
-    let inherited = matches!(state, Some(Some(p)) if p.process != std::process::id());
+fn forget_if_inherited(state: &mut PoolState, process: u32) {
+    let inherited = matches!(state, Some(Some(p)) if p.process != process);
     if inherited && let Some(Some(p)) = state.take() {
         std::mem::forget(p);
     }
@@ -389,8 +389,14 @@ fn forget_if_inherited(state: &mut PoolState) {
 /// started again in a child process after fork()); None when its threads could not be
 /// started (everything is then drawn on the calling thread).
 fn drawing_pool() -> Option<std::sync::Arc<DrawingPool>> {
+    drawing_pool_of(std::process::id())
+}
+
+/// `drawing_pool` for a caller that knows its process's id (`std::process::id()`, a
+/// system call each time).
+fn drawing_pool_of(process: u32) -> Option<std::sync::Arc<DrawingPool>> {
     let mut state = POOL.lock().ok()?;
-    forget_if_inherited(&mut state);
+    forget_if_inherited(&mut state, process);
     state
         .get_or_insert_with(|| DrawingPool::start().map(std::sync::Arc::new))
         .clone()
@@ -404,7 +410,7 @@ fn drawing_pool() -> Option<std::sync::Arc<DrawingPool>> {
 pub fn stop_drawing_threads() {
     let pool = match POOL.lock() {
         Ok(mut state) => {
-            forget_if_inherited(&mut state);
+            forget_if_inherited(&mut state, std::process::id());
             state.take().flatten()
         }
         Err(_) => None,
