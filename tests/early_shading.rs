@@ -6,9 +6,11 @@
 //! coming again under other materials, meshes whose repeated vertices the cache finds
 //! again in a later run (lit and unlit), quads that straddle runs, a strip and a line
 //! loop after sealed runs, per-vertex colours, display lists called inside glBegin/glEnd
-//! (points whose batch goes on past a run unsealed, and quads ended inside the list,
-//! which take the batch's runs back), and a glFlush in the middle. The counts of runs
-//! sealed and drawn sealed show which path each took.
+//! (points whose batch goes on past a run after its sealed one, drawn with a tail longer
+//! than a run, and quads ended inside the list, which take the batch's runs back), runs
+//! that give their vertices back before the draw, with quads ended inside a list after
+//! them, and a glFlush in the middle. The counts of runs sealed, drawn sealed and given
+//! back show which path each took.
 
 mod common;
 
@@ -189,6 +191,43 @@ fn draw_all() -> Vec<Vec<u8>> {
         }
         glCallList(list);
     });
+    // Runs that give their vertices back while the batch is recorded (a pause after each
+    // run is sealed lets the pool shade it before the next is), then quads over a run
+    // ended inside a display list: the batch takes back only the run that holds them.
+    shot(&mut || {
+        let list = glGenLists(1);
+        glNewList(list, GL_COMPILE);
+        glColor3f(0.2, 1.0, 0.4);
+        for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)] {
+            glVertex2f(x, y);
+        }
+        glEnd();
+        glEndList();
+        glBegin(GL_TRIANGLES);
+        for i in 0..3 * run {
+            let t = i / 3;
+            let (x, y) = (
+                (t % 90) as f32 / 45.0 - 1.0,
+                (t / 90 % 80) as f32 / 40.0 - 1.0,
+            );
+            let (dx, dy) = [(0.0, 0.0), (0.04, 0.0), (0.0, 0.05)][i % 3];
+            glColor3f((i % 7) as f32 / 7.0, 0.4, (t % 5) as f32 / 5.0);
+            glVertex2f(x + dx, y + dy);
+            if i % run == 0 && i > 0 {
+                std::thread::sleep(std::time::Duration::from_millis(30));
+            }
+        }
+        glEnd();
+        glBegin(GL_QUADS);
+        for i in 0..run + 400 {
+            let q = i / 4;
+            let (x, y) = ((q % 64) as f32 / 80.0 - 0.4, (q / 64) as f32 / 80.0 - 0.4);
+            let (dx, dy) = [(0.0, 0.0), (0.01, 0.0), (0.01, 0.01), (0.0, 0.01)][i % 4];
+            glColor3f(0.9, (i % 4) as f32 / 4.0, 0.1);
+            glVertex2f(x + dx, y + dy);
+        }
+        glCallList(list);
+    });
     // A flush in the middle of a batch of runs: the batch drawn so far, then the rest.
     shot(&mut || {
         glBegin(GL_LINES);
@@ -220,13 +259,35 @@ fn shading_while_recording_draws_what_shading_at_the_draw_does() {
     let unsealed = draw_all();
     assert_eq!(early::runs_sealed(), before, "sealed while turned off");
     early::set_enabled(true);
+    // Every run's shading dropped at the draw and done again there (as after a panic in
+    // the pool): the same pixels, and no run counted as drawn sealed.
+    early::set_shade_again_at_draw(true);
+    let (runs_before, drawn_before) = early::runs_sealed();
+    let shaded_again = draw_all();
+    let (runs_after, drawn_after) = early::runs_sealed();
+    early::set_shade_again_at_draw(false);
+    assert_eq!(
+        (runs_after - runs_before, drawn_after - drawn_before),
+        (19, 0)
+    );
+    let before = early::runs_sealed();
+    let recycled = early::runs_recycled();
     let sealed = draw_all();
     let (runs, drawn) = early::runs_sealed();
     // Sealed: 3 runs of lit triangles, 2 and 2 of the meshes, none of the line loop, 2
-    // of quads, 1 of points before the display list, 4 of quads before theirs, 1 of
-    // lines before the flush. Drawn so: all but the 5 before the lists.
-    assert_eq!((runs - before.0, drawn - before.1), (15, 10));
-    for (k, (a, b)) in unsealed.iter().zip(&sealed).enumerate() {
+    // of quads, 1 of points before the display list, 4 of quads before theirs, 3 of
+    // triangles and 1 of quads before the next, 1 of lines before the flush. Drawn so:
+    // all but the 4 and the 1 of quads taken back.
+    assert_eq!((runs - before.0, drawn - before.1), (19, 14));
+    // At least the first two runs of triangles gave their vertices back (each shaded
+    // while the application paused after it).
+    assert!(early::runs_recycled() >= recycled + 2);
+    for (k, ((a, b), c)) in unsealed.iter().zip(&sealed).zip(&shaded_again).enumerate() {
+        let again = a
+            .chunks_exact(4)
+            .zip(c.chunks_exact(4))
+            .filter(|(p, q)| p != q);
+        assert_eq!(again.count(), 0, "scene {k} shaded again: pixels differ");
         let differing = a
             .chunks_exact(4)
             .zip(b.chunks_exact(4))

@@ -231,7 +231,7 @@ impl Context {
         if ds.lighting.is_none() && !self.batch.color_varying() {
             // The colour is the same current value for every vertex: Mesa's fragment
             // program reads it as a constant, so it is never interpolated.
-            ds.constant_color = self.batch.vertex(0).map(|v| {
+            ds.constant_color = self.batch.first_vertex().map(|v| {
                 let c = v.color.clamp(Vec4::ZERO, Vec4::ONE).to_array();
                 (pipeline::fragment::unorm8x4(c), c)
             });
@@ -303,11 +303,16 @@ impl Context {
     /// first, as Mesa's display-list vertex buffers split them.
     fn close_primitive(&mut self) {
         if self.lists.list_semantics() {
-            if self.batch.open_primitive_sealed() {
+            if let Some((PrimitiveMode::Quads, start)) = self.batch.open()
+                && self.batch.open_primitive_sealed()
+            {
                 // A primitive begun outside the list, sealed in part, ended inside it:
-                // its quads are rewritten, so the batch takes its runs back.
-                self.scratch.early.reset();
-                self.batch.unseal();
+                // its quads are rewritten, so the batch takes the runs that hold it back
+                // (never given back while it was open: `seal_run`), and lets go of their
+                // shadings.
+                if self.batch.unseal_from(start) {
+                    self.scratch.early.truncate(start / pipeline::SEALED_RUN);
+                }
             }
             self.batch.split_quads_as_list();
         }
@@ -352,6 +357,23 @@ impl Context {
         );
         if !list_mode || !pipeline::early::enabled() || self.lists.list_semantics() {
             return;
+        }
+        // The runs shaded already give their vertices back, for this one and the next
+        // to be recorded into (the recorded vertices then stay in the CPU's caches: the
+        // off-screen API scene's 1M vertices went to 61 vectors in turn, 48 MB, and
+        // recording them took ~1.3x the time of recording into a vector that stays in
+        // cache). Not those holding a vertex of an open GL_QUADS primitive, which a
+        // display list may still take back to rewrite (`close_primitive`).
+        let keep_from = match self.batch.open() {
+            Some((PrimitiveMode::Quads, start)) => start / pipeline::SEALED_RUN,
+            _ => usize::MAX,
+        };
+        while self.batch.recycled() < keep_from.min(self.batch.sealed().len())
+            && self.scratch.early.run_done(self.batch.recycled())
+        {
+            if self.batch.recycle_next_run() {
+                pipeline::early::note_recycled();
+            }
         }
         if let Some((first, run)) = self.batch.seal() {
             let early = &mut self.scratch.early;

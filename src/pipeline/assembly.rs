@@ -59,8 +59,15 @@ pub struct Batch {
     /// The vertices after the sealed runs (all of them when none is sealed).
     vertices: Vec<BatchVertex>,
     /// Runs of SEALED_RUN vertices each, from the batch's first vertex on, handed out to
-    /// be shaded while the batch is recorded; `vertices` continues after them.
+    /// be shaded while the batch is recorded; `vertices` continues after them. A run
+    /// whose shading is done may be given back before the draw (`recycle_run`): it is
+    /// then empty.
     sealed: Vec<std::sync::Arc<Vec<BatchVertex>>>,
+    /// The first vertex of the batch, kept when the first run is sealed (`first_vertex`).
+    first: Option<BatchVertex>,
+    /// How many of the sealed runs from the first on were offered back
+    /// (`recycle_next_run`).
+    recycled: usize,
     /// Emptied vectors of sealed runs, kept for the next runs.
     spare: Vec<Vec<BatchVertex>>,
     /// How many vertices `vertices` may hold before `push_within_capacity` refuses: its
@@ -118,32 +125,87 @@ impl Batch {
         }
     }
 
-    /// The sealed runs, in order.
+    /// The sealed runs, in order (a run given back by `recycle_run` is empty).
     pub fn sealed(&self) -> &[std::sync::Arc<Vec<BatchVertex>>] {
         &self.sealed
     }
 
-    /// Puts the sealed runs back in place: every vertex in one vector again (the runs'
-    /// shadings must be let go: `EarlyShading::reset`).
-    pub fn unseal(&mut self) {
-        if self.sealed.is_empty() {
-            return;
+    /// The batch's first vertex, if any (kept when its run is given back).
+    pub fn first_vertex(&self) -> Option<BatchVertex> {
+        self.first.or_else(|| self.vertex(0).copied())
+    }
+
+    /// How many sealed runs `recycle_next_run` offered back.
+    pub fn recycled(&self) -> usize {
+        self.recycled
+    }
+
+    /// Offers the next sealed run not offered yet (`recycled`) back: its vertices are
+    /// kept for the next runs to be recorded into once no one else holds them (its
+    /// shading is done, and its vertices let go), else it is left as it is. The run's
+    /// vertices can no longer be read then (`vertex` finds none, `unsealed` gives
+    /// nothing); its shading stands for them.
+    pub fn recycle_next_run(&mut self) -> bool {
+        let k = self.recycled;
+        let Some(run) = self.sealed.get_mut(k) else {
+            return false;
+        };
+        self.recycled += 1;
+        if run.is_empty() {
+            return false;
         }
-        let mut vertices = Vec::with_capacity(self.len());
-        for run in self.sealed.drain(..) {
+        let taken = std::mem::take(run);
+        match std::sync::Arc::try_unwrap(taken) {
+            Ok(mut v) => {
+                v.clear();
+                self.spare.push(v);
+                true
+            }
+            Err(shared) => {
+                *run = shared;
+                false
+            }
+        }
+    }
+
+    /// Puts the sealed runs from the one holding vertex `start` on back in place (their
+    /// vertices before `vertices`): false, with nothing changed, if one of them was given
+    /// back (`recycle_run`). Their shadings must be let go (`EarlyShading::truncate`).
+    pub fn unseal_from(&mut self, start: usize) -> bool {
+        let k = start / SEALED_RUN;
+        if k >= self.sealed.len() {
+            return true;
+        }
+        if self.sealed[k..].iter().any(|r| r.is_empty()) {
+            return false;
+        }
+        let mut vertices = Vec::with_capacity(self.len() - k * SEALED_RUN);
+        for run in self.sealed.drain(k..) {
             vertices.extend_from_slice(&run);
         }
         vertices.extend_from_slice(&self.vertices);
         self.vertices = vertices;
+        if self.sealed.is_empty() {
+            self.first = None;
+        }
+        self.recycled = self.recycled.min(self.sealed.len());
         self.set_room();
+        true
     }
 
-    /// A copy of the batch with its sealed runs put back in place (`unseal`).
-    pub fn unsealed(&self) -> Batch {
+    /// Puts the sealed runs back in place: every vertex in one vector again (the runs'
+    /// shadings must be let go: `EarlyShading::reset`); false, with nothing changed, if
+    /// one was given back (`recycle_run`).
+    pub fn unseal(&mut self) -> bool {
+        self.unseal_from(0)
+    }
+
+    /// A copy of the batch with its sealed runs put back in place (`unseal`), if none
+    /// was given back.
+    pub fn unsealed(&self) -> Option<Batch> {
         let mut b = self.clone();
         b.spare = Vec::new();
-        b.unseal();
-        b
+        b.unseal().then_some(b)
     }
 
     /// Whether a run sealed so far holds a vertex of the open primitive (begun at
@@ -168,6 +230,9 @@ impl Batch {
             return None;
         }
         let first = self.len() - SEALED_RUN;
+        if self.sealed.is_empty() {
+            self.first = self.vertices.first().copied();
+        }
         let next = self
             .spare
             .pop()
@@ -193,6 +258,11 @@ impl Batch {
     /// The draws, in call order.
     pub fn draws(&self) -> &[Draw] {
         &self.draws
+    }
+
+    /// The mode of the open glBegin and the index of its first vertex, if any.
+    pub fn open(&self) -> Option<(PrimitiveMode, usize)> {
+        self.open
     }
 
     /// The mode of the open glBegin, if any.
@@ -379,12 +449,17 @@ impl Batch {
         self.elements.clear();
         self.vertices.clear();
         for run in self.sealed.drain(..) {
-            // (Shared still only if its shading was abandoned: then it is let go.)
-            if let Ok(mut v) = std::sync::Arc::try_unwrap(run) {
+            // (Shared still only if its shading was abandoned: then it is let go. One
+            // given back already is an empty vector, kept by no one.)
+            if let Ok(mut v) = std::sync::Arc::try_unwrap(run)
+                && v.capacity() >= SEALED_RUN
+            {
                 v.clear();
                 self.spare.push(v);
             }
         }
+        self.first = None;
+        self.recycled = 0;
         self.set_room();
         self.draws.clear();
         self.open = None;
@@ -764,5 +839,53 @@ mod tests {
             &mut vec![0, 1, 2],
         );
         assert!(none.is_empty() && none.vertices().is_empty());
+    }
+
+    #[test]
+    fn a_run_given_back_is_reused_and_no_longer_read() {
+        let v = |i: usize| BatchVertex {
+            position: glam::Vec4::new(i as f32, 0.0, 0.0, 1.0),
+            color: glam::Vec4::ONE,
+            normal: glam::Vec3A::Z,
+        };
+        let x = |v: Option<&BatchVertex>| v.map(|v| v.position.x);
+        let mut b = Batch::default();
+        b.begin(PrimitiveMode::Points);
+        let mut sealed = Vec::new();
+        for i in 0..3 * SEALED_RUN + 5 {
+            if b.run_full() {
+                sealed.push(b.seal().expect("a full run").1);
+            }
+            b.push(v(i));
+        }
+        assert_eq!((b.sealed().len(), b.len()), (3, 3 * SEALED_RUN + 5));
+        // Shared still (its shading holds it): kept, and offered only once.
+        assert!(!b.recycle_next_run());
+        assert_eq!(x(b.vertex(0)), Some(0.0));
+        // Let go: given back, and then neither read nor unsealed; the first vertex stays.
+        drop(sealed.drain(..2));
+        assert!(b.recycle_next_run());
+        assert_eq!(b.recycled(), 2);
+        // Its vector is the next run's to be recorded into.
+        assert_eq!(b.spare.len(), 1);
+        assert!(b.spare[0].is_empty() && b.spare[0].capacity() >= SEALED_RUN);
+        assert_eq!(x(b.vertex(SEALED_RUN)), None);
+        assert_eq!(x(b.vertex(2 * SEALED_RUN)), Some(2.0 * SEALED_RUN as f32));
+        assert_eq!(x(b.first_vertex().as_ref()), Some(0.0));
+        assert!(b.unsealed().is_none());
+        assert!(!b.unseal_from(SEALED_RUN + 1));
+        // The runs from one still whole on can be taken back.
+        drop(sealed);
+        assert!(b.unseal_from(2 * SEALED_RUN + 7));
+        assert_eq!((b.sealed().len(), b.vertices().len()), (2, SEALED_RUN + 5));
+        assert_eq!(
+            x(b.vertex(2 * SEALED_RUN + 3)),
+            Some((2 * SEALED_RUN + 3) as f32)
+        );
+        // Cleared, the batch keeps the run still whole for the next, not the emptied one.
+        b.end();
+        b.clear();
+        assert_eq!(b.spare.len(), 2);
+        assert!(b.spare.iter().all(|s| s.capacity() >= SEALED_RUN));
     }
 }

@@ -23,9 +23,21 @@ use crate::state::lighting::Material;
 /// Whether runs are sealed at all (`set_enabled`).
 static ENABLED: AtomicBool = AtomicBool::new(true);
 
+/// Whether every run's shading is to be dropped at the draw (`set_shade_again_at_draw`).
+static SHADE_AGAIN: AtomicBool = AtomicBool::new(false);
+
+/// For tests: with `on`, every run's shading is taken as failed (as after a panic in
+/// it), so that the draw shades the run again from its vertices; no run gives its
+/// vertices back then. What is drawn is the same either way.
+pub fn set_shade_again_at_draw(on: bool) {
+    SHADE_AGAIN.store(on, Ordering::Relaxed);
+}
+
 /// How many runs were sealed in this process, and drawn so (`runs_sealed`).
 static RUNS_SEALED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 static RUNS_DRAWN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+/// How many runs gave their vertices back before their batch's draw (`runs_recycled`).
+static RUNS_RECYCLED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 /// Turns shading while recording on (the default, with more than one drawing thread) or
 /// off, for the whole process: what is drawn is the same either way. LITGL_EARLY=0 in the
@@ -54,6 +66,17 @@ pub fn runs_sealed() -> (usize, usize) {
         RUNS_SEALED.load(Ordering::Relaxed),
         RUNS_DRAWN.load(Ordering::Relaxed),
     )
+}
+
+/// How many runs gave their vertices back before their batch was drawn
+/// (`Batch::recycle_next_run`), in this process: for tests.
+pub fn runs_recycled() -> usize {
+    RUNS_RECYCLED.load(Ordering::Relaxed)
+}
+
+/// Counts a run given back (`runs_recycled`).
+pub fn note_recycled() {
+    RUNS_RECYCLED.fetch_add(1, Ordering::Relaxed);
 }
 
 /// A run's shaded vertices: `map[i]` names where the run's vertex i was shaded, its part
@@ -398,22 +421,43 @@ impl EarlyShading {
         }
     }
 
-    /// The shaded runs, in order, once all are done (None if one failed; `reset` then
-    /// lets them go). This thread first shades every run not claimed yet, from the last
-    /// back, while the pool works forward from the first, and then waits for the pool's.
-    /// (Waiting for each run in turn instead, this thread found every next run claimed
-    /// by the pool while it woke, and shaded none.)
-    pub(super) fn finish(&mut self) -> Option<Vec<ShadedRun>> {
+    /// The shaded runs, in order, once all are done: None for one whose shading failed
+    /// or cannot finish here (claimed by a thread of the parent process, after fork()),
+    /// which the caller shades again from its vertices (a run is never given back
+    /// unless `run_done`). This thread first shades every run not claimed yet, from the
+    /// last back, while the pool works forward from the first, and then waits for the
+    /// pool's. (Waiting for each run in turn instead, this thread found every next run
+    /// claimed by the pool while it woke, and shaded none.)
+    pub(super) fn finish(&mut self) -> Vec<Option<ShadedRun>> {
         for job in self.jobs.iter().rev() {
             job.claim_and_run();
         }
-        let runs: Vec<Option<ShadedRun>> = self.jobs.iter().map(|j| j.finish()).collect();
+        let mut runs: Vec<Option<ShadedRun>> = self.jobs.iter().map(|j| j.finish()).collect();
         self.jobs.clear();
-        let runs: Option<Vec<ShadedRun>> = runs.into_iter().collect();
-        if let Some(r) = &runs {
-            RUNS_DRAWN.fetch_add(r.len(), Ordering::Relaxed);
+        if SHADE_AGAIN.load(Ordering::Relaxed) {
+            self.spare.extend(runs.iter_mut().filter_map(Option::take));
         }
+        let shaded = runs.iter().filter(|r| r.is_some()).count();
+        RUNS_DRAWN.fetch_add(shaded, Ordering::Relaxed);
         runs
+    }
+
+    /// Whether run `k` of the batch is shaded (and its shading did not fail): its
+    /// vertices are then needed no more (`Batch::recycle_run`). Never waits (a lock
+    /// held by another thread, or by a thread of the parent process after fork(), is
+    /// taken as not done).
+    pub fn run_done(&self, k: usize) -> bool {
+        let Some(job) = self.jobs.get(k) else {
+            return false;
+        };
+        !SHADE_AGAIN.load(Ordering::Relaxed)
+            && job.claimed.load(Ordering::Acquire)
+            && matches!(job.state.try_lock().as_deref(), Ok(RunState::Done(Some(_))))
+    }
+
+    /// A buffer for a run's shading (`ShadedRun`), kept from an earlier run if any.
+    pub(super) fn spare_run(&mut self) -> ShadedRun {
+        self.spare.pop().unwrap_or_default()
     }
 
     /// The batch-wide map and masks, taken (until `put_maps`) with the generation that
@@ -441,7 +485,15 @@ impl EarlyShading {
     /// shaded, those being shaded are waited for, so that the batch gets its vectors
     /// back.
     pub fn reset(&mut self) {
-        for job in self.jobs.drain(..) {
+        self.truncate(0);
+    }
+
+    /// Forgets the runs from run `k` on, as `reset` forgets all (the batch took them
+    /// back: `Batch::unseal_from`). The next run sealed gets its materials worked out
+    /// from the batch's start again.
+    pub fn truncate(&mut self, k: usize) {
+        let jobs: Vec<Arc<RunJob>> = self.jobs.drain(k.min(self.jobs.len())..).collect();
+        for job in jobs {
             if !job.claimed.swap(true, Ordering::AcqRel) {
                 if let RunState::Waiting(input) =
                     std::mem::replace(&mut *lock(&job.state), RunState::Done(None))
@@ -452,6 +504,8 @@ impl EarlyShading {
                 self.spare.push(run);
             }
         }
+        // (A new batch number too: a thread's kept cache may name slots of the runs
+        // forgotten, and those runs' places are sealed again with other vertices.)
         self.ds = None;
         self.materials = None;
         self.changes_applied = 0;

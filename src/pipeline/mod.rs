@@ -624,31 +624,31 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         rasterize(ds, fb, batch, layout, vertices, &mut scratch.sifted);
         return;
     }
-    // Runs were sealed: they are looked up by index, so the vertices after them must be
-    // fewer than a run (a batch that went on past a full run without sealing it, in a
-    // strip, a fan or a display list, is drawn unsealed; so is one whose run failed to
-    // shade or cannot be had, after fork()).
-    let runs = if batch.vertices().len() < SEALED_RUN {
-        scratch.early.finish()
-    } else {
-        None
-    };
-    let runs = match runs {
-        // (Each run's buffer holds a whole run: see `parts` below.)
-        Some(runs)
-            if runs.len() == batch.sealed().len()
-                && runs
-                    .iter()
-                    .all(|r| r.shaded.len() >= SEALED_RUN && r.snapped.len() >= SEALED_RUN) =>
-        {
-            runs
+    // Runs were sealed: their shadings, and the vertices after them (any number, in
+    // parts a run long). A run whose shading failed, or cannot be had after fork(), is
+    // shaded again here (its vertices were kept: a run's are given back only once it
+    // is shaded, `EarlyShading::run_done`).
+    let runs = scratch.early.finish();
+    if runs.len() != batch.sealed().len() {
+        // (Never: every run sealed is handed out, `Context::seal_run`.)
+        scratch.early.recycle(runs.into_iter().flatten().collect());
+        if let Some(unsealed) = batch.unsealed() {
+            draw_batch(ds, fb, &unsealed, scratch);
         }
-        other => {
-            // (The runs not shaded yet are let go by `EarlyShading::reset`.)
-            scratch.early.recycle(other.unwrap_or_default());
-            return draw_batch(ds, fb, &batch.unsealed(), scratch);
+        return;
+    }
+    let mut shaded_runs = Vec::with_capacity(runs.len());
+    for (k, run) in runs.into_iter().enumerate() {
+        match run.or_else(|| shade_run_here(ds, batch, k, scratch)) {
+            Some(r) => shaded_runs.push(r),
+            None => {
+                // (Never: its vertices were kept.)
+                scratch.early.recycle(shaded_runs);
+                return;
+            }
         }
-    };
+    }
+    let runs = shaded_runs;
     let first = batch.len() - batch.vertices().len();
     let written = shade_parallel(ds, batch, batch.vertices(), first, scratch);
     let tail = batch.vertices().len();
@@ -664,33 +664,44 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         }
     }
     let sealed = runs.len() * SEALED_RUN;
+    // The tail's slots follow the runs' parts: part runs.len() + slot / SEALED_RUN, at
+    // slot % SEALED_RUN (so a sum, where a tail no longer than a run could take an or).
     let tag = (runs.len() as u32) << early::RUN_SHIFT;
     let tail_map = &mut scratch.indexed_map;
     tail_map.clear();
-    tail_map.extend(scratch.map[..tail].iter().map(|&slot| slot | tag));
+    tail_map.extend(scratch.map[..tail].iter().map(|&slot| slot + tag));
     maps.place(sealed, tail_map, &scratch.masks[..tail]);
-    // Every part a whole run long (the tail's buffer grown to one if need be), so that
-    // a map entry's slot, its low bits, needs no bounds check: `RunVertices::at` is
-    // made for every vertex of every triangle on every drawing thread.
-    if scratch.shaded.len() < SEALED_RUN {
-        scratch.shaded.resize(SEALED_RUN, ShadedVertex::default());
+    // Every part a whole run long (the tail's buffer grown to whole runs, at least one),
+    // so that a map entry's slot, its low bits, needs no bounds check: `RunVertices::at`
+    // is made for every vertex of every triangle on every drawing thread.
+    let tail_parts = tail.div_ceil(SEALED_RUN).max(1);
+    if scratch.shaded.len() < tail_parts * SEALED_RUN {
+        scratch
+            .shaded
+            .resize(tail_parts * SEALED_RUN, ShadedVertex::default());
     }
-    if scratch.snapped.len() < SEALED_RUN {
-        scratch.snapped.resize(SEALED_RUN, transform::NOT_SNAPPED);
+    if scratch.snapped.len() < tail_parts * SEALED_RUN {
+        scratch
+            .snapped
+            .resize(tail_parts * SEALED_RUN, transform::NOT_SNAPPED);
     }
     let snapped: Vec<&[[i32; 2]; SEALED_RUN]> = runs
         .iter()
-        .map(|r| &r.snapped[..])
-        .chain(std::iter::once(&scratch.snapped[..]))
-        .filter_map(|s| s.first_chunk())
+        .filter_map(|r| r.snapped.first_chunk())
+        .chain(scratch.snapped.as_chunks().0.iter().take(tail_parts))
         .collect();
-    let tail_part = std::iter::once(&scratch.shaded[..]);
     let parts: Vec<&[ShadedVertex; SEALED_RUN]> = runs
         .iter()
-        .map(|r| &r.shaded[..])
-        .chain(tail_part)
-        .filter_map(|s| s.first_chunk())
+        .filter_map(|r| r.shaded.first_chunk())
+        .chain(scratch.shaded.as_chunks().0.iter().take(tail_parts))
         .collect();
+    if parts.len() != runs.len() + tail_parts || snapped.len() != parts.len() {
+        // (Never: each run's buffers hold a whole run, `RunJob::claim_and_run`.)
+        drop((parts, snapped));
+        scratch.early.put_maps(maps);
+        scratch.early.recycle(runs);
+        return;
+    }
     let distinct = || {
         let sealed = runs.iter().map(|r| &r.shaded[..r.written]);
         sealed.chain(written.iter().map(|r| &scratch.shaded[r.clone()]))
@@ -707,6 +718,56 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     drop((parts, snapped));
     scratch.early.put_maps(maps);
     scratch.early.recycle(runs);
+}
+
+/// Shades sealed run `k` of `batch` on this thread (its shading by the pool failed, or
+/// cannot be had after fork()), as the pool would have: None if its vertices were given
+/// back (never: see `draw_batch`).
+fn shade_run_here(
+    ds: &DrawState,
+    batch: &Batch,
+    k: usize,
+    scratch: &mut Scratch,
+) -> Option<early::ShadedRun> {
+    let vertices = batch.sealed().get(k).filter(|v| v.len() == SEALED_RUN)?;
+    let mut out = scratch.early.spare_run();
+    out.shaded.resize(SEALED_RUN, ShadedVertex::default());
+    out.snapped.resize(SEALED_RUN, transform::NOT_SNAPPED);
+    out.map.resize(SEALED_RUN, 0);
+    out.masks.resize(SEALED_RUN, 0);
+    // The batch's materials and all its changes: the shading applies those before the
+    // run's first vertex first.
+    let (materials_at_start, changes) = batch.material_changes();
+    let run = transform::ShadeRun {
+        vertices,
+        first: k * SEALED_RUN,
+        base: k << early::RUN_SHIFT,
+        materials_at_start,
+        changes,
+        distinct: false,
+        keep_cache: false,
+    };
+    if scratch.caches.is_empty() {
+        scratch.caches.push(Default::default());
+    }
+    let early::ShadedRun {
+        shaded,
+        snapped,
+        map,
+        masks,
+        ..
+    } = &mut out;
+    out.written = transform::shade_run(
+        ds,
+        &run,
+        shaded,
+        snapped,
+        map,
+        masks,
+        &mut scratch.caches[0],
+    );
+    out.placed = None;
+    Some(out)
 }
 
 /// Shades `vertices`, the batch's vertices from index `first` on, into `scratch.shaded`
