@@ -192,8 +192,9 @@ fn draw_all() -> Vec<Vec<u8>> {
         glCallList(list);
     });
     // Runs that give their vertices back while the batch is recorded (a pause after each
-    // run is sealed lets the pool shade it before the next is), then quads over a run
-    // ended inside a display list: the batch takes back only the run that holds them.
+    // run is sealed lets the pool shade it before the next is), then quads over two runs
+    // ended inside a display list: the batch takes back only the runs that hold them,
+    // the first of which was shaded before the second was sealed, and kept.
     shot(&mut || {
         let list = glGenLists(1);
         glNewList(list, GL_COMPILE);
@@ -219,12 +220,15 @@ fn draw_all() -> Vec<Vec<u8>> {
         }
         glEnd();
         glBegin(GL_QUADS);
-        for i in 0..run + 400 {
+        for i in 0..2 * run + 400 {
             let q = i / 4;
-            let (x, y) = ((q % 64) as f32 / 80.0 - 0.4, (q / 64) as f32 / 80.0 - 0.4);
+            let (x, y) = ((q % 128) as f32 / 80.0 - 0.8, (q / 128) as f32 / 80.0 - 0.4);
             let (dx, dy) = [(0.0, 0.0), (0.01, 0.0), (0.01, 0.01), (0.0, 0.01)][i % 4];
             glColor3f(0.9, (i % 4) as f32 / 4.0, 0.1);
             glVertex2f(x + dx, y + dy);
+            if i % run == 0 && i > 0 {
+                std::thread::sleep(std::time::Duration::from_millis(30));
+            }
         }
         glCallList(list);
     });
@@ -268,7 +272,7 @@ fn shading_while_recording_draws_what_shading_at_the_draw_does() {
     early::set_shade_again_at_draw(false);
     assert_eq!(
         (runs_after - runs_before, drawn_after - drawn_before),
-        (19, 0)
+        (20, 0)
     );
     let before = early::runs_sealed();
     let recycled = early::runs_recycled();
@@ -276,9 +280,9 @@ fn shading_while_recording_draws_what_shading_at_the_draw_does() {
     let (runs, drawn) = early::runs_sealed();
     // Sealed: 3 runs of lit triangles, 2 and 2 of the meshes, none of the line loop, 2
     // of quads, 1 of points before the display list, 4 of quads before theirs, 3 of
-    // triangles and 1 of quads before the next, 1 of lines before the flush. Drawn so:
-    // all but the 4 and the 1 of quads taken back.
-    assert_eq!((runs - before.0, drawn - before.1), (19, 14));
+    // triangles and 2 of quads before the next, 1 of lines before the flush. Drawn so:
+    // all but the 4 and the 2 of quads taken back.
+    assert_eq!((runs - before.0, drawn - before.1), (20, 14));
     // At least the first two runs of triangles gave their vertices back (each shaded
     // while the application paused after it).
     assert!(early::runs_recycled() >= recycled + 2);

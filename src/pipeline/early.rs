@@ -33,6 +33,15 @@ pub fn set_shade_again_at_draw(on: bool) {
     SHADE_AGAIN.store(on, Ordering::Relaxed);
 }
 
+/// The run whose next shading by the pool panics (`fail_shading_of_run`).
+static FAIL_RUN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(usize::MAX);
+
+/// For tests: the next shading of run `part` of a batch by the pool panics, as a bug in
+/// it would (once); the draw then shades the run again. None: no run.
+pub fn fail_shading_of_run(part: Option<usize>) {
+    FAIL_RUN.store(part.unwrap_or(usize::MAX), Ordering::Relaxed);
+}
+
 /// How many runs were sealed in this process, and drawn so (`runs_sealed`).
 static RUNS_SEALED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 static RUNS_DRAWN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
@@ -265,6 +274,13 @@ impl RunJob {
                 let (shaded, map, masks) = (&mut out.shaded, &mut out.map, &mut out.masks);
                 shade_run(&ds, &run, shaded, &mut out.snapped, map, masks, cache)
             });
+            // (At its end, where the thread's cache holds the run.)
+            let fail =
+                FAIL_RUN.compare_exchange(part, usize::MAX, Ordering::Relaxed, Ordering::Relaxed);
+            assert!(
+                fail.is_err(),
+                "the shading of run {part} fails (fail_shading_of_run)"
+            );
             // (Not in a child made by fork() if the lock is held: a thread of the parent
             // held it, and the draw copies the run's map. The process is asked only
             // then: std::process::id() is a system call each time.)
@@ -282,6 +298,12 @@ impl RunJob {
             out
         }))
         .ok();
+        if shaded.is_none() {
+            // The thread's kept cache may name slots of this run as it numbered them,
+            // and the draw shades the run again, numbered from its start: the next run
+            // this thread shades must not find them.
+            CACHE.with_borrow_mut(|(_, last)| *last = None);
+        }
         // The run's vertices are let go before it is done: the batch's share is then the
         // last, and its vector is kept for the next run (`Batch::clear`).
         drop((ds, vertices));

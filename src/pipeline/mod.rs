@@ -631,6 +631,12 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     let runs = scratch.early.finish();
     if runs.len() != batch.sealed().len() {
         // (Never: every run sealed is handed out, `Context::seal_run`.)
+        debug_assert!(
+            false,
+            "{} runs shaded for {} sealed",
+            runs.len(),
+            batch.sealed().len()
+        );
         scratch.early.recycle(runs.into_iter().flatten().collect());
         if let Some(unsealed) = batch.unsealed() {
             draw_batch(ds, fb, &unsealed, scratch);
@@ -643,6 +649,7 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
             Some(r) => shaded_runs.push(r),
             None => {
                 // (Never: its vertices were kept.)
+                debug_assert!(false, "run {k} neither shaded nor kept");
                 scratch.early.recycle(shaded_runs);
                 return;
             }
@@ -697,6 +704,7 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         .collect();
     if parts.len() != runs.len() + tail_parts || snapped.len() != parts.len() {
         // (Never: each run's buffers hold a whole run, `RunJob::claim_and_run`.)
+        debug_assert!(false, "a run's buffers hold less than a run");
         drop((parts, snapped));
         scratch.early.put_maps(maps);
         scratch.early.recycle(runs);
