@@ -270,19 +270,22 @@ fn shading_while_recording_draws_what_shading_at_the_draw_does() {
     let shaded_again = draw_all();
     let (runs_after, drawn_after) = early::runs_sealed();
     early::set_shade_again_at_draw(false);
+    // (Each mesh seals as many whole runs as its 6 x 8000 vertices make.)
+    let mesh_runs = 6 * 8000 / SEALED_RUN;
     assert_eq!(
         (runs_after - runs_before, drawn_after - drawn_before),
-        (20, 0)
+        (16 + 2 * mesh_runs, 0)
     );
     let before = early::runs_sealed();
     let recycled = early::runs_recycled();
     let sealed = draw_all();
     let (runs, drawn) = early::runs_sealed();
-    // Sealed: 3 runs of lit triangles, 2 and 2 of the meshes, none of the line loop, 2
+    // Sealed: 3 runs of lit triangles, mesh_runs of each mesh, none of the line loop, 2
     // of quads, 1 of points before the display list, 4 of quads before theirs, 3 of
     // triangles and 2 of quads before the next, 1 of lines before the flush. Drawn so:
     // all but the 4 and the 2 of quads taken back.
-    assert_eq!((runs - before.0, drawn - before.1), (20, 14));
+    let all = 16 + 2 * mesh_runs;
+    assert_eq!((runs - before.0, drawn - before.1), (all, all - 6));
     // At least the first two runs of triangles gave their vertices back (each shaded
     // while the application paused after it).
     assert!(early::runs_recycled() >= recycled + 2);

@@ -360,7 +360,7 @@ impl Context {
         }
         // The runs shaded already give their vertices back, for this one and the next
         // to be recorded into (the recorded vertices then stay in the CPU's caches: the
-        // off-screen API scene's 1M vertices went to 61 vectors in turn, 48 MB, and
+        // off-screen API scene's 1M vertices went to 61 vectors of 16384 in turn, 48 MB, and
         // recording them took ~1.3x the time of recording into a vector that stays in
         // cache). Not those holding a vertex of an open GL_QUADS primitive, which a
         // display list may still take back to rewrite (`close_primitive`).

@@ -50,8 +50,11 @@ pub struct Draw {
 }
 
 /// The vertices of a batch sealed at a time: a run this long is taken out of the batch
-/// being recorded and shaded by the drawing pool meanwhile (`Batch::seal`).
-pub const SEALED_RUN: usize = 1 << 14;
+/// being recorded and shaded by the drawing pool meanwhile (`Batch::seal`). (With the
+/// runs' vectors given back once shaded, 8192 vertices, 384 KiB, a run: sphere_tris_1
+/// took 0.91 of the time of 16384, sphere_tris_8 0.97, api_offscreen 0.95, with the
+/// same instructions; 4096 took 1.02-1.06 of 8192.)
+pub const SEALED_RUN: usize = 1 << 13;
 
 /// Vertices and draws waiting to be drawn.
 #[derive(Clone, Debug, Default)]
