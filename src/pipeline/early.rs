@@ -36,8 +36,10 @@ pub fn set_shade_again_at_draw(on: bool) {
 /// The run whose next shading by the pool panics (`fail_shading_of_run`).
 static FAIL_RUN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(usize::MAX);
 
-/// For tests: the next shading of run `part` of a batch by the pool panics, as a bug in
-/// it would (once); the draw then shades the run again. None: no run.
+/// For tests: the next shading of run `part` of a batch (of any context, by whichever
+/// thread claims it) panics at its end, as a bug in it would (once); the draw then
+/// shades the run again. None: no run.
+#[doc(hidden)]
 pub fn fail_shading_of_run(part: Option<usize>) {
     FAIL_RUN.store(part.unwrap_or(usize::MAX), Ordering::Relaxed);
 }
@@ -213,8 +215,8 @@ struct RunJob {
     done: Condvar,
     /// A thread waits on `done` (set and read with `state` locked): only then is it
     /// notified. A notification is a system call each time, waited for or not (the
-    /// off-screen API scene made ~64 a frame, one a run, on the shading thread; with
-    /// this, 12 calls to futex a frame in all).
+    /// off-screen API scene made ~64 a frame, one a run of 16384 then, on the shading
+    /// thread; with this, 12 calls to futex a frame in all).
     waited: AtomicBool,
     /// The process that made the job: a child made by fork() has none of the parent's
     /// drawing threads, so a run one of them claimed will never be done there.
@@ -275,10 +277,13 @@ impl RunJob {
                 shade_run(&ds, &run, shaded, &mut out.snapped, map, masks, cache)
             });
             // (At its end, where the thread's cache holds the run.)
-            let fail =
-                FAIL_RUN.compare_exchange(part, usize::MAX, Ordering::Relaxed, Ordering::Relaxed);
+            // (A load first: the exchange writes the shared line.)
+            let fail = FAIL_RUN.load(Ordering::Relaxed) == part
+                && FAIL_RUN
+                    .compare_exchange(part, usize::MAX, Ordering::Relaxed, Ordering::Relaxed)
+                    .is_ok();
             assert!(
-                fail.is_err(),
+                !fail,
                 "the shading of run {part} fails (fail_shading_of_run)"
             );
             // (Not in a child made by fork() if the lock is held: a thread of the parent
