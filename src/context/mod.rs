@@ -359,11 +359,11 @@ impl Context {
             return;
         }
         // The runs shaded already give their vertices back, for this one and the next
-        // to be recorded into (the recorded vertices then stay in the CPU's caches: the
-        // off-screen API scene's 1M vertices went to 61 vectors of 16384 in turn, 48 MB, and
-        // recording them took ~1.3x the time of recording into a vector that stays in
-        // cache). Not those holding a vertex of an open GL_QUADS primitive, which a
-        // display list may still take back to rewrite (`close_primitive`).
+        // to be recorded into (the recorded vertices then stay in the CPU's caches:
+        // the off-screen API scene's 1M vertices went to 61 vectors of 16384 in turn,
+        // 48 MB, and storing them took ~1.3x the time of storing into a vector that
+        // stays in cache). Not those holding a vertex of an open GL_QUADS primitive,
+        // which a display list may still take back to rewrite (`close_primitive`).
         let keep_from = match self.batch.open() {
             Some((PrimitiveMode::Quads, start)) => start / pipeline::SEALED_RUN,
             _ => usize::MAX,
