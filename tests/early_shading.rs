@@ -106,6 +106,20 @@ fn shared_mesh(quads: usize) {
     glEnd();
 }
 
+/// A display list of one quad in `color`, then glEnd: called inside a
+/// glBegin(GL_QUADS) begun outside it, it ends that primitive under list semantics.
+fn list_ending_a_quad(color: [f32; 3], corners: [(f32, f32); 4]) -> u32 {
+    let list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glColor3f(color[0], color[1], color[2]);
+    for (x, y) in corners {
+        glVertex2f(x, y);
+    }
+    glEnd();
+    glEndList();
+    list
+}
+
 /// Draws each scene into a fresh context, each on a cleared window; their pixels.
 fn draw_all() -> Vec<Vec<u8>> {
     let c = Current::new(W, H);
@@ -170,14 +184,10 @@ fn draw_all() -> Vec<Vec<u8>> {
         glEnd();
     });
     shot(&mut || {
-        let list = glGenLists(1);
-        glNewList(list, GL_COMPILE);
-        glColor3f(1.0, 0.2, 0.2);
-        for (x, y) in [(-0.9, -0.9), (0.9, -0.8), (0.8, 0.9), (-0.9, 0.7)] {
-            glVertex2f(x, y);
-        }
-        glEnd();
-        glEndList();
+        let list = list_ending_a_quad(
+            [1.0, 0.2, 0.2],
+            [(-0.9, -0.9), (0.9, -0.8), (0.8, 0.9), (-0.9, 0.7)],
+        );
         glShadeModel(GL_SMOOTH);
         glBegin(GL_QUADS);
         for i in 0..(run + 100) * 4 {
@@ -196,14 +206,10 @@ fn draw_all() -> Vec<Vec<u8>> {
     // ended inside a display list: the batch takes back only the runs that hold them,
     // the first of which was shaded before the second was sealed, and kept.
     shot(&mut || {
-        let list = glGenLists(1);
-        glNewList(list, GL_COMPILE);
-        glColor3f(0.2, 1.0, 0.4);
-        for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)] {
-            glVertex2f(x, y);
-        }
-        glEnd();
-        glEndList();
+        let list = list_ending_a_quad(
+            [0.2, 1.0, 0.4],
+            [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)],
+        );
         glBegin(GL_TRIANGLES);
         for i in 0..3 * run {
             let t = i / 3;

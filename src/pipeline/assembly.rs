@@ -66,7 +66,7 @@ pub struct Batch {
     vertices: Vec<BatchVertex>,
     /// Runs of SEALED_RUN vertices each, from the batch's first vertex on, handed out to
     /// be shaded while the batch is recorded; `vertices` continues after them. A run
-    /// whose shading is done may be given back before the draw (`recycle_run`): it is
+    /// whose shading is done may be given back before the draw (`recycle_next_run`): it is
     /// then empty.
     sealed: Vec<std::sync::Arc<Vec<BatchVertex>>>,
     /// The first vertex of the batch, kept when the first run is sealed (`first_vertex`).
@@ -131,7 +131,7 @@ impl Batch {
         }
     }
 
-    /// The sealed runs, in order (a run given back by `recycle_run` is empty).
+    /// The sealed runs, in order (a run given back by `recycle_next_run` is empty).
     pub fn sealed(&self) -> &[std::sync::Arc<Vec<BatchVertex>>] {
         &self.sealed
     }
@@ -176,7 +176,7 @@ impl Batch {
 
     /// Puts the sealed runs from the one holding vertex `start` on back in place (their
     /// vertices before `vertices`): false, with nothing changed, if one of them was given
-    /// back (`recycle_run`). Their shadings must be let go (`EarlyShading::truncate`).
+    /// back (`recycle_next_run`). Their shadings must be let go (`EarlyShading::truncate`).
     pub fn unseal_from(&mut self, start: usize) -> bool {
         let k = start / SEALED_RUN;
         if k >= self.sealed.len() {
@@ -201,7 +201,7 @@ impl Batch {
 
     /// Puts the sealed runs back in place: every vertex in one vector again (the runs'
     /// shadings must be let go: `EarlyShading::reset`); false, with nothing changed, if
-    /// one was given back (`recycle_run`).
+    /// one was given back (`recycle_next_run`).
     pub fn unseal(&mut self) -> bool {
         self.unseal_from(0)
     }

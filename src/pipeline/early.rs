@@ -107,6 +107,16 @@ pub struct ShadedRun {
     pub(super) placed: Option<u64>,
 }
 
+impl ShadedRun {
+    /// Makes each buffer hold `n` entries, for a run of `n` vertices.
+    pub(super) fn fit(&mut self, n: usize) {
+        self.shaded.resize(n, ShadedVertex::default());
+        self.snapped.resize(n, NOT_SNAPPED);
+        self.map.resize(n, 0);
+        self.masks.resize(n, 0);
+    }
+}
+
 /// One map and one set of masks for a whole batch with sealed runs (what its draw looks
 /// its vertices up by, `super::RunVertices`): the thread that shades a run copies the
 /// run's in at its place, while they are in its cache. (Copied together at the draw, on
@@ -122,16 +132,15 @@ pub struct BatchMaps {
 impl BatchMaps {
     /// Writes `map` and `masks` from entry `at` on.
     pub(super) fn place(&mut self, at: usize, map: &[u32], masks: &[u16]) {
-        let end = at + map.len();
-        if self.map.len() < end {
-            self.map.resize(end, 0);
+        fn put<T: Copy + Default>(to: &mut Vec<T>, at: usize, from: &[T]) {
+            let end = at + from.len();
+            if to.len() < end {
+                to.resize(end, T::default());
+            }
+            to[at..end].copy_from_slice(from);
         }
-        self.map[at..end].copy_from_slice(map);
-        let end = at + masks.len();
-        if self.masks.len() < end {
-            self.masks.resize(end, 0);
-        }
-        self.masks[at..end].copy_from_slice(masks);
+        put(&mut self.map, at, map);
+        put(&mut self.masks, at, masks);
     }
 }
 
@@ -228,6 +237,16 @@ fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
     m.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+/// `lock` if no other thread holds the lock (None if one does: a thread of the parent
+/// process, after fork(), may have held it and never let go).
+fn try_lock<T>(m: &Mutex<T>) -> Option<MutexGuard<'_, T>> {
+    match m.try_lock() {
+        Ok(held) => Some(held),
+        Err(std::sync::TryLockError::Poisoned(e)) => Some(e.into_inner()),
+        Err(std::sync::TryLockError::WouldBlock) => None,
+    }
+}
+
 impl RunJob {
     /// Shades the run if no thread has claimed it yet; false if one had.
     fn claim_and_run(&self) -> bool {
@@ -254,10 +273,7 @@ impl RunJob {
         // A panic here would end a pool thread's process; caught, the run is shaded
         // again on the drawing thread, inside its C boundary.
         let shaded = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            out.shaded.resize(vertices.len(), ShadedVertex::default());
-            out.snapped.resize(vertices.len(), NOT_SNAPPED);
-            out.map.resize(vertices.len(), 0);
-            out.masks.resize(vertices.len(), 0);
+            out.fit(vertices.len());
             out.written = CACHE.with_borrow_mut(|(cache, last)| {
                 // The cache keeps the vertices of this batch's earlier runs shaded here
                 // when no material changed (a mesh's rows reach across runs; forgetting
@@ -289,13 +305,8 @@ impl RunJob {
             // (Not in a child made by fork() if the lock is held: a thread of the parent
             // held it, and the draw copies the run's map. The process is asked only
             // then: std::process::id() is a system call each time.)
-            let held = match maps.try_lock() {
-                Ok(held) => Some(held),
-                Err(std::sync::TryLockError::Poisoned(e)) => Some(e.into_inner()),
-                Err(std::sync::TryLockError::WouldBlock) => {
-                    (self.process == std::process::id()).then(|| lock(&maps))
-                }
-            };
+            let held = try_lock(&maps)
+                .or_else(|| (self.process == std::process::id()).then(|| lock(&maps)));
             out.placed = held.map(|mut held| {
                 held.place(part * SEALED_RUN, &out.map, &out.masks);
                 generation
@@ -331,12 +342,7 @@ impl RunJob {
             // parent process (after fork()) and not done, the run can never be done
             // here, and that thread may even have held the lock at the fork. (The
             // process is asked only then: std::process::id() is a system call.)
-            let state = match self.state.try_lock() {
-                Ok(state) => Some(state),
-                Err(std::sync::TryLockError::Poisoned(e)) => Some(e.into_inner()),
-                Err(std::sync::TryLockError::WouldBlock) => None,
-            };
-            if let Some(mut state) = state
+            if let Some(mut state) = try_lock(&self.state)
                 && let RunState::Done(run) = &mut *state
             {
                 return run.take();
@@ -419,6 +425,7 @@ impl EarlyShading {
         }
         self.changes_applied = next;
         let within = changes[next..].iter().take_while(|c| c.vertex < end);
+        let maps = self.maps.current(process);
         let input = RunInput {
             batch: number,
             part: self.jobs.len(),
@@ -429,8 +436,8 @@ impl EarlyShading {
             changes: within.copied().collect(),
             out: self.spare.pop().unwrap_or_default(),
             ds,
-            maps: self.maps.current(process).maps.clone(),
-            generation: self.maps.current(process).generation,
+            maps: maps.maps.clone(),
+            generation: maps.generation,
         };
         let job = Arc::new(RunJob {
             claimed: AtomicBool::new(false),
@@ -470,7 +477,7 @@ impl EarlyShading {
     }
 
     /// Whether run `k` of the batch is shaded (and its shading did not fail): its
-    /// vertices are then needed no more (`Batch::recycle_run`). Never waits (a lock
+    /// vertices are then needed no more (`Batch::recycle_next_run`). Never waits (a lock
     /// held by another thread, or by a thread of the parent process after fork(), is
     /// taken as not done).
     pub fn run_done(&self, k: usize) -> bool {

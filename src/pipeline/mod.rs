@@ -739,10 +739,7 @@ fn shade_run_here(
 ) -> Option<early::ShadedRun> {
     let vertices = batch.sealed().get(k).filter(|v| v.len() == SEALED_RUN)?;
     let mut out = scratch.early.spare_run();
-    out.shaded.resize(SEALED_RUN, ShadedVertex::default());
-    out.snapped.resize(SEALED_RUN, transform::NOT_SNAPPED);
-    out.map.resize(SEALED_RUN, 0);
-    out.masks.resize(SEALED_RUN, 0);
+    out.fit(SEALED_RUN);
     // The batch's materials and all its changes: the shading applies those before the
     // run's first vertex first.
     let (materials_at_start, changes) = batch.material_changes();

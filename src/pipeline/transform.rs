@@ -800,14 +800,9 @@ impl VertexCache {
         }
         let outputs = map.iter_mut().zip(masks.iter_mut());
         for (found, (v, (m, k))) in vertices.iter().zip(outputs).enumerate() {
-            let key = Self::key(v);
-            let Some(e) = self.slot(&key).and_then(|s| self.entries.get(s)) else {
+            let Some(e) = self.find(&Self::key(v)) else {
                 return found;
             };
-            // (Word by word, as in `get`.)
-            if e.stamp != self.stamp || !e.key.iter().zip(&key).all(|(a, b)| a == b) {
-                return found;
-            }
             *m = e.at;
             *k = e.mask;
         }
@@ -818,6 +813,12 @@ impl VertexCache {
     /// `Entry::mask`), if the cache holds it.
     #[inline(always)]
     fn get(&self, key: &Key) -> Option<(usize, u16)> {
+        self.find(key).map(|e| (e.at as usize, e.mask))
+    }
+
+    /// The entry of this key, if the cache holds it.
+    #[inline(always)]
+    fn find(&self, key: &Key) -> Option<&Entry> {
         let e = self.entries.get(self.slot(key)?)?;
         // Word by word, each compare a branch (as a fold of the differences without one,
         // it was vectorized: with AVX-512 into one masked load of the key, which waits
@@ -825,7 +826,7 @@ impl VertexCache {
         // their values, and the API scenes, every vertex a hit on the one three before,
         // took 1.3x the time).
         let same = e.key.iter().zip(key).all(|(a, b)| a == b);
-        (e.stamp == self.stamp && same).then_some((e.at as usize, e.mask))
+        (e.stamp == self.stamp && same).then_some(e)
     }
 
     #[inline(always)]
