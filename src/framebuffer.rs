@@ -91,11 +91,11 @@ pub struct Framebuffer {
     stencil: Vec<u8>,
 }
 
-fn try_filled<T: Copy>(len: usize, value: T) -> GlResult<Vec<T>> {
-    let mut v = Vec::new();
-    v.try_reserve_exact(len).map_err(|_| GlError::OutOfMemory)?;
-    v.resize(len, value);
-    Ok(v)
+/// `len` zeros, or GL_OUT_OF_MEMORY. A zeroed allocation: a large one comes from the
+/// system untouched, where writing the zeros went over the whole buffer once more
+/// before the first glClear did.
+fn try_zeroed<T: bytemuck::Zeroable>(len: usize) -> GlResult<Vec<T>> {
+    bytemuck::try_zeroed_vec(len).map_err(|_| GlError::OutOfMemory)
 }
 
 impl Framebuffer {
@@ -117,17 +117,13 @@ impl Framebuffer {
             return Err(GlError::InvalidValue);
         }
         let n = width as usize * height as usize;
-        let color = try_filled(n, [0u8; 4])?;
+        let color = try_zeroed(n)?;
         let depth = if depth_bits > 0 {
-            try_filled(n, 0u32)?
+            try_zeroed(n)?
         } else {
             Vec::new()
         };
-        let stencil = if stencil {
-            try_filled(n, 0u8)?
-        } else {
-            Vec::new()
-        };
+        let stencil = if stencil { try_zeroed(n)? } else { Vec::new() };
         Ok(Framebuffer {
             width,
             height,

@@ -267,6 +267,7 @@ mod tests {
         ShadedVertex {
             clip,
             clip_mask: clip_mask(&clip),
+            pad: 0,
             user: [0.0; 6],
             win: vt().to_window(&clip, [1.0; MAX_ATTRS]),
         }

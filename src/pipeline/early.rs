@@ -15,7 +15,7 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 
 use super::DrawState;
 use super::assembly::{Batch, BatchVertex, MaterialChange, SEALED_RUN};
-use super::transform::{NOT_SNAPPED, ShadeRun, ShadedVertex, VertexCache, shade_run};
+use super::transform::{ShadeRun, ShadedBuffer, VertexCache, shade_run};
 use crate::framebuffer::Framebuffer;
 use crate::state::State;
 use crate::state::lighting::Material;
@@ -95,7 +95,7 @@ pub fn note_recycled() {
 /// `written` slots of `shaded` hold the run's own distinct vertices.
 #[derive(Debug, Default)]
 pub struct ShadedRun {
-    pub(super) shaded: Vec<ShadedVertex>,
+    pub(super) shaded: ShadedBuffer,
     /// Beside `shaded`, each slot's snapped position (`Scratch::snapped`).
     pub(super) snapped: Vec<[i32; 2]>,
     pub(super) map: Vec<u32>,
@@ -109,11 +109,18 @@ pub struct ShadedRun {
 
 impl ShadedRun {
     /// Makes each buffer hold `n` entries, for a run of `n` vertices.
+    /// (Entries are written before they are read: a run's shading writes those its map
+    /// names; see `super::grow_zeroed`.)
     pub(super) fn fit(&mut self, n: usize) {
-        self.shaded.resize(n, ShadedVertex::default());
-        self.snapped.resize(n, NOT_SNAPPED);
-        self.map.resize(n, 0);
-        self.masks.resize(n, 0);
+        fn fit<T: bytemuck::Zeroable + Clone>(v: &mut Vec<T>, n: usize) {
+            v.truncate(n);
+            super::grow_zeroed(v, n);
+        }
+        self.shaded.truncate(n);
+        self.shaded.grow(n);
+        fit(&mut self.snapped, n);
+        fit(&mut self.map, n);
+        fit(&mut self.masks, n);
     }
 }
 

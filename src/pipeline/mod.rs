@@ -267,7 +267,7 @@ impl DrawState {
 /// Reusable per-batch memory, so that drawing allocates nothing once warmed up.
 #[derive(Debug, Default)]
 pub struct Scratch {
-    shaded: Vec<ShadedVertex>,
+    shaded: transform::ShadedBuffer,
     /// Beside `shaded`, each slot's snapped position (`triangle::fixed` of its window
     /// position, or `transform::NOT_SNAPPED`): 8 bytes a vertex for the triangles to
     /// read, where a shaded vertex is 128 (reading those, the sift waited on memory for
@@ -682,16 +682,8 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     // so that a map entry's slot, its low bits, needs no bounds check: `RunVertices::at`
     // is made for every vertex of every triangle on every drawing thread.
     let tail_parts = tail.div_ceil(SEALED_RUN).max(1);
-    if scratch.shaded.len() < tail_parts * SEALED_RUN {
-        scratch
-            .shaded
-            .resize(tail_parts * SEALED_RUN, ShadedVertex::default());
-    }
-    if scratch.snapped.len() < tail_parts * SEALED_RUN {
-        scratch
-            .snapped
-            .resize(tail_parts * SEALED_RUN, transform::NOT_SNAPPED);
-    }
+    scratch.shaded.grow(tail_parts * SEALED_RUN);
+    grow_zeroed(&mut scratch.snapped, tail_parts * SEALED_RUN);
     let snapped: Vec<&[[i32; 2]; SEALED_RUN]> = runs
         .iter()
         .filter_map(|r| r.snapped.first_chunk())
@@ -775,6 +767,21 @@ fn shade_run_here(
     Some(out)
 }
 
+/// Makes `v` at least `n` entries long, the new entries zero. It grows into a zeroed
+/// allocation (the entries it held copied over) instead of writing every new entry, so
+/// that a large buffer comes from the system untouched and only the pages written later
+/// are faulted in: each entry of the vertex buffers is written before it is read, and
+/// most of a run-long buffer may never be. Each first touch of a page took 2.3 us on
+/// this VM; grown entry by entry, the buffers (with `transform::ShadedBuffer`) cost a
+/// GLUT teapot program 270 of its 1360 page faults.
+pub(crate) fn grow_zeroed<T: bytemuck::Zeroable + Clone>(v: &mut Vec<T>, n: usize) {
+    if v.len() < n {
+        let mut grown = bytemuck::zeroed_vec(n);
+        grown[..v.len()].clone_from_slice(v);
+        *v = grown;
+    }
+}
+
 /// Shades `vertices`, the batch's vertices from index `first` on, into `scratch.shaded`
 /// (and their snapped positions into `scratch.snapped`), `scratch.map` and
 /// `scratch.masks` (in parallel chunks for many); returns the runs of distinct vertices
@@ -791,18 +798,10 @@ fn shade_parallel(
     // Shading writes what it needs of these before anything reads it, so they are only
     // grown, never cleared (each on its own: a batch with sealed runs grows `shaded` to
     // a whole run).
-    if scratch.shaded.len() < total {
-        scratch.shaded.resize(total, ShadedVertex::default());
-    }
-    if scratch.snapped.len() < total {
-        scratch.snapped.resize(total, transform::NOT_SNAPPED);
-    }
-    if scratch.map.len() < total {
-        scratch.map.resize(total, 0);
-    }
-    if scratch.masks.len() < total {
-        scratch.masks.resize(total, 0);
-    }
+    scratch.shaded.grow(total);
+    grow_zeroed(&mut scratch.snapped, total);
+    grow_zeroed(&mut scratch.map, total);
+    grow_zeroed(&mut scratch.masks, total);
     let shaded = &mut scratch.shaded[..total];
     let snapped = &mut scratch.snapped[..total];
     let map = &mut scratch.map[..total];
@@ -1474,7 +1473,22 @@ pub fn clip_rect(state: &State, fb: &Framebuffer) -> PixelRect {
 
 #[cfg(test)]
 mod tests {
-    use super::{FORCE_LAYOUT, Layout, fma, round_even};
+    use super::{FORCE_LAYOUT, Layout, fma, grow_zeroed, round_even};
+
+    #[test]
+    fn grow_zeroed_keeps_the_entries_and_zeroes_the_new_ones() {
+        let mut v: Vec<[i32; 2]> = Vec::new();
+        grow_zeroed(&mut v, 3);
+        assert_eq!(v, [[0, 0]; 3]);
+        v[1] = [4, 5];
+        grow_zeroed(&mut v, 100_000);
+        assert_eq!(v.len(), 100_000);
+        assert_eq!(v[..3], [[0, 0], [4, 5], [0, 0]]);
+        assert!(v[3..].iter().all(|&e| e == [0, 0]));
+        // It never shrinks.
+        grow_zeroed(&mut v, 2);
+        assert_eq!(v.len(), 100_000);
+    }
 
     /// The same random batches drawn in each layout must leave the same colour, depth and
     /// stencil: random depth functions and masks, stencil, blending, colour masks,

@@ -62,12 +62,92 @@ pub struct ShadedVertex {
     pub clip: [f32; 4],
     /// One bit per clip plane the vertex is outside of (see `clip::PLANES`); 0 inside.
     pub clip_mask: u16,
+    /// Unused: the two bytes before `user` made a field, so that a shaded vertex has no
+    /// padding and its buffer can hold it as plain 16-byte words (`ShadedBuffer`).
+    pub pad: u16,
     /// The distances to the enabled user clip planes (bit 6 + i of the mask).
     pub user: [f32; 6],
 }
 
-// The layout described above: one 32-byte-aligned block of four 32-byte pieces.
+// The layout described above: one 32-byte-aligned block of four 32-byte pieces, with
+// no padding (what the ffi layer's `bytemuck::Pod` for it relies on).
 const _: () = assert!(std::mem::size_of::<ShadedVertex>() == 128);
+const _: () = assert!(std::mem::size_of::<WinVertex>() == 4 * (4 + MAX_ATTRS));
+const _: () = assert!(std::mem::size_of::<ShadedVertex>() == (4 + MAX_ATTRS + 4 + 1 + 6) * 4);
+
+/// Shaded vertices, each on two whole cache lines (64-byte aligned), in memory grown
+/// zeroed: a large buffer then comes from the system untouched, and only the pages the
+/// shading writes are faulted in (see `super::grow_zeroed`). A `Vec<ShadedVertex>`
+/// cannot be grown so: the system allocator zeroes a block aligned beyond 16 bytes by
+/// writing it, and a run's buffer is a megabyte, of which a short program may write
+/// little. The alignment is this buffer's own: glibc happened to give a large
+/// `Vec<ShadedVertex>` 64 bytes; at 32, each vertex on three lines, sphere_tris_1 took
+/// 1.075 of the time.
+#[derive(Default)]
+pub struct ShadedBuffer {
+    /// The vertices as 16-byte words, `WORDS` a vertex, from the first word at a 64-byte
+    /// boundary: `SLACK` words more than the vertices take, for a block that starts
+    /// elsewhere.
+    words: Vec<u128>,
+}
+
+impl ShadedBuffer {
+    const WORDS: usize = std::mem::size_of::<ShadedVertex>() / 16;
+    const LINE: usize = 64;
+    const SLACK: usize = Self::LINE / 16 - 1;
+
+    /// Makes it at least `n` vertices long: new vertices zero, those it held kept.
+    pub fn grow(&mut self, n: usize) {
+        if self.len() < n {
+            let mut grown = ShadedBuffer {
+                words: bytemuck::zeroed_vec(n * Self::WORDS + Self::SLACK),
+            };
+            grown[..self.len()].copy_from_slice(self);
+            *self = grown;
+        }
+    }
+
+    /// Keeps its first `n` vertices.
+    pub fn truncate(&mut self, n: usize) {
+        if self.len() > n {
+            self.words.truncate(n * Self::WORDS + Self::SLACK);
+        }
+    }
+
+    /// The first vertex's word, and how many vertices there are.
+    fn span(&self) -> (usize, usize) {
+        let past = self.words.as_ptr() as usize % Self::LINE;
+        let start = (Self::LINE - past) % Self::LINE / 16;
+        let n = self.words.len().saturating_sub(Self::SLACK) / Self::WORDS;
+        (start, n)
+    }
+}
+
+impl std::ops::Deref for ShadedBuffer {
+    type Target = [ShadedVertex];
+
+    fn deref(&self) -> &[ShadedVertex] {
+        match self.span() {
+            (_, 0) => &[],
+            (start, n) => bytemuck::cast_slice(&self.words[start..start + n * Self::WORDS]),
+        }
+    }
+}
+
+impl std::ops::DerefMut for ShadedBuffer {
+    fn deref_mut(&mut self) -> &mut [ShadedVertex] {
+        match self.span() {
+            (_, 0) => &mut [],
+            (start, n) => bytemuck::cast_slice_mut(&mut self.words[start..start + n * Self::WORDS]),
+        }
+    }
+}
+
+impl std::fmt::Debug for ShadedBuffer {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "ShadedBuffer({} vertices)", self.len())
+    }
+}
 
 /// `m · v` as Mesa's vertex program computes it on llvmpipe: column 0 times x, then for
 /// each further column a multiply and a separate add.
@@ -858,6 +938,80 @@ pub(crate) fn apply_change(materials: &mut [Material; 2], c: &super::assembly::M
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A vertex whose fields all differ from zero, numbered by `i`.
+    fn numbered(i: usize) -> ShadedVertex {
+        let mut v = ShadedVertex {
+            clip: [i as f32, 1.0, 2.0, 3.0],
+            clip_mask: 7,
+            pad: 0,
+            user: [5.0; 6],
+            ..Default::default()
+        };
+        v.win.x = i as f32;
+        v.win.attr = [9.0; MAX_ATTRS];
+        v
+    }
+
+    #[test]
+    fn a_shaded_buffer_grows_zeroed_keeps_its_vertices_and_lines_them_up() {
+        let mut b = ShadedBuffer::default();
+        assert!(b.is_empty());
+        b.truncate(3);
+        assert!(b.is_empty());
+        for (n, keep) in [(5, 0), (6, 5), (200, 6), (1000, 200)] {
+            b.grow(n);
+            assert_eq!(b.len(), n);
+            assert_eq!(b.as_ptr() as usize % 64, 0, "vertex 0 on a line boundary");
+            for (i, v) in b.iter().enumerate() {
+                let want = if i < keep {
+                    numbered(i)
+                } else {
+                    ShadedVertex::default()
+                };
+                assert_eq!(
+                    bytemuck::bytes_of(v),
+                    bytemuck::bytes_of(&want),
+                    "vertex {i}"
+                );
+            }
+            for (i, v) in b.iter_mut().enumerate() {
+                *v = numbered(i);
+            }
+        }
+        // Never shrinks; truncate keeps the first vertices.
+        b.grow(10);
+        assert_eq!(b.len(), 1000);
+        b.truncate(10);
+        assert_eq!(b.len(), 10);
+        assert_eq!(b[9].clip[0], 9.0);
+    }
+
+    /// This thread's minor page faults so far (Linux).
+    #[cfg(target_os = "linux")]
+    fn minor_faults() -> u64 {
+        let stat = std::fs::read_to_string("/proc/thread-self/stat").unwrap();
+        // Field 10, counted after the command's closing parenthesis (field 2).
+        let after = &stat[stat.rfind(')').unwrap() + 2..];
+        after.split(' ').nth(7).unwrap().parse().unwrap()
+    }
+
+    /// The point of `ShadedBuffer`: growing it touches none of the new memory, so a
+    /// short program faults in only the pages its shading writes. (64 MiB is past
+    /// glibc's largest mmap threshold, so it comes straight from the system.)
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn growing_a_shaded_buffer_touches_none_of_it() {
+        let n = (64 << 20) / std::mem::size_of::<ShadedVertex>();
+        let before = minor_faults();
+        let mut b = ShadedBuffer::default();
+        b.grow(n);
+        let grown = minor_faults() - before;
+        b[n / 2] = numbered(1);
+        assert_eq!(b[n / 2].clip[0], 1.0);
+        // Written entry by entry, the 16384 pages would each fault.
+        assert!(grown < 64, "{grown} page faults growing a 64 MiB buffer");
+    }
 
     #[test]
     fn clip_mask_names_each_plane() {
