@@ -595,7 +595,7 @@ impl Context {
         Some(self.state.transform.clip_planes[i].map(|v| v as f64))
     }
 
-    /// glFog{f,i}[v]: `params` holds one value, or four for GL_FOG_COLOR.
+    /// glFog{f,i}\[v\]: `params` holds one value, or four for GL_FOG_COLOR.
     pub fn fog(&mut self, pname: GLenum, params: &[f32]) {
         record!(self, Command::Fog(pname, params.to_vec()));
         let r = (|| {

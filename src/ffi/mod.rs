@@ -266,6 +266,14 @@ pub(crate) fn set_current_ptr(p: *mut osmesa_context) {
     fast::set(p);
 }
 
+// SAFETY: a shaded vertex is repr(C) of f32s, two u16s and arrays of f32 (its
+// `WinVertex` of f32s), with no padding (asserted beside it): every bit pattern is a
+// valid value, all-zero included, and every byte is initialised. The core keeps its
+// shaded vertices as 16-byte words through this (`pipeline::transform::ShadedBuffer`).
+unsafe impl bytemuck::Zeroable for crate::pipeline::transform::ShadedVertex {}
+// SAFETY: as above.
+unsafe impl bytemuck::Pod for crate::pipeline::transform::ShadedVertex {}
+
 /// A copy of one thread's current pointer outside thread-local storage.
 ///
 /// A thread-local in a shared library is reached through `__tls_get_addr`, a call that
@@ -275,14 +283,6 @@ pub(crate) fn set_current_ptr(p: *mut osmesa_context) {
 /// the owner by its thread pointer, which is unique among live threads; when the owner
 /// exits, a thread-local destructor retires the slot for good, so a later thread given the
 /// same thread pointer takes the thread-local path. Every other thread always does.
-// SAFETY: a shaded vertex is repr(C) of f32s, two u16s and arrays of f32 (its
-// `WinVertex` of f32s), with no padding (asserted beside it): every bit pattern is a
-// valid value, all-zero included, and every byte is initialised. The core keeps its
-// shaded vertices as 16-byte words through this (`pipeline::transform::ShadedBuffer`).
-unsafe impl bytemuck::Zeroable for crate::pipeline::transform::ShadedVertex {}
-// SAFETY: as above.
-unsafe impl bytemuck::Pod for crate::pipeline::transform::ShadedVertex {}
-
 mod fast {
     use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 
