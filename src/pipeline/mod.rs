@@ -453,8 +453,15 @@ fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl Fn(T) + Sync
 
 /// The most threads that draw.
 const MAX_THREADS: usize = 64;
-/// Rows per band when threads share the framebuffer.
+/// Rows per band when a batch is drawn band by band (`Layout::Bands`).
 const BAND_ROWS: usize = 16;
+/// Rows per band when threads share the framebuffer in interleaved bands
+/// (`Layout::Interleaved`). A triangle across a band's edge is set up by both threads,
+/// and sifted into both: at 16 rows the lecture scene (512 x 512, triangles of tens of
+/// pixels) drew on two threads in 0.9 of one thread's time; at 64 it takes 0.91 of 16's
+/// (paired medians of 12; 32: 0.92, 128: slower again, 4 bands for 2 threads), the
+/// spheres and fill unchanged.
+const INTERLEAVED_ROWS: usize = 64;
 /// Batches with fewer vertices are shaded on one thread.
 const PARALLEL_VERTICES: usize = 2048;
 /// Batches whose primitives cover fewer pixels than this (by their bounding box) are
@@ -868,7 +875,8 @@ fn rasterize<'a, V: VertexSource<'a>>(
             run_parallel(groups.iter_mut(), |g| g.iter_mut().for_each(draw_all));
         }
         Layout::Interleaved => {
-            let mut targets = fragment::split_targets(fb, &ds.fragment, threads.max(2), BAND_ROWS);
+            let mut targets =
+                fragment::split_targets(fb, &ds.fragment, threads.max(2), INTERLEAVED_ROWS);
             let draws = batch.draws();
             match draws.first() {
                 Some(d) if sift::applies(ds, draws) => {
@@ -879,7 +887,7 @@ fn rasterize<'a, V: VertexSource<'a>>(
                         sifted.resize_with(n * n, Vec::new);
                     }
                     let shares = sifted[..n * n].chunks_mut(n).enumerate();
-                    let rows = (ds.fragment.clip_rect, BAND_ROWS);
+                    let rows = (ds.fragment.clip_rect, INTERLEAVED_ROWS);
                     run_parallel(shares, |(share, lists)| {
                         sift::sift_share(ds, draws, &vertices, rows, (share, n), lists)
                     });
