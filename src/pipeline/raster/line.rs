@@ -279,8 +279,9 @@ fn draw_line_with<F: FusedMulAdd>(
     let Some((xs, ys)) = parallelogram(a, b, width.min(MAX_COORD)) else {
         return;
     };
-    let edges: [Edge; 4] =
-        std::array::from_fn(|i| Edge::new(xs[i], ys[i], xs[(i + 1) % 4], ys[(i + 1) % 4]));
+    // (Written out: array::from_fn was called out of line, ~80 instructions a line.)
+    let edge = |i: usize, j: usize| Edge::new(xs[i], ys[i], xs[j], ys[j]);
+    let edges: [Edge; 4] = [edge(0, 1), edge(1, 2), edge(2, 3), edge(3, 0)];
     let Some(bounds) = pixel_bounds(&xs, &ys, &target.clip_rect()) else {
         return;
     };

@@ -177,14 +177,20 @@ impl<'s, 'a> ShadingPlanes<'s, 'a> {
         let count = match *shading {
             Shading::Flat(..) => 0,
             Shading::Smooth { primary, secondary } => {
-                let slots =
-                    (primary..primary + 4).chain(secondary.into_iter().flat_map(|s| s..s + 4));
-                let mut count = 0;
-                for (p, slot) in planes.iter_mut().zip(slots) {
-                    *p = channel(slot);
-                    count += 1;
+                // (Loops over fixed ranges: through a chained iterator, building the planes
+                // was a fifth of a wire teapot's line drawing.)
+                for (k, p) in planes[..4].iter_mut().enumerate() {
+                    *p = channel(primary + k);
                 }
-                count
+                match secondary {
+                    Some(s) => {
+                        for (k, p) in planes[4..8].iter_mut().enumerate() {
+                            *p = channel(s + k);
+                        }
+                        8
+                    }
+                    None => 4,
+                }
             }
             Shading::PerFragment(_, count) => {
                 let count = count.min(MAX_ATTRS);
