@@ -25,6 +25,8 @@ mod sift;
 pub mod transform;
 pub mod viewport;
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use glam::{DVec3, DVec4, Mat4, Vec4};
 
 use crate::enums::{CullFaceMode, FrontFace, PolygonMode, PrimitiveMode, ShadeModel};
@@ -426,6 +428,36 @@ pub fn stop_drawing_threads() {
     }
 }
 
+/// How many times `run_parallel` has handed work to the pool.
+static PARALLEL_CALLS: AtomicU64 = AtomicU64::new(0);
+
+/// How long a pool thread done with its part of a `run_parallel` waits, spinning, for
+/// the next one. A draw hands work out two or three times in quick succession (shading,
+/// sift, drawing), and the pool's threads slept between them: 90% of the parts given
+/// to the second thread in the lecture scene started 15-100 us late, woken each time
+/// (with the wait, two thirds start within 5 us).
+const LINGER: std::time::Duration = std::time::Duration::from_micros(60);
+
+/// Dropped at the end of a pool thread's part of `run_parallel` call `call`: queues on
+/// that thread a job that spins until the next call or for `LINGER`, whichever is first.
+/// (A job of its own, after the part: the call returns when the parts are done.)
+struct LingerAfter<'p> {
+    pool: &'p rayon_core::ThreadPool,
+    call: u64,
+}
+
+impl Drop for LingerAfter<'_> {
+    fn drop(&mut self) {
+        let call = self.call;
+        self.pool.spawn(move || {
+            let start = std::time::Instant::now();
+            while PARALLEL_CALLS.load(Ordering::Relaxed) == call && start.elapsed() < LINGER {
+                std::hint::spin_loop();
+            }
+        });
+    }
+}
+
 /// Runs `work` on each of `items` and returns when all are done: the first on the
 /// calling thread, the others on the drawing pool (or in turn on the calling thread when
 /// there is no pool). Which thread runs an item never changes what it computes: every
@@ -437,13 +469,20 @@ fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl Fn(T) + Sync
     };
     // (One item needs no pool: it is not even started.)
     match items.peek().and_then(|_| drawing_pool()) {
-        Some(p) => p.pool.in_place_scope(|s| {
-            let work = &work;
-            for item in items {
-                s.spawn(move |_| work(item));
-            }
-            work(first);
-        }),
+        Some(p) => {
+            let call = PARALLEL_CALLS.fetch_add(1, Ordering::Relaxed) + 1;
+            p.pool.in_place_scope(|s| {
+                let work = &work;
+                for item in items {
+                    let pool = &p.pool;
+                    s.spawn(move |_| {
+                        let _linger = LingerAfter { pool, call };
+                        work(item)
+                    });
+                }
+                work(first);
+            })
+        }
         None => {
             work(first);
             items.for_each(work);
