@@ -271,7 +271,8 @@ impl DrawState {
 pub struct Scratch {
     shaded: transform::ShadedBuffer,
     /// Beside `shaded`, each slot's snapped position (`triangle::fixed` of its window
-    /// position, or `transform::NOT_SNAPPED`): 8 bytes a vertex for the triangles to
+    /// position, or `transform::NOT_SNAPPED`; zero in slots not written yet, which
+    /// nothing reads: only slots a map names are read): 8 bytes a vertex for the triangles to
     /// read, where a shaded vertex is 128 (reading those, the sift waited on memory for
     /// most of its time).
     snapped: Vec<[i32; 2]>,
@@ -452,6 +453,11 @@ impl Drop for LingerAfter<'_> {
         self.pool.spawn(move || {
             let start = std::time::Instant::now();
             while PARALLEL_CALLS.load(Ordering::Relaxed) == call && start.elapsed() < LINGER {
+                // Work queued meanwhile (an early shading run, another part) is run at
+                // once, and ends the wait.
+                if let Some(rayon_core::Yield::Executed) = rayon_core::yield_now() {
+                    return;
+                }
                 std::hint::spin_loop();
             }
         });
@@ -813,16 +819,18 @@ fn shade_run_here(
     Some(out)
 }
 
-/// Makes `v` at least `n` entries long, the new entries zero. It grows into a zeroed
-/// allocation (the entries it held copied over) instead of writing every new entry, so
-/// that a large buffer comes from the system untouched and only the pages written later
-/// are faulted in: each entry of the vertex buffers is written before it is read, and
-/// most of a run-long buffer may never be. Each first touch of a page took 2.3 us on
+/// Makes `v` at least `n` entries long (at least twice as long as it was, so that a
+/// batch growing frame by frame does not copy each time), the new entries zero. It grows
+/// into a zeroed allocation (the entries it held copied over) instead of writing every
+/// new entry: a large block the allocator maps fresh (as glibc does for large ones,
+/// while its threshold for them is low) is then untouched, and only the pages written
+/// later are faulted in. Each entry of the vertex buffers is written before it is read,
+/// and most of a run-long buffer may never be. Each first touch of a page took 2.3 us on
 /// this VM; grown entry by entry, the buffers (with `transform::ShadedBuffer`) cost a
 /// GLUT teapot program 270 of its 1360 page faults.
 pub(crate) fn grow_zeroed<T: bytemuck::Zeroable + Clone>(v: &mut Vec<T>, n: usize) {
     if v.len() < n {
-        let mut grown = bytemuck::zeroed_vec(n);
+        let mut grown = bytemuck::zeroed_vec(n.max(2 * v.len()));
         grown[..v.len()].clone_from_slice(v);
         *v = grown;
     }
@@ -1532,9 +1540,11 @@ mod tests {
         assert_eq!(v.len(), 100_000);
         assert_eq!(v[..3], [[0, 0], [4, 5], [0, 0]]);
         assert!(v[3..].iter().all(|&e| e == [0, 0]));
-        // It never shrinks.
+        // It never shrinks, and grows to at least twice its length.
         grow_zeroed(&mut v, 2);
         assert_eq!(v.len(), 100_000);
+        grow_zeroed(&mut v, 100_001);
+        assert_eq!(v.len(), 200_000);
     }
 
     /// The same random batches drawn in each layout must leave the same colour, depth and
@@ -1546,7 +1556,9 @@ mod tests {
     fn every_layout_draws_the_same_pixels() {
         use crate::consts::*;
         use crate::context::{Context, ContextConfig};
-        let (w, h) = (150, 110);
+        // (300 rows: five bands of `INTERLEAVED_ROWS`, so that bands past the threads'
+        // count are drawn too.)
+        let (w, h) = (150, 300);
         let draw = |seed: u64| {
             let mut r = super::TestRng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
             let config = ContextConfig {
@@ -1582,8 +1594,15 @@ mod tests {
                 c.set_enabled(GL_ALPHA_TEST, r.below(4) == 0);
                 c.alpha_func(GL_GREATER, 0.4);
                 c.set_enabled(GL_SCISSOR_TEST, r.below(3) == 0);
-                let (sx, sy) = (r.below(100) as i32 - 20, r.below(80) as i32 - 20);
-                c.scissor(sx, sy, 30 + r.below(120) as i32, 20 + r.below(100) as i32);
+                // (Rows scaled to the height, as drawn at 110 rows.)
+                let tall = |v: i32| v * h / 110;
+                let (sx, sy) = (r.below(100) as i32 - 20, tall(r.below(80) as i32 - 20));
+                c.scissor(
+                    sx,
+                    sy,
+                    30 + r.below(120) as i32,
+                    tall(20 + r.below(100) as i32),
+                );
                 c.polygon_mode(GL_FRONT_AND_BACK, r.pick(&[GL_FILL, GL_FILL, GL_LINE]));
                 c.set_enabled(GL_POLYGON_OFFSET_FILL, r.below(4) == 0);
                 c.polygon_offset(1.0, 2.0);

@@ -387,7 +387,8 @@ mod tests {
                 stencil_bits: 0,
                 accum_bits: 0,
             });
-            c.bind_framebuffer(96, 80).unwrap();
+            // (200 rows: bands past the threads' count are drawn too.)
+            c.bind_framebuffer(96, 200).unwrap();
             c.matrix_mode(GL_PROJECTION);
             c.frustum(-1.0, 1.0, -0.8, 0.8, 1.0, 10.0);
             c.set_enabled(GL_DEPTH_TEST, true);

@@ -74,10 +74,13 @@ pub struct ShadedVertex {
 const _: () = assert!(std::mem::size_of::<ShadedVertex>() == 128);
 const _: () = assert!(std::mem::size_of::<WinVertex>() == 4 * (4 + MAX_ATTRS));
 const _: () = assert!(std::mem::size_of::<ShadedVertex>() == (4 + MAX_ATTRS + 4 + 1 + 6) * 4);
+// `ShadedBuffer`'s words are 16 bytes, aligned to 16 (its slack counts on it).
+const _: () = assert!(std::mem::align_of::<u128>() == 16);
 
 /// Shaded vertices, each on two whole cache lines (64-byte aligned), in memory grown
-/// zeroed: a large buffer then comes from the system untouched, and only the pages the
-/// shading writes are faulted in (see `super::grow_zeroed`). A `Vec<ShadedVertex>`
+/// zeroed: a large buffer the allocator maps fresh is then untouched, and only the pages
+/// the shading writes are faulted in (see `super::grow_zeroed`). Not `Clone`: a copy's
+/// words could start elsewhere against the 64-byte boundary. A `Vec<ShadedVertex>`
 /// cannot be grown so: the system allocator zeroes a block aligned beyond 16 bytes by
 /// writing it, and a run's buffer is a megabyte, of which a short program may write
 /// little. The alignment is this buffer's own: glibc happened to give a large
@@ -96,9 +99,11 @@ impl ShadedBuffer {
     const LINE: usize = 64;
     const SLACK: usize = Self::LINE / 16 - 1;
 
-    /// Makes it at least `n` vertices long: new vertices zero, those it held kept.
+    /// Makes it at least `n` vertices long (at least twice as long as it was):
+    /// new vertices zero, those it held kept.
     pub fn grow(&mut self, n: usize) {
         if self.len() < n {
+            let n = n.max(2 * self.len());
             let mut grown = ShadedBuffer {
                 words: bytemuck::zeroed_vec(n * Self::WORDS + Self::SLACK),
             };
@@ -959,9 +964,11 @@ mod tests {
         assert!(b.is_empty());
         b.truncate(3);
         assert!(b.is_empty());
-        for (n, keep) in [(5, 0), (6, 5), (200, 6), (1000, 200)] {
+        for n in [5, 6, 200, 1000] {
+            let keep = b.len();
             b.grow(n);
-            assert_eq!(b.len(), n);
+            // At least `n`, and at least twice what it held.
+            assert_eq!(b.len(), n.max(2 * keep));
             assert_eq!(b.as_ptr() as usize % 64, 0, "vertex 0 on a line boundary");
             for (i, v) in b.iter().enumerate() {
                 let want = if i < keep {

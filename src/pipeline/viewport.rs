@@ -9,8 +9,10 @@
 
 use crate::state::{DepthRange, Viewport};
 
-/// A vertex in window space, storage orientation.
+/// A vertex in window space, storage orientation. (repr(C): its fields in this order,
+/// what `ShadedVertex`'s layout and its `bytemuck::Pod` rely on.)
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct WinVertex {
     /// Window x (pixels from the left edge).
     pub x: f32,
