@@ -37,20 +37,45 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn build(exe: &Path, litgl: bool) -> bool {
+/// What bench.c is linked against.
+#[derive(Clone, Copy, PartialEq)]
+enum Gl {
+    Litgl,
+    Mesa,
+    /// bench/null_gl.c, built into `dir`: a GL that draws nothing.
+    Null,
+}
+
+fn build(exe: &Path, gl: Gl, dir: &Path) -> bool {
     let mut cmd = Command::new("gcc");
     cmd.args(["-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L"]);
-    if litgl {
-        let lib = root().join("target/release");
-        cmd.arg("-I").arg(root().join("include"));
-        cmd.arg(root().join("bench/bench.c")).arg("-o").arg(exe);
-        cmd.arg("-L").arg(&lib).arg("-llitgl");
-        cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
-    } else {
-        cmd.arg(root().join("bench/bench.c"))
-            .arg("-o")
-            .arg(exe)
-            .arg("-lOSMesa");
+    cmd.arg(root().join("bench/bench.c")).arg("-o").arg(exe);
+    match gl {
+        Gl::Litgl => {
+            let lib = root().join("target/release");
+            cmd.arg("-I").arg(root().join("include"));
+            cmd.arg("-L").arg(&lib).arg("-llitgl");
+            cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
+        }
+        Gl::Mesa => {
+            cmd.arg("-lOSMesa");
+        }
+        Gl::Null => {
+            let ok = Command::new("gcc")
+                .args(["-O2", "-shared", "-fPIC", "-I"])
+                .arg(root().join("include"))
+                .arg(root().join("bench/null_gl.c"))
+                .arg("-o")
+                .arg(dir.join("libnull_gl.so"))
+                .status()
+                .is_ok_and(|s| s.success());
+            if !ok {
+                return false;
+            }
+            cmd.arg("-I").arg(root().join("include"));
+            cmd.arg("-L").arg(dir).arg("-lnull_gl");
+            cmd.arg(format!("-Wl,-rpath,{}", dir.display()));
+        }
     }
     cmd.arg("-lm");
     cmd.status().map(|s| s.success()).unwrap_or(false)
@@ -176,9 +201,20 @@ fn main() {
     assert!(ok, "cargo build --release --lib failed");
     let dir = root().join("target/bench");
     std::fs::create_dir_all(&dir).expect("target/bench");
-    let (litgl, mesa) = (dir.join("bench_litgl"), dir.join("bench_mesa"));
-    assert!(build(&litgl, true), "building bench.c against litgl failed");
-    let have_mesa = build(&mesa, false);
+    let (litgl, mesa, null) = (
+        dir.join("bench_litgl"),
+        dir.join("bench_mesa"),
+        dir.join("bench_null"),
+    );
+    assert!(
+        build(&litgl, Gl::Litgl, &dir),
+        "building bench.c against litgl failed"
+    );
+    let have_mesa = build(&mesa, Gl::Mesa, &dir);
+    assert!(
+        build(&null, Gl::Null, &dir),
+        "building bench.c against bench/null_gl.c failed"
+    );
     let rounds: usize = std::env::var("LITGL_BENCH_ROUNDS")
         .ok()
         .and_then(|v| v.parse().ok())
@@ -196,11 +232,15 @@ fn main() {
     println!("machine: {cpu}, {cores} cores; {rounds} interleaved rounds per scene");
     println!("times: ms per frame (api_*: ns per call); ratio = Mesa / litgl, median [min..max]");
     println!(
-        "{:20} {:>9} {:>9} {:>20} {:>9} {:>20} {:>8}",
-        "scene", "litgl", "mesa", "ratio", "mesa lp2", "ratio lp2", "pixels"
+        "program: the same program against bench/null_gl.c, a GL that draws nothing (its own \
+         loops, sin and cos, and calls: part of both other times)"
+    );
+    println!(
+        "{:20} {:>9} {:>9} {:>20} {:>9} {:>20} {:>8} {:>8}",
+        "scene", "litgl", "mesa", "ratio", "mesa lp2", "ratio lp2", "program", "pixels"
     );
     for scene in SCENES {
-        let (mut l, mut m, mut m2) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut l, mut m, mut m2, mut p) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let (li, mi) = (
             dir.join(format!("{scene}.litgl.pam")),
             dir.join(format!("{scene}.mesa.pam")),
@@ -211,6 +251,8 @@ fn main() {
                 m.push(run(&mesa, scene, &mi, &[]));
                 m2.push(run(&mesa, scene, &mi, &[("LP_NUM_THREADS", "2")]));
             }
+            // (No image: it draws none.)
+            p.push(run(&null, scene, Path::new(""), &[]));
         }
         let differing = if have_mesa {
             let (a, b) = (pam_pixels(&li), pam_pixels(&mi));
@@ -219,7 +261,7 @@ fn main() {
         } else {
             "-".into()
         };
-        print_row(scene, &l, &m, &m2, &differing);
+        print_row(scene, (&l, &m, &m2), &p, &differing);
     }
     // The API scenes' floor on this machine, now: a call through the PLT that stores a
     // vertex (the issue's 3.5 ns target was set where it took about 2.2 ns).
@@ -276,12 +318,13 @@ fn main() {
         _ => "-".into(),
     };
     println!("glut_startup: ms from process start to image written ({GLUT_PROGRAM})");
-    print_row("glut_startup", &l, &m, &m2, &differing);
+    print_row("glut_startup", (&l, &m, &m2), &[], &differing);
 }
 
-/// One line of the table: the medians, the ratios Mesa / litgl with their spread, and how
-/// many pixels of the last images differ.
-fn print_row(scene: &str, l: &[f64], m: &[f64], m2: &[f64], differing: &str) {
+/// One line of the table: the medians, the ratios Mesa / litgl with their spread, the
+/// program's own time (`p`, none for the start-up scene), and how many pixels of the last
+/// images differ.
+fn print_row(scene: &str, (l, m, m2): (&[f64], &[f64], &[f64]), p: &[f64], differing: &str) {
     let ratios = |m: &[f64]| {
         let mut r: Vec<f64> = m.iter().zip(l).map(|(a, b)| a / b).collect();
         if r.is_empty() {
@@ -300,13 +343,18 @@ fn print_row(scene: &str, l: &[f64], m: &[f64], m2: &[f64], differing: &str) {
         }
     };
     println!(
-        "{:20} {:9.3} {:9.3} {:>20} {:9.3} {:>20} {:>8}",
+        "{:20} {:9.3} {:9.3} {:>20} {:9.3} {:>20} {:>8} {:>8}",
         scene,
         med(l),
         med(m),
         ratios(m),
         med(m2),
         ratios(m2),
+        if p.is_empty() {
+            "-".to_string()
+        } else {
+            format!("{:.3}", med(p))
+        },
         differing
     );
 }
