@@ -552,7 +552,8 @@ fn shade_run_with<F: FusedMulAdd>(
     let needs_eye = lit.setup.uses_eye() || ds.fog || ds.phong.is_some();
     cache.start(run.distinct, run.keep_cache, vertices.len());
     let mut hits = 0;
-    for (offset, v) in vertices.iter().enumerate() {
+    let mut offset = 0;
+    while offset < vertices.len() {
         if offset % VertexCache::BLOCK == 0 {
             cache.touch(&vertices[offset..], hits);
             hits = 0;
@@ -569,13 +570,29 @@ fn shade_run_with<F: FusedMulAdd>(
             cache.clear();
             terms = batch_terms(&materials);
         }
-        let key = VertexCache::key(v);
-        if let Some((hit, mask)) = cache.get(&key) {
-            map[offset] = hit as u32;
-            masks[offset] = mask;
-            hits += 1;
+        // The hits up to the block's end or the next material change, in a loop of their
+        // own (`take_hits`: looked up here, in the loop that lights the misses, a hit took
+        // ~68 instructions, and the sphere's triangle lists, five vertices in six a hit,
+        // spent 74 a vertex).
+        let mut end = vertices
+            .len()
+            .min(offset - offset % VertexCache::BLOCK + VertexCache::BLOCK);
+        if let Some(c) = changes.get(next_change) {
+            // (Past this vertex: the changes up to it were applied above.)
+            end = end.min(c.vertex - range.start);
+        }
+        let found = cache.take_hits(
+            &vertices[offset..end],
+            &mut map[offset..end],
+            &mut masks[offset..end],
+        );
+        hits += found;
+        offset += found;
+        if offset == end {
             continue;
         }
+        let v = &vertices[offset];
+        let key = VertexCache::key(v);
         let clip = transform_point(&ds.mvp, v.position);
         let eye = if needs_eye {
             lit.eye_position(v.position)
@@ -593,6 +610,7 @@ fn shade_run_with<F: FusedMulAdd>(
             masks[offset] = mask;
             cache.put(key, start + written, mask);
             written += 1;
+            offset += 1;
             continue;
         }
         let mut attr = [0.0; MAX_ATTRS];
@@ -623,6 +641,7 @@ fn shade_run_with<F: FusedMulAdd>(
         masks[offset] = mask;
         cache.put(key, start + written, mask);
         written += 1;
+        offset += 1;
     }
     if let Some(terms) = &terms {
         group.light::<F>(ds, lit, terms, (out, snapped));
@@ -895,8 +914,9 @@ impl VertexCache {
     }
 
     /// The `map` and `masks` entries of a vertex with this key (`Entry::at`,
-    /// `Entry::mask`), if the cache holds it.
-    #[inline(always)]
+    /// `Entry::mask`), if the cache holds it: for the tests (the shading takes its hits
+    /// in `take_hits`).
+    #[cfg(test)]
     fn get(&self, key: &Key) -> Option<(usize, u16)> {
         self.find(key).map(|e| (e.at as usize, e.mask))
     }
@@ -1147,6 +1167,73 @@ mod tests {
         let (z, nz) = (VertexCache::key(&v(0.0)), VertexCache::key(&v(-0.0)));
         cache.put(z, 1, 0);
         assert_eq!(cache.get(&nz), None);
+    }
+
+    /// A vertex sent again after a glMaterial call between glBegin and glEnd is lit
+    /// again, with the new material: the shading's hits stop at the change. A row of
+    /// lit quads, each with its own diffuse colour and sharing its left edge's vertices,
+    /// bit for bit, with the quad before (changes at vertices 6, 12, 18, ..., most of them
+    /// inside a block of `VertexCache::BLOCK`), draws the pixels of the same quads drawn
+    /// one batch each.
+    #[test]
+    fn a_material_change_ends_the_hits_of_repeated_vertices() {
+        use crate::consts::*;
+        use crate::context::{Context, ContextConfig};
+        let draw = |one_batch: bool| {
+            let mut c = Context::new(ContextConfig {
+                depth_bits: 16,
+                stencil_bits: 0,
+                accum_bits: 0,
+            });
+            c.bind_framebuffer(96, 32).unwrap();
+            c.matrix_mode(GL_PROJECTION);
+            c.ortho(0.0, 12.0, 0.0, 4.0, -1.0, 1.0);
+            c.set_enabled(GL_LIGHTING, true);
+            c.set_enabled(GL_LIGHT0, true);
+            c.light(GL_LIGHT0, GL_POSITION, &[0.2, 0.3, 1.0, 0.0]);
+            let diffuse = |q: usize| {
+                let t = q as f32 / 11.0;
+                [t, 1.0 - t, 0.5 + 0.4 * (3.0 * t).sin(), 1.0]
+            };
+            let quad = |c: &mut Context, q: usize| {
+                let (x0, x1) = (q as f32, q as f32 + 1.0);
+                let corners = [(x0, 0.5), (x1, 0.5), (x1, 3.5), (x0, 3.5)];
+                // (Ending on a corner sent before, so that the hits would run on into
+                // the next quad's first corner, this one's second.)
+                for k in [0, 1, 2, 2, 3, 0] {
+                    let (x, y) = corners[k];
+                    // (A function of the position: a corner shared with the quad before
+                    // is the same vertex.)
+                    c.normal((0.7 * x).sin() * 0.5, 0.1 * y, 1.0);
+                    c.vertex(x, y, 0.0, 1.0);
+                }
+            };
+            if one_batch {
+                c.begin(GL_TRIANGLES);
+                for q in 0..12 {
+                    c.material(GL_FRONT, GL_DIFFUSE, &diffuse(q));
+                    quad(&mut c, q);
+                }
+                c.end();
+            } else {
+                for q in 0..12 {
+                    c.material(GL_FRONT, GL_DIFFUSE, &diffuse(q));
+                    c.begin(GL_TRIANGLES);
+                    quad(&mut c, q);
+                    c.end();
+                    c.finish();
+                }
+            }
+            c.finish();
+            c.framebuffer().color().to_vec()
+        };
+        let (batched, apart) = (draw(true), draw(false));
+        let lit = apart.iter().filter(|p| **p != apart[0]).count();
+        assert!(lit > 2000, "only {lit} pixels drawn");
+        assert!(
+            batched == apart,
+            "a vertex after a material change was taken as a hit"
+        );
     }
 
     #[test]
