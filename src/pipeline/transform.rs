@@ -571,9 +571,9 @@ fn shade_run_with<F: FusedMulAdd>(
             terms = batch_terms(&materials);
         }
         // The hits up to the block's end or the next material change, in a loop of their
-        // own (`take_hits`: looked up here, in the loop that lights the misses, a hit took
-        // ~68 instructions, and the sphere's triangle lists, five vertices in six a hit,
-        // spent 74 a vertex).
+        // own (`take_hits`: looked up one by one in the loop that lights the misses, the
+        // shading of the sphere's triangle lists, five vertices in six a hit, did 1.11x
+        // the instructions).
         let mut end = vertices
             .len()
             .min(offset - offset % VertexCache::BLOCK + VertexCache::BLOCK);
