@@ -190,6 +190,26 @@ fn pam_pixels(path: &Path) -> Vec<u8> {
     data[end..].to_vec()
 }
 
+/// How many RGBA pixels of two images differ, and by how much at most in a channel:
+/// "n/max" (a different size counts as every pixel differing).
+fn difference(a: &[u8], b: &[u8]) -> String {
+    if a.len() != b.len() {
+        return format!("{}/size", a.len().max(b.len()) / 4);
+    }
+    let (mut n, mut max) = (0, 0);
+    for (p, q) in a.chunks(4).zip(b.chunks(4)) {
+        if p != q {
+            n += 1;
+            max = p
+                .iter()
+                .zip(q)
+                .map(|(x, y)| x.abs_diff(*y))
+                .fold(max, u8::max);
+        }
+    }
+    format!("{n}/{max}")
+}
+
 fn main() {
     // `cargo bench` builds the crate but not necessarily the cdylib the C program
     // links against.
@@ -231,6 +251,7 @@ fn main() {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     println!("machine: {cpu}, {cores} cores; {rounds} interleaved rounds per scene");
     println!("times: ms per frame (api_*: ns per call); ratio = Mesa / litgl, median [min..max]");
+    println!("pixels: how many pixels of the two last images differ / by how much at most");
     println!(
         "program: the same program against bench/null_gl.c, a GL that draws nothing (its own \
          loops, sin and cos, and calls: part of both other times)"
@@ -255,9 +276,7 @@ fn main() {
             p.push(run(&null, scene, Path::new(""), &[]));
         }
         let differing = if have_mesa {
-            let (a, b) = (pam_pixels(&li), pam_pixels(&mi));
-            let n = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
-            format!("{n}")
+            difference(&pam_pixels(&li), &pam_pixels(&mi))
         } else {
             "-".into()
         };
@@ -310,11 +329,7 @@ fn main() {
         }
     }
     let differing = match (image::open(&png), glut_mesa.is_some()) {
-        (Ok(a), true) => {
-            let (a, b) = (a.to_rgba8().into_raw(), pam_pixels(&pam));
-            let n = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
-            format!("{n}")
-        }
+        (Ok(a), true) => difference(&a.to_rgba8().into_raw(), &pam_pixels(&pam)),
         _ => "-".into(),
     };
     println!("glut_startup: ms from process start to image written ({GLUT_PROGRAM})");
@@ -322,8 +337,8 @@ fn main() {
 }
 
 /// One line of the table: the medians, the ratios Mesa / litgl with their spread, the
-/// program's own time (`p`, none for the start-up scene), and how many pixels of the last
-/// images differ.
+/// program's own time (`p`, none for the start-up scene), and how the last images differ
+/// (`difference`).
 fn print_row(scene: &str, (l, m, m2): (&[f64], &[f64], &[f64]), p: &[f64], differing: &str) {
     let ratios = |m: &[f64]| {
         let mut r: Vec<f64> = m.iter().zip(l).map(|(a, b)| a / b).collect();
