@@ -191,8 +191,11 @@ fn pam_pixels(path: &Path) -> Vec<u8> {
 }
 
 /// How many RGBA pixels of two images differ, and by how much at most in a channel:
-/// "n/max" (a different size counts as every pixel differing).
+/// "n/max" (a different size counts as every pixel differing; a missing image is said).
 fn difference(a: &[u8], b: &[u8]) -> String {
+    if a.is_empty() || b.is_empty() {
+        return "no image".into();
+    }
     if a.len() != b.len() {
         return format!("{}/size", a.len().max(b.len()) / 4);
     }

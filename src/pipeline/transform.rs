@@ -1263,11 +1263,13 @@ mod tests {
     /// run: `ffi::shade_kernels`) shade as the portable one does, bit for bit: random
     /// vertices inside the view volume and around it, a third of them repeated (the
     /// cache), unlit, lit by one directional light, and by eight lights (positional with
-    /// attenuation, two spotlights, a local viewer, two-sided).
+    /// attenuation, two spotlights, a local viewer, two-sided), lit with glMaterial
+    /// changes through the run, which starts past the batch's first vertex; and the
+    /// cache changes no vertex's shading (the same with it off).
     #[test]
     fn shade_kernels_shade_as_the_portable_stage() {
         use crate::state::State;
-        use crate::state::lighting::Light;
+        use crate::state::lighting::{Light, MaterialFace, MaterialParam};
         crate::ffi::use_cpu_features();
         let kernels = crate::ffi::shade_kernels();
         let fb = crate::framebuffer::Framebuffer::new(64, 48, 24).unwrap();
@@ -1326,7 +1328,13 @@ mod tests {
             let mut vertices: Vec<BatchVertex> = Vec::new();
             for i in 0..3000 {
                 if i % 3 == 2 {
-                    let again = vertices[r.below(i as u64) as usize];
+                    // Any earlier vertex, or one of the last eight (found again across a
+                    // material change just made, where that must not hit).
+                    let back = match i % 2 {
+                        0 => r.below(i as u64) as usize,
+                        _ => i - 1 - r.below(i.min(8) as u64) as usize,
+                    };
+                    let again = vertices[back];
                     vertices.push(again);
                     continue;
                 }
@@ -1337,15 +1345,36 @@ mod tests {
                     normal: n.normalize_or_zero(),
                 });
             }
-            let run = ShadeRun {
+            // Lit, glMaterial calls within the batch, at vertices inside blocks and on
+            // their bounds, some with a repeated vertex on either side: the run is the
+            // batch's from vertex FIRST on, so the changes are numbered from there.
+            const FIRST: usize = 100;
+            let changes: Vec<MaterialChange> = if setup == 0 {
+                Vec::new()
+            } else {
+                (0..40)
+                    .map(|k| MaterialChange {
+                        vertex: FIRST + 7 + 71 * k + (k % 3) * 3,
+                        face: if k % 2 == 0 {
+                            MaterialFace::Front
+                        } else {
+                            MaterialFace::FrontAndBack
+                        },
+                        param: MaterialParam::Diffuse,
+                        value: Vec4::new(0.2 + 0.02 * k as f32, 0.9 - 0.02 * k as f32, 0.5, 1.0),
+                    })
+                    .collect()
+            };
+            let run_with = |distinct: bool| ShadeRun {
                 vertices: &vertices,
-                first: 0,
+                first: FIRST,
                 base: 0,
                 materials_at_start: None,
-                changes: &[],
-                distinct: false,
+                changes: &changes,
+                distinct,
                 keep_cache: false,
             };
+            let run = run_with(false);
             let shade = |kernel: Option<ShadeRunFn>| {
                 let n = vertices.len();
                 let mut out = vec![ShadedVertex::default(); n];
@@ -1363,7 +1392,30 @@ mod tests {
                 (shaded, snapped[..written].to_vec(), map, masks)
             };
             let portable = shade(None);
-            assert!(portable.0.len() < 2500, "the repeats were shaded again");
+            assert!(portable.0.len() < 2700, "the repeats were shaded again");
+            // The cache changes no vertex: shaded with it off (every vertex in its own
+            // slot, lit with the materials at its index), each is the same.
+            {
+                let n = vertices.len();
+                let mut out = vec![ShadedVertex::default(); n];
+                let mut snapped = vec![NOT_SNAPPED; n];
+                let (mut map, mut masks) = (vec![0u32; n], vec![0u16; n]);
+                let mut cache = VertexCache::default();
+                let written = shade_run_with::<Emulated>(
+                    &ds,
+                    &run_with(true),
+                    &mut out,
+                    &mut snapped,
+                    &mut map,
+                    &mut masks,
+                    &mut cache,
+                );
+                assert_eq!(written, n);
+                for (i, (v, &at)) in out.iter().zip(&portable.2).enumerate() {
+                    let cached = &portable.0[at as usize];
+                    assert!(*cached == bits(v), "vertex {i}, setup {setup}");
+                }
+            }
             // (Most inside the view volume: clip mask, the last word, 0.)
             let inside = portable.0.iter().filter(|b| b.last() == Some(&0)).count();
             assert!(inside > 1000, "{inside} vertices inside");
