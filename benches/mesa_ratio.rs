@@ -1,7 +1,9 @@
 //! The performance benchmark: bench/bench.c built against litgl and against Mesa's
 //! libOSMesa, run in turn (litgl, Mesa, litgl, Mesa, ...) on the same machine, with the
 //! ratio Mesa/litgl per scene and its spread over the rounds. Each scene's last image is
-//! also compared between the two, so a fast wrong image cannot win.
+//! also compared between the two, so a fast wrong image cannot win. A third build, against
+//! bench/null_gl.c (a GL that draws nothing), runs in each round too: the program's own
+//! time, part of both others.
 //!
 //! Run with `cargo bench --bench mesa_ratio` (LITGL_BENCH_ROUNDS sets the number of
 //! rounds, default 5). Mesa is run twice per round: with llvmpipe's default thread
@@ -38,7 +40,7 @@ fn root() -> PathBuf {
 }
 
 /// What bench.c is linked against.
-#[derive(Clone, Copy, PartialEq)]
+#[derive(Clone, Copy)]
 enum Gl {
     Litgl,
     Mesa,
