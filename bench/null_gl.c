@@ -42,9 +42,15 @@ void glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdou
     (void)l, (void)r, (void)b, (void)t, (void)n, (void)f;
 }
 void glTranslatef(GLfloat x, GLfloat y, GLfloat z) { (void)x, (void)y, (void)z; }
-void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { (void)a, (void)x, (void)y, (void)z; }
+void glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z)
+{
+    (void)a, (void)x, (void)y, (void)z;
+}
 void glLightf(GLenum light, GLenum pname, GLfloat v) { (void)light, (void)pname, (void)v; }
-void glLightfv(GLenum light, GLenum pname, const GLfloat *v) { (void)light, (void)pname, (void)v; }
+void glLightfv(GLenum light, GLenum pname, const GLfloat *v)
+{
+    (void)light, (void)pname, (void)v;
+}
 void glLightModeli(GLenum pname, GLint v) { (void)pname, (void)v; }
 void glMaterialf(GLenum face, GLenum pname, GLfloat v) { (void)face, (void)pname, (void)v; }
 void glMaterialfv(GLenum face, GLenum pname, const GLfloat *v)

@@ -272,9 +272,9 @@ pub struct Scratch {
     shaded: transform::ShadedBuffer,
     /// Beside `shaded`, each slot's snapped position (`triangle::fixed` of its window
     /// position, or `transform::NOT_SNAPPED`; zero in slots not written yet, which
-    /// nothing reads: only slots a map names are read): 8 bytes a vertex for the triangles to
-    /// read, where a shaded vertex is 128 (reading those, the sift waited on memory for
-    /// most of its time).
+    /// nothing reads: only slots a map names are read): 8 bytes a vertex for the
+    /// triangles to read, where a shaded vertex is 128 (reading those, the sift waited on
+    /// memory for most of its time).
     snapped: Vec<[i32; 2]>,
     /// For each batch vertex, the slot of `shaded` that holds it (a u32: a batch of 2^32
     /// vertices would hold 192 GiB of them, far beyond what one can be given).

@@ -483,19 +483,11 @@ fn shade_run_with<F: FusedMulAdd>(
         let mut hits = 0;
         let mut offset = 0;
         while offset < vertices.len() {
-            if offset % VertexCache::BLOCK == 0 {
+            if offset.is_multiple_of(VertexCache::BLOCK) {
                 cache.touch(&vertices[offset..], hits);
                 hits = 0;
             }
-            // The hits up to the block's end, in a loop of their own.
-            let end = vertices
-                .len()
-                .min(offset - offset % VertexCache::BLOCK + VertexCache::BLOCK);
-            let found = cache.take_hits(
-                &vertices[offset..end],
-                &mut map[offset..end],
-                &mut masks[offset..end],
-            );
+            let (found, end) = cache.take_block(vertices, (map, masks), offset, usize::MAX);
             hits += found;
             offset += found;
             if offset == end {
@@ -554,7 +546,7 @@ fn shade_run_with<F: FusedMulAdd>(
     let mut hits = 0;
     let mut offset = 0;
     while offset < vertices.len() {
-        if offset % VertexCache::BLOCK == 0 {
+        if offset.is_multiple_of(VertexCache::BLOCK) {
             cache.touch(&vertices[offset..], hits);
             hits = 0;
         }
@@ -570,22 +562,15 @@ fn shade_run_with<F: FusedMulAdd>(
             cache.clear();
             terms = batch_terms(&materials);
         }
-        // The hits up to the block's end or the next material change, in a loop of their
-        // own (`take_hits`: looked up one by one in the loop that lights the misses, the
-        // shading of the sphere's triangle lists, five vertices in six a hit, did 1.11x
-        // the instructions).
-        let mut end = vertices
-            .len()
-            .min(offset - offset % VertexCache::BLOCK + VertexCache::BLOCK);
-        if let Some(c) = changes.get(next_change) {
+        // The hits up to the next material change at most (looked up one by one in the
+        // loop that lights the misses, the shading of the sphere's triangle lists, five
+        // vertices in six a hit, did 1.11x the instructions).
+        let limit = match changes.get(next_change) {
             // (Past this vertex: the changes up to it were applied above.)
-            end = end.min(c.vertex - range.start);
-        }
-        let found = cache.take_hits(
-            &vertices[offset..end],
-            &mut map[offset..end],
-            &mut masks[offset..end],
-        );
+            Some(c) => c.vertex - range.start,
+            None => usize::MAX,
+        };
+        let (found, end) = cache.take_block(vertices, (map, masks), offset, limit);
         hits += found;
         offset += found;
         if offset == end {
@@ -893,6 +878,24 @@ impl VertexCache {
         }
     }
 
+    /// The shading loops' step over hits: the hits (`take_hits`) from vertex `at` of a
+    /// run up to its block's end, the run's end or `limit` (above `at`: the next material
+    /// change, which may lie past the run), whichever is first. Returns how many it took
+    /// and that end: the vertex after the hits is a miss for the caller to shade when it
+    /// comes before it.
+    #[inline(always)]
+    fn take_block(
+        &self,
+        vertices: &[BatchVertex],
+        (map, masks): (&mut [u32], &mut [u16]),
+        at: usize,
+        limit: usize,
+    ) -> (usize, usize) {
+        let end = limit.min(vertices.len()).min(at - at % Self::BLOCK + Self::BLOCK);
+        let found = self.take_hits(&vertices[at..end], &mut map[at..end], &mut masks[at..end]);
+        (found, end)
+    }
+
     /// Writes the `map` and `masks` entries of the first of `vertices` that the cache
     /// holds, up to the first it does not (or all); returns how many it wrote. (Its own
     /// loop: within the shading loop, whose misses take many registers, a hit took ~68
@@ -1180,11 +1183,7 @@ mod tests {
         use crate::consts::*;
         use crate::context::{Context, ContextConfig};
         let draw = |one_batch: bool| {
-            let mut c = Context::new(ContextConfig {
-                depth_bits: 16,
-                stencil_bits: 0,
-                accum_bits: 0,
-            });
+            let mut c = Context::new(ContextConfig::default());
             c.bind_framebuffer(96, 32).unwrap();
             c.matrix_mode(GL_PROJECTION);
             c.ortho(0.0, 12.0, 0.0, 4.0, -1.0, 1.0);
@@ -1352,9 +1351,10 @@ mod tests {
             let changes: Vec<MaterialChange> = if setup == 0 {
                 Vec::new()
             } else {
-                (0..40)
+                // (The last, k = 40, past the run's end: a later run's.)
+                (0..41)
                     .map(|k| MaterialChange {
-                        vertex: FIRST + 7 + 71 * k + (k % 3) * 3,
+                        vertex: FIRST + 7 + 71 * k + (k % 3) * 3 + (k / 40) * 200,
                         face: if k % 2 == 0 {
                             MaterialFace::Front
                         } else {
