@@ -891,7 +891,9 @@ impl VertexCache {
         at: usize,
         limit: usize,
     ) -> (usize, usize) {
-        let end = limit.min(vertices.len()).min(at - at % Self::BLOCK + Self::BLOCK);
+        let end = limit
+            .min(vertices.len())
+            .min(at - at % Self::BLOCK + Self::BLOCK);
         let found = self.take_hits(&vertices[at..end], &mut map[at..end], &mut masks[at..end]);
         (found, end)
     }
