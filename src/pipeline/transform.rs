@@ -1046,6 +1046,28 @@ mod tests {
     }
 
     #[test]
+    fn put_clamps_each_channel_and_makes_nan_zero() {
+        let mut attr = [9.0; MAX_ATTRS];
+        put(
+            &mut attr,
+            slots::BACK,
+            DVec4::new(f64::NAN, -f64::INFINITY, 2.5, 0.25),
+        );
+        assert_eq!(attr[slots::BACK..slots::BACK + 4], [0.0, 0.0, 1.0, 0.25]);
+        put(
+            &mut attr,
+            slots::FRONT,
+            DVec4::new(f64::INFINITY, -0.5, 1.0, -f64::NAN),
+        );
+        assert_eq!(attr[..4], [1.0, 0.0, 1.0, 0.0]);
+        // The slots after are left as they were.
+        assert_eq!(
+            attr[slots::FRONT_SECONDARY..],
+            [9.0; MAX_ATTRS - slots::FRONT_SECONDARY]
+        );
+    }
+
+    #[test]
     fn clip_mask_names_each_plane() {
         assert_eq!(clip_mask(&[0.0, 0.0, 0.0, 1.0]), 0);
         assert_eq!(clip_mask(&[2.0, 0.0, 0.0, 1.0]), 1);

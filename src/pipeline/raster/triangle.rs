@@ -866,10 +866,24 @@ impl Kept {
 /// vertex cannot be rasterized: x, y or 1/w not finite (NaN fails the comparisons), or x
 /// or y beyond MAX_COORD (which keeps the snapped values inside i32 and every
 /// fixed-point product inside 64 bits).
+/// (A NaN or infinite x or y fails its bound already, so only 1/w is tested for being
+/// finite: `WinVertex::is_finite`'s three tests and `snap`'s rounding by comparison and
+/// branch were ~55 of a shaded vertex's ~400 instructions.)
 #[inline]
 pub fn fixed(w: &WinVertex) -> Option<[i32; 2]> {
-    (w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
-        .then(|| [snap(w.x) as i32, snap(w.y) as i32])
+    (w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD && w.inv_w.is_finite())
+        .then(|| [snap_within(w.x), snap_within(w.y)])
+}
+
+/// `snap(c) as i32` for |c| < MAX_COORD, rounded in double precision: v = (c − 0.5)·256
+/// is below 2^30 in magnitude, so v + 1.5·2^52 lies in [2^52, 2^53), where doubles are
+/// the integers: the addition rounds v to an integer r, to nearest even as `round_even`
+/// does, and the sum's mantissa bits are 2^51 + r, whose low 32 bits are r's.
+#[inline(always)]
+fn snap_within(c: f32) -> i32 {
+    const ROUNDER: f64 = 6_755_399_441_055_744.0;
+    let v = f64::from((c - 0.5) * 256.0);
+    (v + ROUNDER).to_bits() as u32 as i32
 }
 
 /// Rasterizes one triangle. `shading[0]` shades it when front-facing, `shading[1]` when
@@ -1553,6 +1567,56 @@ mod tests {
         draw_triangle(&mut t, v, faces, [shading, shading], None);
     }
 
+    /// `fixed` as first written, with `snap`'s float rounding: what `snap_within`'s
+    /// double rounding must give.
+    fn fixed_by_snap(w: &WinVertex) -> Option<[i32; 2]> {
+        (w.is_finite() && w.x.abs() < MAX_COORD && w.y.abs() < MAX_COORD)
+            .then(|| [snap(w.x) as i32, snap(w.y) as i32])
+    }
+
+    #[test]
+    fn fixed_snaps_as_snap_does() {
+        let check = |x: f32, y: f32, inv_w: f32| {
+            let w = WinVertex {
+                x,
+                y,
+                inv_w,
+                ..WinVertex::default()
+            };
+            assert_eq!(fixed(&w), fixed_by_snap(&w), "({x}, {y}, 1/w {inv_w})");
+        };
+        // Every tie of the 1/256 grid (and the values a float step either side) from
+        // -64 to 64 pixels, and each 0.5 pixel's neighbourhood far out to MAX_COORD.
+        for k in -(64 * 512)..=(64 * 512) {
+            let c = k as f32 / 512.0;
+            for v in [c, c.next_up(), c.next_down()] {
+                check(v, -v, 1.0);
+            }
+        }
+        let mut far = 64.0f32;
+        while far < 2.0 * MAX_COORD {
+            for v in [far, far + 0.5, (far + 0.5).next_up(), far.next_down()] {
+                check(v, 1.0, 1.0);
+                check(-v, v, 0.5);
+            }
+            far *= 1.37;
+        }
+        for edge in [MAX_COORD, MAX_COORD.next_down(), MAX_COORD.next_up()] {
+            check(edge, 0.0, 1.0);
+            check(-edge, 0.0, 1.0);
+            check(0.0, edge, 1.0);
+            check(0.0, -edge, 1.0);
+        }
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            check(bad, 1.0, 1.0);
+            check(1.0, bad, 1.0);
+            check(1.0, 1.0, bad);
+        }
+        let mut r = crate::pipeline::TestRng(0x51A9_0001);
+        for _ in 0..200_000 {
+            check(r.f(-3000.0, 3000.0), r.f(-3000.0, 3000.0), r.f(0.01, 10.0));
+        }
+    }
     #[test]
     fn square_from_2_5_to_10_5_covers_columns_2_to_9() {
         // Edges through pixel centres: left edges and GL-bottom edges are inside. In
