@@ -399,12 +399,12 @@ pub fn light_sides<T: MaterialTerms, const S: usize>(
 pub const LANES: usize = 8;
 
 /// One value for each of `LANES` vertices.
-type Lane = [f64; LANES];
+pub(crate) type Lane = [f64; LANES];
 
 /// A lane value from a function of the lane index (unrolled, so that LLVM makes one
 /// vector operation of them).
 #[inline(always)]
-fn lane(f: impl Fn(usize) -> f64) -> Lane {
+pub(crate) fn lane(f: impl Fn(usize) -> f64) -> Lane {
     std::array::from_fn(f)
 }
 
@@ -581,13 +581,15 @@ pub fn light_lanes<const S: usize>(
 }
 
 /// Two sides' colours for each of `LANES` vertices (the back's zero with one side).
+#[cfg(test)]
 pub type LitBatch = [[LitColor; 2]; LANES];
 
 /// Lights `LANES` vertices at eye positions `eye` with normals `n` and a batch's
 /// materials: the front with `front`, and with a `back` material the back with −n.
 /// Each colour is `light_sides`'s for that vertex. (Inlined whole, so that a caller
 /// compiled for AVX2, `transform::shade_run_native`, has it in four-lane registers.)
-#[inline(always)]
+/// (For the tests: the shading takes `light_lanes`'s lanes as they are.)
+#[cfg(test)]
 pub fn light_batch(
     setup: &LightingSetup,
     front: &BatchMaterial,

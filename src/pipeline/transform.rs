@@ -13,8 +13,8 @@ use glam::{DMat3, DVec3, DVec4, Mat4, Vec4};
 
 use super::assembly::{BatchVertex, MaterialChange};
 use super::lighting::{
-    BatchMaterial, LANES, LightingSetup, LitColor, MaterialTerms, VertexMaterial, light_batch,
-    light_sides,
+    BatchMaterial, LANES, Lane, LightingSetup, LitColor, LitLanes, MaterialTerms, VertexMaterial,
+    lane, light_lanes, light_sides,
 };
 use super::viewport::{Attributes, MAX_ATTRS, WinVertex};
 use super::{DrawState, Emulated, FusedMulAdd};
@@ -635,15 +635,17 @@ fn shade_run_with<F: FusedMulAdd>(
 }
 
 /// Up to `LANES` vertices waiting to be lit with a batch's material terms: where each
-/// goes in the output, and what was computed of it.
+/// goes in the output, and what was computed of it (the eye-space positions and normals
+/// as lanes, the layout `light_lanes` takes: put there one vertex at a time, rather than
+/// gathered from per-vertex vectors afterwards).
 #[derive(Default)]
 struct LitGroup {
     len: usize,
     slot: [usize; LANES],
     clip: [[f32; 4]; LANES],
     mask: [u16; LANES],
-    eye: [DVec3; LANES],
-    n: [DVec3; LANES],
+    eye: [Lane; 3],
+    n: [Lane; 3],
     position: [Vec4; LANES],
 }
 
@@ -662,8 +664,10 @@ impl LitGroup {
         self.slot[k] = slot;
         self.clip[k] = clip;
         self.mask[k] = mask;
-        self.eye[k] = eye;
-        self.n[k] = n;
+        for c in 0..3 {
+            self.eye[c][k] = eye[c];
+            self.n[c][k] = n[c];
+        }
         self.position[k] = position;
         self.len += 1;
     }
@@ -676,25 +680,51 @@ impl LitGroup {
         ds: &DrawState,
         lit: &VertexLighting,
         terms: &(BatchMaterial, Option<BatchMaterial>),
-        (out, snapped): (&mut [ShadedVertex], &mut [[i32; 2]]),
+        out: (&mut [ShadedVertex], &mut [[i32; 2]]),
     ) {
         if self.len == 0 {
             return;
         }
         // Lanes left over are given the first vertex again; their colours are dropped.
         for k in self.len..LANES {
-            self.eye[k] = self.eye[0];
-            self.n[k] = self.n[0];
+            for c in 0..3 {
+                self.eye[c][k] = self.eye[c][0];
+                self.n[c][k] = self.n[c][0];
+            }
         }
-        let colors = light_batch(&lit.setup, &terms.0, terms.1.as_ref(), &self.eye, &self.n);
-        for (k, [front, back]) in colors.iter().enumerate().take(self.len) {
+        match &terms.1 {
+            Some(back) => {
+                let minus = std::array::from_fn(|c| lane(|k| -self.n[c][k]));
+                let sides = [&terms.0, back];
+                let colours = light_lanes(&lit.setup, sides, &self.eye, &[self.n, minus]);
+                self.write::<F, 2>(ds, &colours, out);
+            }
+            None => {
+                let colours = light_lanes(&lit.setup, [&terms.0], &self.eye, &[self.n]);
+                self.write::<F, 1>(ds, &colours, out);
+            }
+        }
+        self.len = 0;
+    }
+
+    /// Writes the waiting vertices, lit with `colours` (S sides), to their slots.
+    #[inline(always)]
+    fn write<F: FusedMulAdd, const S: usize>(
+        &self,
+        ds: &DrawState,
+        colours: &LitLanes<S>,
+        (out, snapped): (&mut [ShadedVertex], &mut [[i32; 2]]),
+    ) {
+        for k in 0..self.len {
             let mut attr = [0.0; MAX_ATTRS];
             if ds.fog {
-                attr[slots::FOG] = self.eye[k][2] as f32;
+                attr[slots::FOG] = self.eye[2][k] as f32;
             }
+            let front = colours.color(0, k);
             put(&mut attr, slots::FRONT, front.primary);
             put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
-            if terms.1.is_some() {
+            if S == 2 {
+                let back = colours.color(1, k);
                 put(&mut attr, slots::BACK, back.primary);
                 put(&mut attr, slots::BACK_SECONDARY, back.secondary);
             }
@@ -710,7 +740,6 @@ impl LitGroup {
                 );
             }
         }
-        self.len = 0;
     }
 }
 
