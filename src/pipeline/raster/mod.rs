@@ -32,6 +32,14 @@ pub struct Edge {
 }
 
 impl Edge {
+    /// An edge inside of which no pixel lies (every edge function 0 or less): in place of
+    /// the edges of a span set that has a mask (`Spans::mask`), which reads none.
+    pub const NONE: Edge = Edge {
+        dcdx: 0,
+        dcdy: 0,
+        c: 0,
+    };
+
     /// The edge from (xa, ya) to (xb, yb), oriented so that the inside of a polygon wound
     /// like llvmpipe's is positive, with the bias of its "bottom edge rule" (OSMesa's
     /// framebuffer is y-down, so llvmpipe sets bottom_edge_rule).

@@ -476,15 +476,18 @@ impl Covered {
             y.swap(0, 1);
         }
         let [x0, x1, y0, y1] = k.bounds.map(i64::from);
-        let spans = Spans::from_parts(
-            [
+        // A small box's mask is its coverage: its spans never read the edges (nor does
+        // the drawing, which walks the mask), so they are not set up (a sphere's tiny
+        // triangles spent ~35 instructions each on them).
+        let edges = match k.mask {
+            Some(_) => [Edge::NONE; 3],
+            None => [
                 Edge::new(x[0], y[0], x[1], y[1]),
                 Edge::new(x[1], y[1], x[2], y[2]),
                 Edge::new(x[2], y[2], x[0], y[0]),
             ],
-            (x0, x1, y0, y1),
-            k.mask,
-        );
+        };
+        let spans = Spans::from_parts(edges, (x0, x1, y0, y1), k.mask);
         Covered {
             front: k.front,
             swap: k.swap,
