@@ -586,9 +586,9 @@ pub type LitBatch = [[LitColor; 2]; LANES];
 
 /// Lights `LANES` vertices at eye positions `eye` with normals `n` and a batch's
 /// materials: the front with `front`, and with a `back` material the back with −n.
-/// Each colour is `light_sides`'s for that vertex. (Inlined whole, so that a caller
-/// compiled for AVX2, `transform::shade_run_native`, has it in four-lane registers.)
-/// (For the tests: the shading takes `light_lanes`'s lanes as they are.)
+/// Each colour is `light_sides`'s for that vertex. For the tests, which compare it with
+/// `light_sides`: the shading (`transform::LitGroup`) keeps its vertices as lanes and
+/// takes `light_lanes`'s lanes as they are.
 #[cfg(test)]
 pub fn light_batch(
     setup: &LightingSetup,

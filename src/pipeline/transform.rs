@@ -402,7 +402,7 @@ pub fn shade_run(
 }
 
 /// `shade_run` for a CPU with AVX2 and FMA: the same code, compiled so that the lighting
-/// of eight vertices at once (`light_batch`) has its f64 lanes in four-lane registers, and
+/// of eight vertices at once (`light_lanes`) has its f64 lanes in four-lane registers, and
 /// the viewport mapping's fused multiply-adds are the instruction. The same operations
 /// on each lane, so the same results (the fused multiply-add's too, but for a window
 /// coordinate within 2^-126 of zero, which rounds to the same pixel and depth).
@@ -537,7 +537,7 @@ fn shade_run_with<F: FusedMulAdd>(
     };
     let mut terms = batch_terms(&materials);
     // Vertices lit with the batch's terms wait in `group` until LANES of them are lit
-    // at once (`light_batch`); their slots are taken when they are met, so that the
+    // at once (`light_lanes`); their slots are taken when they are met, so that the
     // output is laid out as if each were shaded there.
     let mut group = LitGroup::default();
     // The eye-space position (a second matrix transform) only where something reads it.
@@ -998,6 +998,42 @@ pub(crate) fn apply_change(materials: &mut [Material; 2], c: &super::assembly::M
 mod tests {
     use super::*;
 
+    /// A shaded vertex's every value as bits (what two shadings must agree on).
+    fn vertex_bits(v: &ShadedVertex) -> Vec<u32> {
+        let w = &v.win;
+        let mut b: Vec<u32> = [w.x, w.y, w.z, w.inv_w].map(f32::to_bits).to_vec();
+        b.extend(w.attr.map(f32::to_bits));
+        b.extend(v.clip.map(f32::to_bits));
+        b.extend(v.user.map(f32::to_bits));
+        b.push(u32::from(v.clip_mask));
+        b
+    }
+
+    /// What the portable stage makes of `run` in fresh buffers, one slot per vertex: the
+    /// shaded vertices written, their snapped positions, the map and the masks.
+    fn shade_portable(
+        ds: &DrawState,
+        run: &ShadeRun,
+    ) -> (Vec<ShadedVertex>, Vec<[i32; 2]>, Vec<u32>, Vec<u16>) {
+        let n = run.vertices.len();
+        let mut out = vec![ShadedVertex::default(); n];
+        let mut snapped = vec![NOT_SNAPPED; n];
+        let (mut map, mut masks) = (vec![0u32; n], vec![0u16; n]);
+        let mut cache = VertexCache::default();
+        let written = shade_run_with::<Emulated>(
+            ds,
+            run,
+            &mut out,
+            &mut snapped,
+            &mut map,
+            &mut masks,
+            &mut cache,
+        );
+        out.truncate(written);
+        snapped.truncate(written);
+        (out, snapped, map, masks)
+    }
+
     /// A vertex whose fields all differ from zero, numbered by `i`.
     fn numbered(i: usize) -> ShadedVertex {
         let mut v = ShadedVertex {
@@ -1311,6 +1347,127 @@ mod tests {
         assert_eq!(cache.take_hits(&vertices, &mut map, &mut masks), 0);
     }
 
+    /// The lit groups (`LitGroup`, taken with a batch's material terms) shade each vertex
+    /// as the one-vertex path does (`light_front_back`, `put`, `finish`), bit for bit: the
+    /// same vertices shaded with glColorMaterial tracking ambient and diffuse of both
+    /// sides, from a vertex colour equal to those (so the same materials), take that
+    /// path. Eight lights (spots, attenuation), a local viewer or not, one side and two,
+    /// both colour controls, fog on and off.
+    #[test]
+    fn grouped_vertices_shade_as_single_ones() {
+        use crate::state::State;
+        use crate::state::lighting::{
+            ColorControl, ColorMaterial, Light, MaterialFace, MaterialParam,
+        };
+        let fb = crate::framebuffer::Framebuffer::new(64, 48, 24).unwrap();
+        let mut r = crate::pipeline::TestRng(0x6A0F_5EED);
+        let colour = Vec4::new(0.7, 0.45, 0.3, 0.8);
+        let vertices: Vec<BatchVertex> = (0..203)
+            .map(|_| {
+                let n = glam::Vec3A::new(r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0));
+                BatchVertex {
+                    position: Vec4::new(r.f(-1.5, 1.5), r.f(-1.5, 1.5), r.f(-1.5, 1.5), 1.0),
+                    color: colour,
+                    normal: n.normalize_or_zero(),
+                }
+            })
+            .collect();
+        let mut compared = 0;
+        for setup in 0..16 {
+            let (two_side, local, separate, fog) = (
+                setup & 1 != 0,
+                setup & 2 != 0,
+                setup & 4 != 0,
+                setup & 8 != 0,
+            );
+            let mut state = State::default();
+            state.transform.viewport.width = 64;
+            state.transform.viewport.height = 48;
+            *state.transform.projection.top_mut() =
+                crate::matrix::frustum(-0.6, 0.6, -0.45, 0.45, 1.0, 10.0);
+            *state.transform.modelview.top_mut() =
+                Mat4::from_translation(glam::Vec3::new(0.0, 0.0, -4.0))
+                    * Mat4::from_rotation_x(0.4);
+            state.fog.enabled = fog;
+            let l = &mut state.lighting;
+            l.enabled = true;
+            l.model.two_side = two_side;
+            l.model.local_viewer = local;
+            if separate {
+                l.model.color_control = ColorControl::SeparateSpecular;
+            }
+            for (side, m) in l.materials.iter_mut().enumerate() {
+                m.ambient = colour;
+                m.diffuse = colour;
+                m.specular = Vec4::new(0.8, 0.7, 0.6, 1.0);
+                m.shininess = if side == 0 { 30.0 } else { 7.5 };
+                m.emission = Vec4::new(0.05 * side as f32, 0.02, 0.0, 1.0);
+            }
+            for i in 0..8 {
+                let a = i as f32;
+                let mut light = Light::new(i);
+                light.position = if i == 0 {
+                    Vec4::new(0.3, 0.5, 1.0, 0.0)
+                } else {
+                    Vec4::new(3.0 * a.cos(), 3.0 * a.sin(), 1.5, 1.0)
+                };
+                light.diffuse = Vec4::new(0.3, 0.2 + 0.05 * a, 0.4, 1.0);
+                light.specular = Vec4::ONE;
+                light.linear_attenuation = 0.1;
+                light.quadratic_attenuation = 0.02;
+                if i == 1 || i == 2 {
+                    light.spot_direction = -light.position.truncate();
+                    light.spot_cutoff = 30.0;
+                    light.spot_exponent = 8.0;
+                }
+                l.lights[i] = light;
+                l.light_enabled[i] = true;
+            }
+            let shade = |state: &State| {
+                let ds = DrawState::new(state, &fb);
+                let run = ShadeRun {
+                    vertices: &vertices,
+                    first: 0,
+                    base: 0,
+                    materials_at_start: None,
+                    changes: &[],
+                    distinct: true,
+                    keep_cache: false,
+                };
+                let (out, snapped, _, masks) = shade_portable(&ds, &run);
+                assert_eq!(out.len(), vertices.len());
+                (
+                    out.iter().map(vertex_bits).collect::<Vec<_>>(),
+                    snapped,
+                    masks,
+                )
+            };
+            let grouped = shade(&state);
+            state.lighting.color_material_enabled = true;
+            state.lighting.color_material = ColorMaterial {
+                face: MaterialFace::FrontAndBack,
+                mode: MaterialParam::AmbientAndDiffuse,
+            };
+            let single = shade(&state);
+            for (i, (g, s)) in grouped.0.iter().zip(&single.0).enumerate() {
+                assert!(g == s, "vertex {i}, setup {setup}: {g:?} against {s:?}");
+            }
+            assert!(
+                grouped.1 == single.1 && grouped.2 == single.2,
+                "setup {setup}"
+            );
+            // (Lit at all, and with two sides a back colour of its own: not all zero.)
+            let back = |b: &Vec<u32>| b[4 + slots::BACK..4 + slots::BACK + 3].to_vec();
+            assert_eq!(
+                grouped.0.iter().any(|b| back(b) != [0; 3]),
+                two_side,
+                "setup {setup}"
+            );
+            compared += 1;
+        }
+        assert_eq!(compared, 16);
+    }
+
     /// The vertex stage's copies compiled for AVX2 and for AVX-512 (each the CPU can
     /// run: `ffi::shade_kernels`) shade as the portable one does, bit for bit: random
     /// vertices inside the view volume and around it, a third of them repeated (the
@@ -1326,15 +1483,6 @@ mod tests {
         let kernels = crate::ffi::shade_kernels();
         let fb = crate::framebuffer::Framebuffer::new(64, 48, 24).unwrap();
         let mut r = crate::pipeline::TestRng(0x5AAD_E0FF);
-        let bits = |v: &ShadedVertex| {
-            let w = &v.win;
-            let mut b: Vec<u32> = [w.x, w.y, w.z, w.inv_w].map(f32::to_bits).to_vec();
-            b.extend(w.attr.map(f32::to_bits));
-            b.extend(v.clip.map(f32::to_bits));
-            b.extend(v.user.map(f32::to_bits));
-            b.push(u32::from(v.clip_mask));
-            b
-        };
         let mut compared = 0;
         for setup in 0..3 {
             let mut state = State::default();
@@ -1441,7 +1589,7 @@ mod tests {
                         &ds, &run, o, s, &mut map, &mut masks, &mut cache,
                     ),
                 };
-                let shaded: Vec<Vec<u32>> = out[..written].iter().map(bits).collect();
+                let shaded: Vec<Vec<u32>> = out[..written].iter().map(vertex_bits).collect();
                 (shaded, snapped[..written].to_vec(), map, masks)
             };
             let portable = shade(None);
@@ -1449,24 +1597,11 @@ mod tests {
             // The cache changes no vertex: shaded with it off (every vertex in its own
             // slot, lit with the materials at its index), each is the same.
             {
-                let n = vertices.len();
-                let mut out = vec![ShadedVertex::default(); n];
-                let mut snapped = vec![NOT_SNAPPED; n];
-                let (mut map, mut masks) = (vec![0u32; n], vec![0u16; n]);
-                let mut cache = VertexCache::default();
-                let written = shade_run_with::<Emulated>(
-                    &ds,
-                    &run_with(true),
-                    &mut out,
-                    &mut snapped,
-                    &mut map,
-                    &mut masks,
-                    &mut cache,
-                );
-                assert_eq!(written, n);
+                let (out, ..) = shade_portable(&ds, &run_with(true));
+                assert_eq!(out.len(), vertices.len());
                 for (i, (v, &at)) in out.iter().zip(&portable.2).enumerate() {
                     let cached = &portable.0[at as usize];
-                    assert!(*cached == bits(v), "vertex {i}, setup {setup}");
+                    assert!(*cached == vertex_bits(v), "vertex {i}, setup {setup}");
                 }
             }
             // (Most inside the view volume: clip mask, the last word, 0.)

@@ -1596,6 +1596,19 @@ mod tests {
                 check(v, -v, 1.0);
             }
         }
+        // Every tie and its float neighbours in the first 512ths of each power of two up
+        // to 2^14, the last whose floats hold the 512ths (beyond it (c − 0.5)·256 rounds
+        // to an integer in f32 already).
+        for k in 6..=14 {
+            let base = (1u32 << k) as f32;
+            for j in 0..1024 {
+                let c = base + j as f32 / 512.0;
+                for v in [c, c.next_up(), c.next_down(), -c, (-c).next_up()] {
+                    check(v, 0.5, 1.0);
+                    check(0.5, v, 2.0);
+                }
+            }
+        }
         let mut far = 64.0f32;
         while far < 2.0 * MAX_COORD {
             for v in [far, far + 0.5, (far + 0.5).next_up(), far.next_down()] {
