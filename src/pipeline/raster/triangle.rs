@@ -1633,6 +1633,7 @@ mod tests {
             check(r.f(-3000.0, 3000.0), r.f(-3000.0, 3000.0), r.f(0.01, 10.0));
         }
     }
+
     #[test]
     fn square_from_2_5_to_10_5_covers_columns_2_to_9() {
         // Edges through pixel centres: left edges and GL-bottom edges are inside. In
