@@ -107,11 +107,12 @@ fn build_floor(dir: &Path) -> Option<PathBuf> {
     ok.then_some(exe)
 }
 
-/// Runs one scene; returns its time (ms per frame, or ns per call).
-fn run(exe: &Path, scene: &str, image: &Path, env: &[(&str, &str)]) -> f64 {
+/// Runs one scene, writing its last image to `image` if given; returns its time (ms per
+/// frame, or ns per call).
+fn run(exe: &Path, scene: &str, image: Option<&Path>, env: &[(&str, &str)]) -> f64 {
     let out = Command::new(exe)
         .arg(scene)
-        .arg(image)
+        .args(image)
         .envs(env.iter().copied())
         .output()
         .expect("run benchmark");
@@ -272,13 +273,13 @@ fn main() {
             dir.join(format!("{scene}.mesa.pam")),
         );
         for _ in 0..rounds {
-            l.push(run(&litgl, scene, &li, &[]));
+            l.push(run(&litgl, scene, Some(&li), &[]));
             if have_mesa {
-                m.push(run(&mesa, scene, &mi, &[]));
-                m2.push(run(&mesa, scene, &mi, &[("LP_NUM_THREADS", "2")]));
+                m.push(run(&mesa, scene, Some(&mi), &[]));
+                m2.push(run(&mesa, scene, Some(&mi), &[("LP_NUM_THREADS", "2")]));
             }
             // (No image: it draws none.)
-            p.push(run(&null, scene, Path::new(""), &[]));
+            p.push(run(&null, scene, None, &[]));
         }
         let differing = if have_mesa {
             difference(&pam_pixels(&li), &pam_pixels(&mi))
@@ -291,9 +292,7 @@ fn main() {
     // vertex (the issue's 3.5 ns target was set where it took about 2.2 ns).
     match build_floor(&dir) {
         Some(exe) => {
-            let mut f: Vec<f64> = (0..rounds)
-                .map(|_| run(&exe, "", Path::new(""), &[]))
-                .collect();
+            let mut f: Vec<f64> = (0..rounds).map(|_| run(&exe, "", None, &[])).collect();
             println!(
                 "api_floor: {:.3} ns per call of a shared-library function that stores a vertex \
                  (bench/call_floor.c; 2.2 ns where the 3.5 ns target was set)",

@@ -1372,7 +1372,6 @@ mod tests {
                 }
             })
             .collect();
-        let mut compared = 0;
         for setup in 0..16 {
             let (two_side, local, separate, fog) = (
                 setup & 1 != 0,
@@ -1463,9 +1462,11 @@ mod tests {
                 two_side,
                 "setup {setup}"
             );
-            compared += 1;
+            // (Most inside the view volume, so that their window positions and snapping
+            // are compared: clip mask, the last word, 0.)
+            let inside = grouped.0.iter().filter(|b| b.last() == Some(&0)).count();
+            assert!(inside > 100, "{inside} vertices inside, setup {setup}");
         }
-        assert_eq!(compared, 16);
     }
 
     /// The vertex stage's copies compiled for AVX2 and for AVX-512 (each the CPU can

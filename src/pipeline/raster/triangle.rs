@@ -18,13 +18,7 @@ use crate::enums::{CullFaceMode, DepthFunc};
 use crate::framebuffer::PixelRect;
 use crate::pipeline::fragment::{PLAIN_DEPTH_MAX, Target, quantize_depth, unorm8x4};
 use crate::pipeline::viewport::{MAX_ATTRS, WinVertex};
-use crate::pipeline::{Emulated, FusedMulAdd, Native, PolygonOffset, round_even};
-
-/// Snaps a window coordinate to 24.8 fixed point with the pixel centre at 0.
-#[inline]
-pub fn snap(c: f32) -> i64 {
-    round_even((c - 0.5) * 256.0) as i64
-}
+use crate::pipeline::{Emulated, FusedMulAdd, Native, PolygonOffset};
 
 /// Twice the signed area of the snapped triangle, in the orientation llvmpipe uses:
 /// positive for a triangle wound counter-clockwise in GL window coordinates.
@@ -865,12 +859,13 @@ impl Kept {
     }
 }
 
-/// A window position snapped to llvmpipe's 24.8 fixed point (`snap`), or None when the
+/// A window position snapped to llvmpipe's 24.8 fixed point with the pixel centre at 0
+/// (`snap_within`: (c − 0.5)·256 rounded to nearest even), or None when the
 /// vertex cannot be rasterized: x, y or 1/w not finite (NaN fails the comparisons), or x
 /// or y beyond MAX_COORD (which keeps the snapped values inside i32 and every
 /// fixed-point product inside 64 bits).
 /// (A NaN or infinite x or y fails its bound already, so only 1/w is tested for being
-/// finite: `WinVertex::is_finite`'s three tests and `snap`'s rounding by comparison and
+/// finite: `WinVertex::is_finite`'s three tests and a rounding in float by comparison and
 /// branch were ~55 of a shaded vertex's ~400 instructions.)
 #[inline]
 pub fn fixed(w: &WinVertex) -> Option<[i32; 2]> {
@@ -878,10 +873,11 @@ pub fn fixed(w: &WinVertex) -> Option<[i32; 2]> {
         .then(|| [snap_within(w.x), snap_within(w.y)])
 }
 
-/// `snap(c) as i32` for |c| < MAX_COORD, rounded in double precision: v = (c − 0.5)·256
-/// is below 2^30 in magnitude, so v + 1.5·2^52 lies in [2^52, 2^53), where doubles are
-/// the integers: the addition rounds v to an integer r, to nearest even as `round_even`
-/// does, and the sum's mantissa bits are 2^51 + r, whose low 32 bits are r's.
+/// v = (c − 0.5)·256 rounded to nearest even, as an i32, for |c| < MAX_COORD: what
+/// `round_even` of v in float gives (the tests' `snap`), here rounded in double
+/// precision. v is below 2^30 in magnitude, so v + 1.5·2^52 lies in [2^52, 2^53), where
+/// doubles are the integers: the addition rounds v to an integer r, to nearest even, and
+/// the sum's mantissa bits are 2^51 + r, whose low 32 bits are r's.
 #[inline(always)]
 fn snap_within(c: f32) -> i32 {
     const ROUNDER: f64 = 6_755_399_441_055_744.0;
@@ -1568,6 +1564,12 @@ mod tests {
         let st = fragment_state(fb);
         let mut t = Target::new(fb, &st);
         draw_triangle(&mut t, v, faces, [shading, shading], None);
+    }
+
+    /// Snaps a window coordinate to 24.8 fixed point with the pixel centre at 0, in float
+    /// (`round_even`): the definition `snap_within` is checked against.
+    fn snap(c: f32) -> i64 {
+        crate::pipeline::round_even((c - 0.5) * 256.0) as i64
     }
 
     /// `fixed` as first written, with `snap`'s float rounding: what `snap_within`'s
