@@ -4,7 +4,8 @@
 //! cleared window and compared whole; together they put across a run boundary what it
 //! could break: glMaterial changes (one on the boundary itself) with the same vertices
 //! coming again under other materials, meshes whose repeated vertices the cache finds
-//! again in a later run (lit and unlit), quads that straddle runs, a strip and a line
+//! again in a later run (lit and unlit), quads that straddle runs, strips over runs
+//! (a lit mesh of strips, and a flat quad strip partly clipped), a strip and a line
 //! loop after sealed runs, per-vertex colours, display lists called inside glBegin/glEnd
 //! (points whose batch goes on past a run after its sealed one, drawn with a tail longer
 //! than a run, and quads ended inside the list, which take the batch's runs back), runs
@@ -106,6 +107,49 @@ fn shared_mesh(quads: usize) {
     glEnd();
 }
 
+/// A mesh of `rows` rows of `cols` quads, each row a GL_TRIANGLE_STRIP of its own (as a
+/// lecture sphere sends them), lit on both sides: each vertex is sent by two strips, and
+/// the cache finds it again one strip later, across runs.
+fn strip_mesh(rows: usize, cols: usize) {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 1);
+    let v = |i: usize, j: usize| {
+        let (x, y) = (
+            i as f32 / cols as f32 * 1.9 - 0.95,
+            j as f32 / rows as f32 * 1.9 - 0.95,
+        );
+        glNormal3f(x * 0.6, y * 0.6, 1.0);
+        glVertex3f(x, y, 0.4 * x * y);
+    };
+    for j in 0..rows {
+        glBegin(GL_TRIANGLE_STRIP);
+        for i in 0..=cols {
+            v(i, j);
+            v(i, j + 1);
+        }
+        glEnd();
+    }
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
+    glDisable(GL_LIGHTING);
+}
+
+/// One GL_QUAD_STRIP of `n` vertices, flat shaded with a colour per vertex, zigzagging
+/// across the window and past its sides (so that some quads are clipped): its quads
+/// straddle the runs' boundaries, and each takes its colour from its last vertex.
+fn long_quad_strip(n: usize) {
+    glShadeModel(GL_FLAT);
+    glBegin(GL_QUAD_STRIP);
+    for i in 0..n {
+        let x = (i / 2 % 300) as f32 / 125.0 - 1.2;
+        let y = (i / 600) as f32 / 12.0 - 0.9 + (i % 2) as f32 * 0.05 + x * 0.02;
+        glColor3f((i % 11) as f32 / 11.0, 0.6, (i / 2 % 7) as f32 / 7.0);
+        glVertex2f(x, y);
+    }
+    glEnd();
+    glShadeModel(GL_SMOOTH);
+}
+
 /// A display list of one quad in `color`, then glEnd: called inside a
 /// glBegin(GL_QUADS) begun outside it, it ends that primitive under list semantics.
 fn list_ending_a_quad(color: [f32; 3], corners: [(f32, f32); 4]) -> u32 {
@@ -151,6 +195,9 @@ fn draw_all() -> Vec<Vec<u8>> {
         glColor3f(0.3, 0.9, 0.6);
         shared_mesh(8000);
     });
+    // Strips over two runs: a lit mesh of strips, and one long quad strip.
+    shot(&mut || strip_mesh(30, 300));
+    shot(&mut || long_quad_strip(2 * run + 300));
     // (A line loop is not sealed: a batch of its own, drawn as before.)
     shot(&mut || line_loop(2 * run + 123));
     // Quads over two runs, then a strip and a line loop after them in the same batch.
@@ -276,21 +323,22 @@ fn shading_while_recording_draws_what_shading_at_the_draw_does() {
     let shaded_again = draw_all();
     let (runs_after, drawn_after) = early::runs_sealed();
     early::set_shade_again_at_draw(false);
-    // (Each mesh seals as many whole runs as its 6 x 8000 vertices make.)
+    // (Each mesh seals as many whole runs as its 6 x 8000 vertices make; the strips 2
+    // runs each.)
     let mesh_runs = 6 * 8000 / SEALED_RUN;
     assert_eq!(
         (runs_after - runs_before, drawn_after - drawn_before),
-        (16 + 2 * mesh_runs, 0)
+        (20 + 2 * mesh_runs, 0)
     );
     let before = early::runs_sealed();
     let recycled = early::runs_recycled();
     let sealed = draw_all();
     let (runs, drawn) = early::runs_sealed();
-    // Sealed: 3 runs of lit triangles, mesh_runs of each mesh, none of the line loop, 2
-    // of quads, 1 of points before the display list, 4 of quads before theirs, 3 of
-    // triangles and 2 of quads before the next, 1 of lines before the flush. Drawn so:
-    // all but the 4 and the 2 of quads taken back.
-    let all = 16 + 2 * mesh_runs;
+    // Sealed: 3 runs of lit triangles, mesh_runs of each mesh, 2 of each strip scene,
+    // none of the line loop, 2 of quads, 1 of points before the display list, 4 of quads
+    // before theirs, 3 of triangles and 2 of quads before the next, 1 of lines before
+    // the flush. Drawn so: all but the 4 and the 2 of quads taken back.
+    let all = 20 + 2 * mesh_runs;
     assert_eq!((runs - before.0, drawn - before.1), (all, all - 6));
     // At least the first two runs of triangles gave their vertices back (each shaded
     // while the application paused after it).

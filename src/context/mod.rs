@@ -338,12 +338,17 @@ impl Context {
     /// thread, and not under a display list's semantics (which rewrite a primitive's
     /// vertices at glEnd).
     ///
-    /// Only in the list modes (points, lines, triangles, quads). Their meshes send each
-    /// vertex several times, so recording is a large share of the work and the cache
-    /// lets the shading keep pace with it: sphere_tris_1 took 0.91x the time,
-    /// sphere_tris_8 0.84x and the off-screen API scene 0.90x. Strips and fans send each
-    /// vertex about once: there the overlap saved less than the runs cost (the strip
-    /// spheres took 1.02-1.06x).
+    /// Only in the list modes (points, lines, triangles, quads) and the strips of
+    /// triangles and quads. The lists' meshes send each vertex several times, so
+    /// recording is a large share of the work and the cache lets the shading keep pace
+    /// with it: sphere_tris_1 took 0.91x the time, sphere_tris_8 0.84x and the
+    /// off-screen API scene 0.90x. A mesh's strips send each vertex twice: the overlap
+    /// first saved less than the runs cost (the strip spheres took 1.02-1.06x), and
+    /// since the sift reads the snapped positions from one array
+    /// (`early::BatchMaps::snapped`), it saves more (sphere_strip_1 0.944 of the time
+    /// unsealed, faster in 26 of 30 interleaved pairs; sphere_strip_8 0.991, 18 of 30).
+    /// Fans, line strips and loops and polygons are left as they were: they send each
+    /// vertex once, and no benchmark measures them.
     #[cold]
     fn seal_run(&mut self) {
         let list_mode = matches!(
@@ -353,6 +358,8 @@ impl Context {
                     | PrimitiveMode::Lines
                     | PrimitiveMode::Triangles
                     | PrimitiveMode::Quads
+                    | PrimitiveMode::TriangleStrip
+                    | PrimitiveMode::QuadStrip
             )
         );
         if !list_mode || !pipeline::early::enabled() || self.lists.list_semantics() {

@@ -125,20 +125,28 @@ impl ShadedRun {
 }
 
 /// One map and one set of masks for a whole batch with sealed runs (what its draw looks
-/// its vertices up by, `super::RunVertices`): the thread that shades a run copies the
-/// run's in at its place, while they are in its cache. (Copied together at the draw, on
-/// the drawing thread, the off-screen API scene's 6 MB took 0.5-1 ms of a 7 ms frame.)
-/// Entries past the batch's length are left from earlier batches (the vectors only grow,
-/// so that nothing is written twice), and never read.
+/// its vertices up by, `super::RunVertices`), and the snapped positions of all its
+/// shaded vertices, by map entry: the thread that shades a run copies the run's in at
+/// its place, while they are in its cache. (Copied together at the draw, on the drawing
+/// thread, the off-screen API scene's 6 MB took 0.5-1 ms of a 7 ms frame.) Entries past
+/// the batch's length, and the snapped positions of slots no entry names, are left from
+/// earlier batches (the vectors only grow, so that nothing is written twice), and never
+/// read.
 #[derive(Debug, Default)]
 pub struct BatchMaps {
     pub(super) map: Vec<u32>,
     pub(super) masks: Vec<u16>,
+    /// Indexed by map entry (part << RUN_SHIFT | slot, that is part · SEALED_RUN +
+    /// slot): one load for the sift, which reads three for every triangle. (Looked up
+    /// through each part's own array, the sphere strips' sift took 5% more instructions
+    /// than with one array.)
+    pub(super) snapped: Vec<[i32; 2]>,
 }
 
 impl BatchMaps {
-    /// Writes `map` and `masks` from entry `at` on.
-    pub(super) fn place(&mut self, at: usize, map: &[u32], masks: &[u16]) {
+    /// Writes `map` and `masks` from entry `at` on, and the snapped positions of the
+    /// part that starts at `at` (the slots its shading wrote, `ShadedRun::written`).
+    pub(super) fn place(&mut self, at: usize, map: &[u32], masks: &[u16], snapped: &[[i32; 2]]) {
         fn put<T: Copy + Default>(to: &mut Vec<T>, at: usize, from: &[T]) {
             let end = at + from.len();
             if to.len() < end {
@@ -148,6 +156,7 @@ impl BatchMaps {
         }
         put(&mut self.map, at, map);
         put(&mut self.masks, at, masks);
+        put(&mut self.snapped, at, snapped);
     }
 }
 
@@ -315,7 +324,8 @@ impl RunJob {
             let held = try_lock(&maps)
                 .or_else(|| (self.process == std::process::id()).then(|| lock(&maps)));
             out.placed = held.map(|mut held| {
-                held.place(part * SEALED_RUN, &out.map, &out.masks);
+                let snapped = out.snapped.get(..out.written).unwrap_or(&[]);
+                held.place(part * SEALED_RUN, &out.map, &out.masks, snapped);
                 generation
             });
             out
@@ -564,22 +574,24 @@ mod tests {
     #[test]
     fn batch_maps_take_each_run_at_its_place_and_only_grow() {
         let mut maps = BatchMaps::default();
-        maps.place(4, &[7, 8], &[1, 2]);
+        maps.place(4, &[7, 8], &[1, 2], &[[3, 4]]);
         assert_eq!(
             (&maps.map[..], &maps.masks[..]),
             (&[0, 0, 0, 0, 7, 8][..], &[0, 0, 0, 0, 1, 2][..])
         );
-        maps.place(0, &[5, 6], &[3, 4]);
+        assert_eq!(maps.snapped, [[0, 0], [0, 0], [0, 0], [0, 0], [3, 4]]);
+        maps.place(0, &[5, 6], &[3, 4], &[[1, 2], [5, 6]]);
         // A shorter batch later leaves the entries past it as they were.
         assert_eq!(maps.map, [5, 6, 0, 0, 7, 8]);
         assert_eq!(maps.masks, [3, 4, 0, 0, 1, 2]);
+        assert_eq!(maps.snapped, [[1, 2], [5, 6], [0, 0], [0, 0], [3, 4]]);
     }
 
     #[test]
     fn maps_taken_are_the_ones_runs_were_placed_in() {
         let mut early = EarlyShading::default();
         let generation = early.maps.current(std::process::id()).generation;
-        lock(&early.maps.current(std::process::id()).maps).place(0, &[9], &[1]);
+        lock(&early.maps.current(std::process::id()).maps).place(0, &[9], &[1], &[]);
         let (taken_generation, taken) = early.take_maps();
         assert_eq!((taken_generation, &taken.map[..]), (generation, &[9][..]));
         early.put_maps(taken);

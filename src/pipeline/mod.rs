@@ -719,7 +719,8 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     let (generation, mut maps) = scratch.early.take_maps();
     for (part, r) in runs.iter().enumerate() {
         if r.placed != Some(generation) {
-            maps.place(part * SEALED_RUN, &r.map, &r.masks);
+            let snapped = r.snapped.get(..r.written).unwrap_or(&[]);
+            maps.place(part * SEALED_RUN, &r.map, &r.masks, snapped);
         }
     }
     let sealed = runs.len() * SEALED_RUN;
@@ -729,27 +730,26 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     let tail_map = &mut scratch.indexed_map;
     tail_map.clear();
     tail_map.extend(scratch.map[..tail].iter().map(|&slot| slot + tag));
-    maps.place(sealed, tail_map, &scratch.masks[..tail]);
+    maps.place(
+        sealed,
+        tail_map,
+        &scratch.masks[..tail],
+        &scratch.snapped[..tail],
+    );
     // Every part a whole run long (the tail's buffer grown to whole runs, at least one),
     // so that a map entry's slot, its low bits, needs no bounds check: `RunVertices::at`
     // is made for every vertex of every triangle on every drawing thread.
     let tail_parts = tail.div_ceil(SEALED_RUN).max(1);
     scratch.shaded.grow(tail_parts * SEALED_RUN);
-    grow_zeroed(&mut scratch.snapped, tail_parts * SEALED_RUN);
-    let snapped: Vec<&[[i32; 2]; SEALED_RUN]> = runs
-        .iter()
-        .filter_map(|r| r.snapped.first_chunk())
-        .chain(scratch.snapped.as_chunks().0.iter().take(tail_parts))
-        .collect();
     let parts: Vec<&[ShadedVertex; SEALED_RUN]> = runs
         .iter()
         .filter_map(|r| r.shaded.first_chunk())
         .chain(scratch.shaded.as_chunks().0.iter().take(tail_parts))
         .collect();
-    if parts.len() != runs.len() + tail_parts || snapped.len() != parts.len() {
+    if parts.len() != runs.len() + tail_parts {
         // (Never: each run's buffers hold a whole run, `RunJob::claim_and_run`.)
         debug_assert!(false, "a run's buffers hold less than a run");
-        drop((parts, snapped));
+        drop(parts);
         scratch.early.put_maps(maps);
         scratch.early.recycle(runs);
         return;
@@ -762,12 +762,12 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
     let (map, masks) = (&maps.map[..batch.len()], &maps.masks[..batch.len()]);
     let vertices = |d: &Draw| RunVertices {
         parts: &parts,
-        snapped: &snapped,
+        snapped: &maps.snapped,
         map: &map[d.start..d.start + d.count],
         masks: &masks[d.start..d.start + d.count],
     };
     rasterize(ds, fb, batch, layout, vertices, &mut scratch.sifted);
-    drop((parts, snapped));
+    drop(parts);
     scratch.early.put_maps(maps);
     scratch.early.recycle(runs);
 }
@@ -1102,8 +1102,8 @@ impl<'a> VertexSource<'a> for Vertices<'a> {
 #[derive(Clone, Copy)]
 struct RunVertices<'a> {
     parts: &'a [&'a [ShadedVertex; SEALED_RUN]],
-    /// Beside each part, its slots' snapped positions.
-    snapped: &'a [&'a [[i32; 2]; SEALED_RUN]],
+    /// The snapped position of each map entry (`early::BatchMaps::snapped`).
+    snapped: &'a [[i32; 2]],
     map: &'a [u32],
     masks: &'a [u16],
 }
@@ -1127,8 +1127,7 @@ impl<'a> VertexSource<'a> for RunVertices<'a> {
 
     #[inline(always)]
     fn snapped(&self, id: u32) -> [i32; 2] {
-        let id = id as usize;
-        self.snapped[id >> early::RUN_SHIFT][id & (SEALED_RUN - 1)]
+        self.snapped[id as usize]
     }
 }
 
