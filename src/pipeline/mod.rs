@@ -1013,20 +1013,52 @@ fn with_shadings<R>(
         return f([&s[0], &s[1]]);
     }
     let make = |front: bool| {
-        let (primary, secondary) = ds.color_slots(front);
-        if let Some((c, cf)) = ds.constant_color {
-            Shading::Flat(c, cf)
-        } else if ds.flat {
+        facing_shading(ds, front).unwrap_or_else(|| {
+            let (primary, secondary) = ds.color_slots(front);
             let cf: [f32; 4] = std::array::from_fn(|k| {
                 provoking.attr[primary + k] + secondary.map_or(0.0, |s| provoking.attr[s + k])
             });
             Shading::Flat(cf.map(fragment::unorm8), cf)
-        } else {
-            Shading::Smooth { primary, secondary }
-        }
+        })
     };
     let s = [make(true), make(false)];
     f([&s[0], &s[1]])
+}
+
+/// One facing's shading (`with_shadings`) where the provoking vertex does not decide
+/// it: smooth, or a constant colour; None for a flat shading of the vertex colours, or
+/// with per-fragment lighting.
+#[inline]
+fn facing_shading(ds: &DrawState, front: bool) -> Option<Shading<'static>> {
+    if ds.phong.is_some() {
+        return None;
+    }
+    let (primary, secondary) = ds.color_slots(front);
+    match ds.constant_color {
+        Some((c, cf)) => Some(Shading::Flat(c, cf)),
+        None => (!ds.flat).then_some(Shading::Smooth { primary, secondary }),
+    }
+}
+
+/// Both shadings (front, back) when they are the same for every primitive of the batch
+/// (`facing_shading`), made once rather than per primitive.
+fn batch_shadings(ds: &DrawState) -> Option<[Shading<'static>; 2]> {
+    Some([facing_shading(ds, true)?, facing_shading(ds, false)?])
+}
+
+/// `with_shadings` with the batch's shadings `same` when they were made
+/// (`batch_shadings`; the provoking vertex is then not looked up).
+#[inline(always)]
+fn with_shadings_of<'v, R>(
+    ds: &DrawState,
+    same: Option<&[Shading; 2]>,
+    provoking: impl FnOnce() -> &'v WinVertex,
+    f: impl FnOnce([&Shading; 2]) -> R,
+) -> R {
+    match same {
+        Some([front, back]) => f([front, back]),
+        None => with_shadings(ds, provoking(), f),
+    }
 }
 
 /// The shaded vertices of one draw, by the draw's own index, through a map with an
@@ -1188,7 +1220,9 @@ fn draw_shaded<'a>(
                         && k[0] | k[1] | k[2] == 0
                         && (m[0] == m[1] || m[1] == m[2] || m[0] == m[2]))
             };
-            // (A triangle by its vertices' map entries.)
+            // (A triangle by its vertices' map entries; the shadings made once when the
+            // same for all.)
+            let shadings = batch_shadings(ds);
             let mut draw = |ids: [u32; 3], provoking: u32, edges, stipple: &mut f32| {
                 let t = [v.at(ids[0]), v.at(ids[1]), v.at(ids[2])];
                 if t[0].clip_mask & t[1].clip_mask & t[2].clip_mask != 0 {
@@ -1215,7 +1249,8 @@ fn draw_shaded<'a>(
                         .and_then(|p| raster::triangle::Covered::new(p, &ds.faces))
                     {
                         let offset = ds.offset[2].as_ref();
-                        with_shadings(ds, &v.at(provoking).win, |sh| {
+                        let provoking = || &v.at(provoking).win;
+                        with_shadings_of(ds, shadings.as_ref(), provoking, |sh| {
                             let t = raster::triangle::PlacedTriangle {
                                 v: [&t[0].win, &t[1].win, &t[2].win],
                                 covered: &covered,

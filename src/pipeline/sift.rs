@@ -17,9 +17,9 @@
 //! stipple need the draw's order, user planes the clipper).
 
 use super::raster::triangle::{
-    self, Covered, Kept, LanePlace, LanePositions, PLACE_LANES, PlacedTriangle,
+    self, Covered, Kept, LanePlace, LanePositions, PLACE_LANES, PlacedTriangle, Shading,
 };
-use super::{Draw, DrawState, VertexSource, draw_polygon, with_shadings};
+use super::{Draw, DrawState, VertexSource, batch_shadings, draw_polygon, with_shadings_of};
 use crate::enums::PrimitiveMode;
 use crate::framebuffer::PixelRect;
 use crate::pipeline::assembly::{self, ALL_EDGES};
@@ -313,6 +313,9 @@ pub(super) fn draw_lists<'a, 'l, V: VertexSource<'a>>(
     lists: impl Iterator<Item = &'l Vec<Survivor>>,
 ) {
     let offset = ds.offset[2].as_ref();
+    // (Made for each triangle, its two shadings were ~30 instructions of each one drawn
+    // of the sphere benchmark's.)
+    let shadings = batch_shadings(ds);
     // The vertices a few survivors ahead are asked for while this one is drawn: the
     // shaded vertices of a large batch are far beyond the caches, and drawing waited on
     // their first loads for about half its time.
@@ -323,25 +326,30 @@ pub(super) fn draw_lists<'a, 'l, V: VertexSource<'a>>(
                 // (The line of each window position: its colour mostly shares it.)
                 super::prefetch_all(next.ids.map(|id| &v.at(id).win));
             }
-            draw_survivor(ds, target, v, s, offset);
+            draw_survivor(ds, target, v, s, (shadings.as_ref(), offset));
         }
     }
 }
 
-/// Draws one survivor of the sift.
+/// Draws one survivor of the sift, with the batch's shadings when they are the same for
+/// every triangle (`super::batch_shadings`), else those of its provoking vertex.
 #[inline(always)]
 fn draw_survivor<'a, V: VertexSource<'a>>(
     ds: &DrawState,
     target: &mut Target,
     v: V,
     s: &Survivor,
-    offset: Option<&crate::pipeline::PolygonOffset>,
+    (shadings, offset): (
+        Option<&[Shading; 2]>,
+        Option<&crate::pipeline::PolygonOffset>,
+    ),
 ) {
     let t = [v.at(s.ids[0]), v.at(s.ids[1]), v.at(s.ids[2])];
+    let provoking = || &v.at(s.provoking).win;
     let Some(kept) = &s.kept else {
         // (A filled triangle: no edge flags or stipple to carry.)
         let mut stipple = 0.0;
-        with_shadings(ds, &v.at(s.provoking).win, |sh| {
+        with_shadings_of(ds, shadings, provoking, |sh| {
             draw_polygon(ds, target, t, ALL_EDGES, sh, &mut stipple)
         });
         return;
@@ -350,13 +358,8 @@ fn draw_survivor<'a, V: VertexSource<'a>>(
     // vertices: their window positions and colours then lie in one or two cache
     // lines of each vertex, where `fixed` lies in another. Kept triangles have no
     // NOT_SNAPPED vertex.)
-    let f = [
-        v.snapped(s.ids[0]),
-        v.snapped(s.ids[1]),
-        v.snapped(s.ids[2]),
-    ];
-    let covered = Covered::from_kept(kept, f);
-    with_shadings(ds, &v.at(s.provoking).win, |sh| {
+    let covered = Covered::from_kept(kept, || s.ids.map(|id| v.snapped(id)));
+    with_shadings_of(ds, shadings, provoking, |sh| {
         let t = PlacedTriangle {
             v: [&t[0].win, &t[1].win, &t[2].win],
             covered: &covered,

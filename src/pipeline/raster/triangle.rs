@@ -459,27 +459,30 @@ impl Covered {
         }
     }
 
-    /// The coverage `kept` came from, of the triangle snapped to `f` (in the order it
-    /// was placed in).
+    /// The coverage `kept` came from, of the triangle snapped to `f()` (in the order it
+    /// was placed in; asked for only where the coverage has edges).
     #[inline(always)]
-    pub fn from_kept(k: &Kept, f: [[i32; 2]; 3]) -> Covered {
-        let mut x = [f[0][0] as i64, f[1][0] as i64, f[2][0] as i64];
-        let mut y = [f[0][1] as i64, f[1][1] as i64, f[2][1] as i64];
-        if k.swap {
-            x.swap(0, 1);
-            y.swap(0, 1);
-        }
+    pub fn from_kept(k: &Kept, f: impl FnOnce() -> [[i32; 2]; 3]) -> Covered {
         let [x0, x1, y0, y1] = k.bounds.map(i64::from);
         // A small box's mask is its coverage: its spans never read the edges (nor does
         // the drawing, which walks the mask), so they are not set up (a sphere's tiny
-        // triangles spent ~35 instructions each on them).
+        // triangles spent ~35 instructions each on them, and ~15 on their positions).
         let edges = match k.mask {
             Some(_) => [Edge::NONE; 3],
-            None => [
-                Edge::new(x[0], y[0], x[1], y[1]),
-                Edge::new(x[1], y[1], x[2], y[2]),
-                Edge::new(x[2], y[2], x[0], y[0]),
-            ],
+            None => {
+                let f = f();
+                let mut x = [f[0][0] as i64, f[1][0] as i64, f[2][0] as i64];
+                let mut y = [f[0][1] as i64, f[1][1] as i64, f[2][1] as i64];
+                if k.swap {
+                    x.swap(0, 1);
+                    y.swap(0, 1);
+                }
+                [
+                    Edge::new(x[0], y[0], x[1], y[1]),
+                    Edge::new(x[1], y[1], x[2], y[2]),
+                    Edge::new(x[2], y[2], x[0], y[0]),
+                ]
+            }
         };
         let spans = Spans::from_parts(edges, (x0, x1, y0, y1), k.mask);
         Covered {
