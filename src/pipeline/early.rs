@@ -211,6 +211,8 @@ struct RunInput {
     part: usize,
     /// No material changed in the batch up to the run's end.
     plain: bool,
+    /// Every vertex of the batch so far has the same colour (`ShadeRun::one_color`).
+    one_color: bool,
     vertices: Arc<Vec<BatchVertex>>,
     /// The batch index of the run's first vertex.
     first: usize,
@@ -278,6 +280,7 @@ impl RunJob {
             batch,
             part,
             plain,
+            one_color,
             vertices,
             first,
             materials_at_start,
@@ -303,6 +306,7 @@ impl RunJob {
                     changes: &changes,
                     distinct: false,
                     keep_cache: plain && *last == Some(batch),
+                    one_color,
                 };
                 *last = plain.then_some(batch);
                 let (shaded, map, masks) = (&mut out.shaded, &mut out.map, &mut out.masks);
@@ -447,6 +451,7 @@ impl EarlyShading {
             batch: number,
             part: self.jobs.len(),
             plain: changes.is_empty(),
+            one_color: !batch.color_varying(),
             vertices,
             first,
             materials_at_start: self.materials.or(at_start.copied()),

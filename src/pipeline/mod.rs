@@ -795,6 +795,7 @@ fn shade_run_here(
         changes,
         distinct: false,
         keep_cache: false,
+        one_color: !batch.color_varying(),
     };
     if scratch.caches.is_empty() {
         scratch.caches.push(Default::default());
@@ -872,6 +873,7 @@ fn shade_parallel(
         changes,
         distinct: batch.elements().is_some(),
         keep_cache: false,
+        one_color: !batch.color_varying(),
     };
     // Each chunk of the batch is shaded into the same range of `shaded`, its distinct
     // vertices from the range's start on; `written` holds those runs.

@@ -375,6 +375,9 @@ pub struct ShadeRun<'a> {
     /// same materials (by an earlier call for another run), whose `map` entries stay
     /// valid (they name slots by `base` + slot).
     pub keep_cache: bool,
+    /// Every vertex has the same colour (`Batch::color_varying` was false when the run
+    /// was handed out): the cache's keys then leave the colour out.
+    pub one_color: bool,
 }
 
 /// Transforms and shades the vertices of a run, one for each slot of `map`: each
@@ -479,7 +482,7 @@ fn shade_run_with<F: FusedMulAdd>(
     let Some(lit) = &ds.lighting else {
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
-        cache.start(run.distinct, run.keep_cache, vertices.len());
+        cache.start(run.distinct, run.keep_cache, vertices.len(), !run.one_color);
         let mut hits = 0;
         let mut offset = 0;
         while offset < vertices.len() {
@@ -494,7 +497,7 @@ fn shade_run_with<F: FusedMulAdd>(
                 continue;
             }
             let v = &vertices[offset];
-            let key = VertexCache::key(v);
+            let key = cache.key(v);
             let clip = transform_point(&ds.mvp, v.position);
             let mut attr = [0.0; MAX_ATTRS];
             put(&mut attr, slots::FRONT, v.color.as_dvec4());
@@ -542,7 +545,11 @@ fn shade_run_with<F: FusedMulAdd>(
     let mut group = LitGroup::default();
     // The eye-space position (a second matrix transform) only where something reads it.
     let needs_eye = lit.setup.uses_eye() || ds.fog || ds.phong.is_some();
-    cache.start(run.distinct, run.keep_cache, vertices.len());
+    // The colour changes the shading only through glColorMaterial or per-fragment
+    // lighting (which reads it): else the keys leave it out, as they do where every
+    // vertex has the same one.
+    let colors = !run.one_color && (lit.color_material.is_some() || ds.phong.is_some());
+    cache.start(run.distinct, run.keep_cache, vertices.len(), colors);
     let mut hits = 0;
     let mut offset = 0;
     while offset < vertices.len() {
@@ -577,7 +584,7 @@ fn shade_run_with<F: FusedMulAdd>(
             continue;
         }
         let v = &vertices[offset];
-        let key = VertexCache::key(v);
+        let key = cache.key(v);
         let clip = transform_point(&ds.mvp, v.position);
         let eye = if needs_eye {
             lit.eye_position(v.position)
@@ -781,12 +788,17 @@ pub struct VertexCache {
     used: usize,
     /// 64 − log2(used): the hash's top bits pick the entry.
     shift: u32,
+    /// Whether the keys hold the colour (`key`): where it changes no result, they hold
+    /// zero words in its place, and the lookups compare four words, not six (the API
+    /// scenes' hits took ~47 instructions each with six).
+    colors: bool,
     /// The stamp of this run's entries; an entry with another one is empty.
     stamp: u16,
 }
 
 /// A vertex's bits: position, colour and normal, two words in each u64 (read straight
-/// from the vertex, and compared without a call to memcmp).
+/// from the vertex, and compared without a call to memcmp); words 2 and 3, the colour's,
+/// are zero in a cache that leaves it out (`VertexCache::colors`).
 type Key = [u64; 6];
 
 /// (A cache line each: at 56 bytes an entry could straddle two lines, and with AVX-512
@@ -820,8 +832,8 @@ impl VertexCache {
     /// teapot program ~110 more page faults, 0.3 ms, and the lecture scene shaded only
     /// 1.5% fewer vertices with it); none for an indexed draw, whose distinct elements
     /// were found before (`Batch::push_indexed`). With `keep`, a table of the same size
-    /// keeps its entries.
-    fn start(&mut self, distinct: bool, keep: bool, len: usize) {
+    /// whose keys hold the colour or not as `colors` says keeps its entries.
+    fn start(&mut self, distinct: bool, keep: bool, len: usize, colors: bool) {
         if distinct {
             self.used = 0;
             return;
@@ -830,9 +842,10 @@ impl VertexCache {
             .next_power_of_two()
             .trailing_zeros()
             .clamp(4, Self::MAX_BITS);
-        if keep && self.used == 1 << bits {
+        if keep && self.used == 1 << bits && self.colors == colors {
             return;
         }
+        self.colors = colors;
         self.used = 1 << bits;
         self.shift = 64 - bits;
         if self.entries.len() < self.used {
@@ -851,15 +864,31 @@ impl VertexCache {
         }
     }
 
+    /// The key of `v` in this cache (with or without its colour, `colors`).
     #[inline(always)]
-    fn key(v: &BatchVertex) -> Key {
+    fn key(&self, v: &BatchVertex) -> Key {
+        if self.colors {
+            Self::key_with::<true>(v)
+        } else {
+            Self::key_with::<false>(v)
+        }
+    }
+
+    /// The key of `v`, with its colour if `COLORS`.
+    #[inline(always)]
+    fn key_with<const COLORS: bool>(v: &BatchVertex) -> Key {
         let pair = |a: f32, b: f32| u64::from(a.to_bits()) | (u64::from(b.to_bits()) << 32);
         let (p, c, n) = (&v.position, &v.color, &v.normal);
+        let (c0, c1) = if COLORS {
+            (pair(c.x, c.y), pair(c.z, c.w))
+        } else {
+            (0, 0)
+        };
         [
             pair(p.x, p.y),
             pair(p.z, p.w),
-            pair(c.x, c.y),
-            pair(c.z, c.w),
+            c0,
+            c1,
             pair(n.x, n.y),
             u64::from(n.z.to_bits()),
         ]
@@ -901,7 +930,7 @@ impl VertexCache {
             return;
         }
         for v in next.iter().take(Self::BLOCK) {
-            if let Some(e) = self.slot(&Self::key(v)).and_then(|s| self.entries.get(s)) {
+            if let Some(e) = self.slot(&self.key(v)).and_then(|s| self.entries.get(s)) {
                 super::prefetch(&e.key[0]);
             }
         }
@@ -923,7 +952,12 @@ impl VertexCache {
         let end = limit
             .min(vertices.len())
             .min(at - at % Self::BLOCK + Self::BLOCK);
-        let found = self.take_hits(&vertices[at..end], &mut map[at..end], &mut masks[at..end]);
+        let (vertices, map, masks) = (&vertices[at..end], &mut map[at..end], &mut masks[at..end]);
+        let found = if self.colors {
+            self.take_hits::<true>(vertices, map, masks)
+        } else {
+            self.take_hits::<false>(vertices, map, masks)
+        };
         (found, end)
     }
 
@@ -931,14 +965,20 @@ impl VertexCache {
     /// holds, up to the first it does not (or all); returns how many it wrote. (Its own
     /// loop: within the shading loop, whose misses take many registers, a hit took ~68
     /// instructions, with its pointers reloaded from the stack.)
+    /// (`COLORS`: as `colors`, a loop for each.)
     #[inline(always)]
-    fn take_hits(&self, vertices: &[BatchVertex], map: &mut [u32], masks: &mut [u16]) -> usize {
+    fn take_hits<const COLORS: bool>(
+        &self,
+        vertices: &[BatchVertex],
+        map: &mut [u32],
+        masks: &mut [u16],
+    ) -> usize {
         if self.used == 0 {
             return 0;
         }
         let outputs = map.iter_mut().zip(masks.iter_mut());
         for (found, (v, (m, k))) in vertices.iter().zip(outputs).enumerate() {
-            let Some(e) = self.find(&Self::key(v)) else {
+            let Some(e) = self.find::<COLORS>(&Self::key_with::<COLORS>(v)) else {
                 return found;
             };
             *m = e.at;
@@ -952,19 +992,23 @@ impl VertexCache {
     /// in `take_hits`).
     #[cfg(test)]
     fn get(&self, key: &Key) -> Option<(usize, u16)> {
-        self.find(key).map(|e| (e.at as usize, e.mask))
+        self.find::<true>(key).map(|e| (e.at as usize, e.mask))
     }
 
-    /// The entry of this key, if the cache holds it.
+    /// The entry of this key, if the cache holds it; without `COLORS`, the colour words
+    /// are not compared (zero in every key of a cache that leaves the colour out).
     #[inline(always)]
-    fn find(&self, key: &Key) -> Option<&Entry> {
+    fn find<const COLORS: bool>(&self, key: &Key) -> Option<&Entry> {
         let e = self.entries.get(self.slot(key)?)?;
         // Word by word, each compare a branch (as a fold of the differences without one,
         // it was vectorized: with AVX-512 into one masked load of the key, which waits
         // for the stores of an entry written just before to retire rather than taking
         // their values, and the API scenes, every vertex a hit on the one three before,
         // took 1.3x the time).
-        let same = e.key.iter().zip(key).all(|(a, b)| a == b);
+        let words = e.key.iter().zip(key).enumerate();
+        let same = words
+            .filter(|(i, _)| COLORS || !matches!(i, 2 | 3))
+            .all(|(_, (a, b))| a == b);
         (e.stamp == self.stamp && same).then_some(e)
     }
 
@@ -1235,9 +1279,12 @@ mod tests {
             color: Vec4::ONE,
             normal: glam::Vec3A::Z,
         };
-        let (a, b) = (VertexCache::key(&v(1.0)), VertexCache::key(&v(-1.0)));
+        let (a, b) = (
+            VertexCache::key_with::<true>(&v(1.0)),
+            VertexCache::key_with::<true>(&v(-1.0)),
+        );
         let mut cache = VertexCache::default();
-        cache.start(false, false, 100);
+        cache.start(false, false, 100, true);
         assert_eq!(cache.get(&a), None);
         cache.put(a, 7, 0b10);
         assert_eq!(cache.get(&a), Some((7, 0b10)));
@@ -1247,7 +1294,7 @@ mod tests {
         cache.clear();
         assert_eq!(cache.get(&a), None);
         cache.put(a, 8, 0);
-        cache.start(false, false, 5000);
+        cache.start(false, false, 5000, true);
         assert_eq!(cache.get(&a), None);
         cache.put(b, 9, 0);
         cache.stamp = u16::MAX;
@@ -1256,7 +1303,10 @@ mod tests {
         cache.clear();
         assert_eq!((cache.stamp, cache.get(&b)), (1, None));
         // -0.0 and 0.0 are different vertices to the cache (it compares bits).
-        let (z, nz) = (VertexCache::key(&v(0.0)), VertexCache::key(&v(-0.0)));
+        let (z, nz) = (
+            VertexCache::key_with::<true>(&v(0.0)),
+            VertexCache::key_with::<true>(&v(-0.0)),
+        );
         cache.put(z, 1, 0);
         assert_eq!(cache.get(&nz), None);
     }
@@ -1324,6 +1374,63 @@ mod tests {
         );
     }
 
+    /// The cache's keys leave the colour out only where it changes no result: lit
+    /// without glColorMaterial, or with every vertex of one colour. Vertices that differ
+    /// only in colour, each sent twice, shaded through the cache and each in its own
+    /// slot (cache off), must agree everywhere; where the colour counts each is shaded
+    /// once per colour, where it does not once per position.
+    #[test]
+    fn keys_leave_the_colour_out_only_where_it_changes_nothing() {
+        use crate::state::State;
+        let fb = crate::framebuffer::Framebuffer::new(32, 32, 24).unwrap();
+        let colour = |k: usize| Vec4::new(0.1 * k as f32, 0.9 - 0.1 * k as f32, 0.5, 1.0);
+        // 40 positions, each with colours 0..4 (or one), each vertex sent twice in a row
+        // (so that what the cache finds never depends on what its table overwrote).
+        let vertex = |i: usize, colours: bool| BatchVertex {
+            position: Vec4::new(0.04 * (i / 4) as f32 - 0.8, 0.1, 0.3, 1.0),
+            color: colour(if colours { i % 4 } else { 2 }),
+            normal: glam::Vec3A::new(0.2, 0.3, 0.9).normalize(),
+        };
+        // (Lighting, glColorMaterial, colours per vertex, one_color, positions shaded
+        // once each rather than once per colour.)
+        let cases = [
+            (false, false, true, false, false),
+            (false, false, false, true, true),
+            (true, false, true, false, true),
+            (true, true, true, false, false),
+            (true, true, false, true, true),
+        ];
+        for (case, &(lit, cm, colours, one_color, by_position)) in cases.iter().enumerate() {
+            let mut state = State::default();
+            state.transform.viewport.width = 32;
+            state.transform.viewport.height = 32;
+            let l = &mut state.lighting;
+            l.enabled = lit;
+            l.light_enabled[0] = true;
+            l.color_material_enabled = cm;
+            let ds = DrawState::new(&state, &fb);
+            let vertices: Vec<BatchVertex> = (0..320).map(|i| vertex(i / 2, colours)).collect();
+            let run = |distinct: bool| ShadeRun {
+                vertices: &vertices,
+                first: 0,
+                base: 0,
+                materials_at_start: None,
+                changes: &[],
+                distinct,
+                keep_cache: false,
+                one_color,
+            };
+            let (cached, _, map, _) = shade_portable(&ds, &run(false));
+            let (single, ..) = shade_portable(&ds, &run(true));
+            for (i, &at) in map.iter().enumerate() {
+                let got = vertex_bits(&cached[at as usize]);
+                assert!(got == vertex_bits(&single[i]), "case {case}, vertex {i}");
+            }
+            let want = if by_position { 40 } else { 160 };
+            assert_eq!(cached.len(), want, "case {case}: vertices shaded");
+        }
+    }
+
     #[test]
     fn take_hits_stops_at_the_first_vertex_not_cached() {
         let v = |x: f32| BatchVertex {
@@ -1332,19 +1439,25 @@ mod tests {
             normal: glam::Vec3A::Z,
         };
         let mut cache = VertexCache::default();
-        cache.start(false, false, 100);
-        cache.put(VertexCache::key(&v(1.0)), 7, 0b10);
-        cache.put(VertexCache::key(&v(2.0)), 8, 0b01);
+        cache.start(false, false, 100, true);
+        cache.put(VertexCache::key_with::<true>(&v(1.0)), 7, 0b10);
+        cache.put(VertexCache::key_with::<true>(&v(2.0)), 8, 0b01);
         let vertices = [v(1.0), v(2.0), v(1.0), v(3.0), v(2.0)];
         let (mut map, mut masks) = ([0; 5], [0; 5]);
-        assert_eq!(cache.take_hits(&vertices, &mut map, &mut masks), 3);
+        assert_eq!(cache.take_hits::<true>(&vertices, &mut map, &mut masks), 3);
         assert_eq!((map, masks), ([7, 8, 7, 0, 0], [0b10, 0b01, 0b10, 0, 0]));
         // All found: all written; none at the start: none.
-        assert_eq!(cache.take_hits(&vertices[..3], &mut map, &mut masks), 3);
-        assert_eq!(cache.take_hits(&vertices[3..], &mut map, &mut masks), 0);
+        assert_eq!(
+            cache.take_hits::<true>(&vertices[..3], &mut map, &mut masks),
+            3
+        );
+        assert_eq!(
+            cache.take_hits::<true>(&vertices[3..], &mut map, &mut masks),
+            0
+        );
         // With the cache off (an indexed draw's distinct vertices), nothing is found.
-        cache.start(true, false, 100);
-        assert_eq!(cache.take_hits(&vertices, &mut map, &mut masks), 0);
+        cache.start(true, false, 100, true);
+        assert_eq!(cache.take_hits::<true>(&vertices, &mut map, &mut masks), 0);
     }
 
     /// The lit groups (`LitGroup`, taken with a batch's material terms) shade each vertex
@@ -1432,6 +1545,7 @@ mod tests {
                     changes: &[],
                     distinct: true,
                     keep_cache: false,
+                    one_color: false,
                 };
                 let (out, snapped, _, masks) = shade_portable(&ds, &run);
                 assert_eq!(out.len(), vertices.len());
@@ -1575,6 +1689,7 @@ mod tests {
                 changes: &changes,
                 distinct,
                 keep_cache: false,
+                one_color: false,
             };
             let run = run_with(false);
             let shade = |kernel: Option<ShadeRunFn>| {
