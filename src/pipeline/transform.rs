@@ -797,8 +797,11 @@ pub struct VertexCache {
 }
 
 /// A vertex's bits: position, colour and normal, two words in each u64 (read straight
-/// from the vertex, and compared without a call to memcmp); words 2 and 3, the colour's,
-/// are zero in a cache that leaves it out (`VertexCache::colors`).
+/// from the vertex, and compared without a call to memcmp), with the cache's stamp in
+/// the high half of the last word, beside the normal's z (so that an entry of an earlier
+/// run, or an empty one, fails the key's compare: no compare of its own, three
+/// instructions a hit); words 2 and 3, the colour's, are zero in a cache that leaves it
+/// out (`VertexCache::colors`).
 type Key = [u64; 6];
 
 /// (A cache line each: at 56 bytes an entry could straddle two lines, and with AVX-512
@@ -814,8 +817,6 @@ struct Entry {
     at: u32,
     /// What `masks` holds for it (its clip mask against the view volume).
     mask: u16,
-    /// (16 bits: with `mask`, 56 bytes of the entry's 64 are used.)
-    stamp: u16,
 }
 
 impl VertexCache {
@@ -859,24 +860,27 @@ impl VertexCache {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             // Once in 2^16 runs: stamp 0 is the one no live entry may carry.
-            self.entries.iter_mut().for_each(|e| e.stamp = 0);
+            self.entries
+                .iter_mut()
+                .for_each(|e| e.key[5] &= u64::from(u32::MAX));
             self.stamp = 1;
         }
     }
 
-    /// The key of `v` in this cache (with or without its colour, `colors`).
+    /// The key of `v` in this cache (with or without its colour, `colors`, and with its
+    /// stamp).
     #[inline(always)]
     fn key(&self, v: &BatchVertex) -> Key {
         if self.colors {
-            Self::key_with::<true>(v)
+            self.key_with::<true>(v)
         } else {
-            Self::key_with::<false>(v)
+            self.key_with::<false>(v)
         }
     }
 
     /// The key of `v`, with its colour if `COLORS`.
     #[inline(always)]
-    fn key_with<const COLORS: bool>(v: &BatchVertex) -> Key {
+    fn key_with<const COLORS: bool>(&self, v: &BatchVertex) -> Key {
         let pair = |a: f32, b: f32| u64::from(a.to_bits()) | (u64::from(b.to_bits()) << 32);
         let (p, c, n) = (&v.position, &v.color, &v.normal);
         let (c0, c1) = if COLORS {
@@ -890,7 +894,7 @@ impl VertexCache {
             c0,
             c1,
             pair(n.x, n.y),
-            u64::from(n.z.to_bits()),
+            pair(n.z, f32::from_bits(self.stamp.into())),
         ]
     }
 
@@ -978,7 +982,7 @@ impl VertexCache {
         }
         let outputs = map.iter_mut().zip(masks.iter_mut());
         for (found, (v, (m, k))) in vertices.iter().zip(outputs).enumerate() {
-            let Some(e) = self.find::<COLORS>(&Self::key_with::<COLORS>(v)) else {
+            let Some(e) = self.find::<COLORS>(&self.key_with::<COLORS>(v)) else {
                 return found;
             };
             *m = e.at;
@@ -1009,23 +1013,17 @@ impl VertexCache {
         let same = words
             .filter(|(i, _)| COLORS || !matches!(i, 2 | 3))
             .all(|(_, (a, b))| a == b);
-        (e.stamp == self.stamp && same).then_some(e)
+        same.then_some(e)
     }
 
     #[inline(always)]
     fn put(&mut self, key: Key, at: usize, mask: u16) {
-        let stamp = self.stamp;
         // An index that does not fit (never: runs are far shorter) is simply not cached;
         // nor is anything when the cache is off.
         if let (Ok(at), Some(slot)) = (u32::try_from(at), self.slot(&key))
             && let Some(e) = self.entries.get_mut(slot)
         {
-            *e = Entry {
-                key,
-                at,
-                mask,
-                stamp,
-            };
+            *e = Entry { key, at, mask };
         }
     }
 }
@@ -1279,36 +1277,38 @@ mod tests {
             color: Vec4::ONE,
             normal: glam::Vec3A::Z,
         };
-        let (a, b) = (
-            VertexCache::key_with::<true>(&v(1.0)),
-            VertexCache::key_with::<true>(&v(-1.0)),
-        );
+        let (a, b) = (v(1.0), v(-1.0));
         let mut cache = VertexCache::default();
+        // Looked up and put with their keys as the cache makes them now.
+        let get = |c: &VertexCache, v: &BatchVertex| c.get(&c.key(v));
+        let put = |c: &mut VertexCache, v: &BatchVertex, at| c.put(c.key(v), at, 0b10);
         cache.start(false, false, 100, true);
-        assert_eq!(cache.get(&a), None);
-        cache.put(a, 7, 0b10);
-        assert_eq!(cache.get(&a), Some((7, 0b10)));
-        assert_eq!(cache.get(&b), None);
+        assert_eq!(get(&cache, &a), None);
+        put(&mut cache, &a, 7);
+        assert_eq!(get(&cache, &a), Some((7, 0b10)));
+        assert_eq!(get(&cache, &b), None);
         // A material change, a new run (of another size), and the stamp's wrap each
         // forget what was kept.
         cache.clear();
-        assert_eq!(cache.get(&a), None);
-        cache.put(a, 8, 0);
+        assert_eq!(get(&cache, &a), None);
+        put(&mut cache, &a, 8);
         cache.start(false, false, 5000, true);
-        assert_eq!(cache.get(&a), None);
-        cache.put(b, 9, 0);
+        assert_eq!(get(&cache, &a), None);
         cache.stamp = u16::MAX;
-        cache.entries.iter_mut().for_each(|e| e.stamp = u16::MAX);
-        assert_eq!(cache.get(&b), Some((9, 0)));
+        put(&mut cache, &b, 9);
+        assert_eq!(get(&cache, &b), Some((9, 0b10)));
         cache.clear();
-        assert_eq!((cache.stamp, cache.get(&b)), (1, None));
+        assert_eq!((cache.stamp, get(&cache, &b)), (1, None));
+        // (Stamp 1 again, after the wrap: an entry put under it before is not found.)
+        put(&mut cache, &a, 3);
+        for _ in 0..u16::MAX {
+            cache.clear();
+        }
+        assert_eq!((cache.stamp, get(&cache, &a)), (1, None));
         // -0.0 and 0.0 are different vertices to the cache (it compares bits).
-        let (z, nz) = (
-            VertexCache::key_with::<true>(&v(0.0)),
-            VertexCache::key_with::<true>(&v(-0.0)),
-        );
-        cache.put(z, 1, 0);
-        assert_eq!(cache.get(&nz), None);
+        put(&mut cache, &v(0.0), 1);
+        assert_eq!(get(&cache, &v(-0.0)), None);
+        assert_eq!(get(&cache, &v(0.0)), Some((1, 0b10)));
     }
 
     /// A vertex sent again after a glMaterial call between glBegin and glEnd is lit
@@ -1440,8 +1440,8 @@ mod tests {
         };
         let mut cache = VertexCache::default();
         cache.start(false, false, 100, true);
-        cache.put(VertexCache::key_with::<true>(&v(1.0)), 7, 0b10);
-        cache.put(VertexCache::key_with::<true>(&v(2.0)), 8, 0b01);
+        cache.put(cache.key(&v(1.0)), 7, 0b10);
+        cache.put(cache.key(&v(2.0)), 8, 0b01);
         let vertices = [v(1.0), v(2.0), v(1.0), v(3.0), v(2.0)];
         let (mut map, mut masks) = ([0; 5], [0; 5]);
         assert_eq!(cache.take_hits::<true>(&vertices, &mut map, &mut masks), 3);
