@@ -73,6 +73,8 @@ fn a_thread_without_a_context_draws_nothing_even_on_a_reused_thread_pointer() {
             clear_to([0.0, 1.0, 0.0, 1.0]);
             glBegin(GL_POINTS);
             glVertex2f(0.0, 0.0);
+            glNormal3f(0.0, 0.0, 1.0);
+            glVertex3f(0.5, 0.5, 0.0);
             glEnd();
             glFinish();
             (tp, glGetError())
@@ -102,10 +104,23 @@ fn a_thread_without_a_context_draws_nothing_even_on_a_reused_thread_pointer() {
     clear_to([0.0, 0.0, 1.0, 1.0]);
     assert!(all_pixels(&b_buf, [0, 0, 255, 255]));
     assert!(all_pixels(&a_buf, RED));
+    // glVertex3f and glNormal3f take their common case through the owner's slot only:
+    // from this thread, which does not own it, they take the general case, and draw.
+    glColor3f(1.0, 1.0, 0.0);
+    glBegin(GL_TRIANGLES);
+    glNormal3f(0.0, 0.0, 1.0);
+    glVertex3f(-1.0, -1.0, 0.0);
+    glVertex3f(3.0, -1.0, 0.0);
+    glVertex3f(-1.0, 3.0, 0.0);
+    glEnd();
+    glFinish();
+    const YELLOW: [u8; 4] = [255, 255, 0, 255];
+    assert!(all_pixels(&b_buf, YELLOW), "{b_buf:?}");
+    assert!(all_pixels(&a_buf, RED));
     // SAFETY: releasing takes no pointers.
     unsafe { OSMesaMakeCurrent(ptr::null_mut(), ptr::null_mut(), 0, 0, 0) };
     clear_to([0.0, 1.0, 0.0, 1.0]);
-    assert!(all_pixels(&b_buf, [0, 0, 255, 255]));
+    assert!(all_pixels(&b_buf, YELLOW));
     OSMesaDestroyContext(b);
     assert_eq!(litgl::ffi::caught_panics(), 0);
 }

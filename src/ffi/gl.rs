@@ -149,9 +149,12 @@ pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
     vertex3f_general(x, y, z)
 }
 
+/// glVertex3f's general case, with the panic boundary. (The C calling convention, as
+/// glVertex3f's own, so that glVertex3f jumps here: through a call, with the Rust one,
+/// it kept a stack frame for it on every call.)
 #[cold]
 #[inline(never)]
-fn vertex3f_general(x: GLfloat, y: GLfloat, z: GLfloat) {
+extern "C" fn vertex3f_general(x: GLfloat, y: GLfloat, z: GLfloat) {
     with_current("glVertex3f", |c| c.vertex(x, y, z, 1.0))
 }
 
@@ -324,9 +327,10 @@ pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
     normal3f_general(nx, ny, nz)
 }
 
+/// glNormal3f's general case (the C calling convention: see `vertex3f_general`).
 #[cold]
 #[inline(never)]
-fn normal3f_general(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
+extern "C" fn normal3f_general(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
     with_current("glNormal3f", |c| c.normal(nx, ny, nz))
 }
 

@@ -411,10 +411,18 @@ pub(crate) fn with_current<R: Default>(what: &str, f: impl FnOnce(&mut Context) 
 }
 
 /// The current context, for an entry point's common case that cannot panic (the
-/// general case goes through `with_current`); None without one.
+/// general case goes through `with_current`): through the owner's slot (`fast`) only,
+/// None without a context or on a thread that does not own the slot, where the general
+/// case finds it in thread-local storage. (With that lookup inlined beside it, the
+/// common case of glVertex3f made a stack frame on every call, and its general case
+/// was a call rather than a jump.)
 #[inline(always)]
 pub(crate) fn current_core<'a>() -> Option<&'a mut Context> {
-    let p = current_ptr();
+    let tp = fast::thread_pointer()?;
+    if fast::OWNER.load(Ordering::Relaxed) != tp {
+        return None;
+    }
+    let p = fast::CONTEXT.load(Ordering::Relaxed);
     // SAFETY: as in `with_current`: a non-null current pointer refers to a live context,
     // current on this thread only, and the caller holds the borrow only for the call.
     (!p.is_null()).then(|| unsafe { &mut (*p).core })
