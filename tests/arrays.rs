@@ -146,27 +146,36 @@ fn array_draws_leave_the_current_colour_and_normal() {
 /// whichever way it reads them (`DistinctElements::find`): the range of indices from 0
 /// (the positions are the indices), a range from further on, indices spread wider than
 /// the draw (a table of first uses), each with and without a colour array, and
-/// compiled into a display list with GL_COMPILE and GL_COMPILE_AND_EXECUTE.
+/// compiled into a display list with GL_COMPILE and GL_COMPILE_AND_EXECUTE; of a small
+/// grid, and of one large enough that its elements are read and marked in parts on the
+/// drawing threads (`pipeline::parallel_part`).
 #[test]
 fn indexed_draws_draw_their_elements_written_out() {
     let mut c = Current::new(48, 48);
-    // A lit 9 x 9 grid of vertices with normals and colours, drawn as triangles.
+    for side in [9u32, 65] {
+        indexed_draws_of_a_grid(&mut c, side);
+    }
+}
+
+fn indexed_draws_of_a_grid(c: &mut Current, side: u32) {
+    // A lit side x side grid of vertices with normals and colours, drawn as triangles.
     let (mut pos, mut nrm, mut col) = (Vec::new(), Vec::new(), Vec::new());
-    for y in 0..9 {
-        for x in 0..9 {
-            let (fx, fy) = (x as f32 / 4.0 - 1.0, y as f32 / 4.0 - 1.0);
+    let last = (side - 1) as f32;
+    for y in 0..side {
+        for x in 0..side {
+            let (fx, fy) = (x as f32 / last * 2.0 - 1.0, y as f32 / last * 2.0 - 1.0);
             pos.extend([fx * 0.9, fy * 0.9, 0.3 * (fx * 2.0).sin() * fy]);
             nrm.extend([-0.5 * fx, 0.4 * fy, 1.0]);
-            col.extend([(x as f32) / 8.0, (y as f32) / 8.0, 0.5, 1.0]);
+            col.extend([x as f32 / last, y as f32 / last, 0.5, 1.0]);
         }
     }
     // The quads of rows `rows` of the grid, every `step`th in each direction.
     let quads = |rows: std::ops::Range<u32>, step: usize| {
         let mut idx = Vec::new();
         for y in rows.step_by(step) {
-            for x in (0..8).step_by(step) {
-                let a = y * 9 + x;
-                idx.extend([a, a + 9, a + 10, a, a + 10, a + 1]);
+            for x in (0..side - 1).step_by(step) {
+                let a = y * side + x;
+                idx.extend([a, a + side, a + side + 1, a, a + side + 1, a + 1]);
             }
         }
         idx
@@ -229,10 +238,15 @@ fn indexed_draws_draw_their_elements_written_out() {
         c.buf.clone()
     };
     // The range from 0, a range from further on (the grid's upper rows), and every
-    // fourth quad each way, whose indices span more than the draw's 24.
-    for idx in [quads(0..8, 1), quads(3..8, 1), quads(0..8, 4)] {
+    // fourth quad each way, whose indices span more than the draw.
+    let rows = 0..side - 1;
+    for idx in [
+        quads(rows.clone(), 1),
+        quads(3..side - 1, 1),
+        quads(rows, 4),
+    ] {
         for colors in [false, true] {
-            let written = draw(&mut c, &idx, colors, 0);
+            let written = draw(c, &idx, colors, 0);
             let lit = written
                 .chunks_exact(4)
                 .filter(|p| p[..3] != [0, 0, 0])
@@ -240,8 +254,8 @@ fn indexed_draws_draw_their_elements_written_out() {
             assert!(lit > 60, "{lit} pixels drawn");
             for how in 1..4 {
                 assert!(
-                    draw(&mut c, &idx, colors, how) == written,
-                    "indices from {}, colours {colors}, way {how}",
+                    draw(c, &idx, colors, how) == written,
+                    "side {side}, indices from {}, colours {colors}, way {how}",
                     idx[0]
                 );
             }

@@ -42,7 +42,7 @@ pub struct DistinctElements {
     /// The table over the index range.
     slot: Vec<u32>,
     /// Which elements of the range are named (1) and which not (0).
-    named: Vec<u8>,
+    named: Vec<std::sync::atomic::AtomicU8>,
     /// The draw's indices as read (the ffi layer's buffer, kept with the others).
     pub indices: Vec<u32>,
 }
@@ -119,16 +119,31 @@ impl DistinctElements {
 /// holds the marks, a buffer kept between draws). Elements between two named ones
 /// need not lie in the caller's memory (a stride can step over pages that are not
 /// mapped), so the range is read only when none is left out.
-fn every_element_named(named: &mut Vec<u8>, indices: &[u32], min: u32, max: u32) -> bool {
+///
+/// A large draw's indices are marked in parts on the drawing threads (on the calling
+/// thread alone, the sphere benchmark's 1.2M took ~4% of its frame, the pool idle):
+/// the marks are atomic bytes, each only ever set to 1, so the parts may mark the same
+/// element (a relaxed store is a plain byte store).
+fn every_element_named(
+    named: &mut Vec<std::sync::atomic::AtomicU8>,
+    indices: &[u32],
+    min: u32,
+    max: u32,
+) -> bool {
+    use std::sync::atomic::{AtomicU8, Ordering};
     named.clear();
-    named.resize((max - min) as usize + 1, 0);
-    for &i in indices {
-        if let Some(n) = named.get_mut((i - min) as usize) {
-            *n = 1;
+    named.resize_with((max - min) as usize + 1, AtomicU8::default);
+    let named = &named[..];
+    let mark = |part: &[u32]| {
+        for &i in part {
+            if let Some(n) = named.get((i - min) as usize) {
+                n.store(1, Ordering::Relaxed);
+            }
         }
-    }
-    // (The least mark, a vector loop.)
-    named.iter().copied().min() == Some(1)
+    };
+    let part = crate::pipeline::parallel_part(indices.len());
+    crate::pipeline::run_parallel(indices.chunks(part), mark);
+    named.iter().all(|n| n.load(Ordering::Relaxed) == 1)
 }
 
 /// The least and the greatest of `indices` ((0, 0) for none).

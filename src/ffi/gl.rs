@@ -1601,13 +1601,26 @@ unsafe fn draw_indexed(
     }
     // One loop here, `array_vertex` inlined into it: through a closure called for each
     // element the vertex came back through memory (the stall `push_array_vertex`
-    // avoids), 1.09x glDrawElements' frame.
+    // avoids), 1.09x glDrawElements' frame. A large draw's elements are read in parts
+    // on the drawing threads, each into its own slots (read on the calling thread
+    // alone, the sphere benchmark's 100k took a tenth of its frame, the pool idle).
     let fill = |distinct: &[u32], color, normal, out: &mut Vec<crate::pipeline::BatchVertex>| {
-        out.reserve(distinct.len());
-        for &i in distinct {
-            // SAFETY: the vertex array is used, and as for `push_array_vertex` above.
-            out.push(unsafe { array_vertex(&arrays, i) }.with_current(color, normal));
-        }
+        let (len, n) = (out.len(), distinct.len());
+        out.reserve(n);
+        let slots = &mut out.spare_capacity_mut()[..n];
+        let read = |(slots, part): (&mut [std::mem::MaybeUninit<_>], &[u32])| {
+            for (slot, &i) in slots.iter_mut().zip(part) {
+                // SAFETY: the vertex array is used, and as for `push_array_vertex`
+                // above (the arrays are only read, while the call lasts).
+                slot.write(unsafe { array_vertex(&arrays, i) }.with_current(color, normal));
+            }
+        };
+        let part = crate::pipeline::parallel_part(n);
+        crate::pipeline::run_parallel(slots.chunks_mut(part).zip(distinct.chunks(part)), read);
+        // SAFETY: `run_parallel` returned, so each part's slots were all written (a part
+        // of `slots` and one of `distinct` are as long), and the n slots after `len`,
+        // within the capacity reserved, hold vertices.
+        unsafe { out.set_len(len + n) };
     };
     c.draw_elements(mode, d, arrays.color.used(), fill);
 }

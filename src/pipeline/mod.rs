@@ -468,7 +468,7 @@ impl Drop for LingerAfter<'_> {
 /// calling thread, the others on the drawing pool (or in turn on the calling thread when
 /// there is no pool). Which thread runs an item never changes what it computes: every
 /// split is fixed before the work starts.
-fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl Fn(T) + Sync) {
+pub(crate) fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl Fn(T) + Sync) {
     let mut items = items.peekable();
     let Some(first) = items.next() else {
         return;
@@ -509,6 +509,17 @@ const BAND_ROWS: usize = 16;
 const INTERLEAVED_ROWS: usize = 64;
 /// Batches with fewer vertices are shaded on one thread.
 const PARALLEL_VERTICES: usize = 2048;
+
+/// How long each part of `n` items is when they are shared among the drawing threads
+/// (`run_parallel`): one part per thread from PARALLEL_VERTICES items on, else one.
+pub(crate) fn parallel_part(n: usize) -> usize {
+    let threads = thread_count();
+    if threads > 1 && n >= PARALLEL_VERTICES {
+        n.div_ceil(threads)
+    } else {
+        n.max(1)
+    }
+}
 /// Batches whose primitives cover fewer pixels than this (by their bounding box) are
 /// rasterized on one thread: handing work to a second thread costs more than it saves.
 /// (128 x 128: the lecture benchmark's objects at 512 x 512, about 2 ms of rasterizing
