@@ -509,6 +509,8 @@ const BAND_ROWS: usize = 16;
 const INTERLEAVED_ROWS: usize = 64;
 /// Batches with fewer vertices are shaded on one thread.
 const PARALLEL_VERTICES: usize = 2048;
+/// Shares of a sifted batch's triangles per drawing thread (`rasterize`).
+const SIFT_SHARES: usize = 4;
 
 /// How long each part of `n` items is when they are shared among the drawing threads
 /// (`run_parallel`): one part per thread from PARALLEL_VERTICES items on, else one.
@@ -940,18 +942,28 @@ fn rasterize<'a, V: VertexSource<'a>>(
             let draws = batch.draws();
             match draws.first() {
                 Some(d) if sift::applies(ds, draws) => {
-                    // Each thread sifts a share of the triangles for every target, then
-                    // draws its target's lists of every share, in share order.
+                    // The triangles in SIFT_SHARES shares per thread, each sifted for
+                    // every target; thread t sifts shares t, t + n, t + 2n, ... (a mesh's
+                    // cost varies along it: of two halves, one per thread, one thread
+                    // sifted the benchmark sphere's for ~20% longer than the other, then
+                    // waited). Then each thread draws its target's lists of every
+                    // share, in share order.
                     let n = targets.len();
-                    if sifted.len() < n * n {
-                        sifted.resize_with(n * n, Vec::new);
+                    let k = n * SIFT_SHARES;
+                    if sifted.len() < k * n {
+                        sifted.resize_with(k * n, Vec::new);
                     }
-                    let shares = sifted[..n * n].chunks_mut(n).enumerate();
+                    let mut work: Vec<Vec<_>> = (0..n).map(|_| Vec::new()).collect();
+                    for (share, lists) in sifted[..k * n].chunks_mut(n).enumerate() {
+                        work[share % n].push((share, lists));
+                    }
                     let rows = (ds.fragment.clip_rect, INTERLEAVED_ROWS);
-                    run_parallel(shares, |(share, lists)| {
-                        sift::sift_share(ds, draws, &vertices, rows, (share, n), lists)
+                    run_parallel(work.into_iter(), |shares| {
+                        for (share, lists) in shares {
+                            sift::sift_share(ds, draws, &vertices, rows, (share, k), lists)
+                        }
                     });
-                    let lists = &sifted[..n * n];
+                    let lists = &sifted[..k * n];
                     run_parallel(targets.iter_mut().enumerate(), |(i, target)| {
                         let lists = lists.iter().skip(i).step_by(n);
                         sift::draw_lists(ds, target, vertices(d), lists)
