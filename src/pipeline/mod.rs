@@ -759,8 +759,10 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
         .filter_map(|r| r.shaded.first_chunk())
         .chain(scratch.shaded.as_chunks().0.iter().take(tail_parts))
         .collect();
-    if parts.len() != runs.len() + tail_parts {
-        // (Never: each run's buffers hold a whole run, `RunJob::claim_and_run`.)
+    let short = runs.iter().any(|r| r.snapped.len() < r.written);
+    if parts.len() != runs.len() + tail_parts || short {
+        // (Never: each run's buffers hold a whole run, `RunJob::claim_and_run`; and a run
+        // whose snapped positions were shorter than its shading would have placed none.)
         debug_assert!(false, "a run's buffers hold less than a run");
         drop(parts);
         scratch.early.put_maps(maps);

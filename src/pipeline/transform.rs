@@ -915,9 +915,10 @@ impl VertexCache {
     const BLOCK: usize = 16;
 
     /// Asks for the entries of the next `BLOCK` vertices together (`super::prefetch`),
-    /// before they are looked up one by one: the table is larger than the CPU's
-    /// second-level cache, and a lookup that misses it stalls the shading, one after
-    /// another when each waits for the last; asked for together, their misses overlap.
+    /// before they are looked up one by one: the table may be larger than the CPU's
+    /// second-level cache (it was on the machine measured; this VM's EPYC has 1 MiB a
+    /// core), and a lookup that misses it stalls the shading, one after another when
+    /// each waits for the last; asked for together, their misses overlap.
     /// (This only decides how fast; the lookups themselves are unchanged. Read with
     /// loads, the sphere strips, each vertex sent twice, took ~4% less time; with the
     /// prefetch hint, which waits for nothing, sphere_strip_1 took 0.95 of that and
@@ -1392,13 +1393,15 @@ mod tests {
             normal: glam::Vec3A::new(0.2, 0.3, 0.9).normalize(),
         };
         // (Lighting, glColorMaterial, colours per vertex, one_color, positions shaded
-        // once each rather than once per colour.)
+        // once each rather than once per colour. The last case breaks `one_color`'s
+        // promise on purpose, to see that the keys then leave the colour out.)
         let cases = [
             (false, false, true, false, false),
             (false, false, false, true, true),
             (true, false, true, false, true),
             (true, true, true, false, false),
             (true, true, false, true, true),
+            (false, false, true, true, true),
         ];
         for (case, &(lit, cm, colours, one_color, by_position)) in cases.iter().enumerate() {
             let mut state = State::default();
@@ -1422,7 +1425,8 @@ mod tests {
             };
             let (cached, _, map, _) = shade_portable(&ds, &run(false));
             let (single, ..) = shade_portable(&ds, &run(true));
-            for (i, &at) in map.iter().enumerate() {
+            let promise_kept = !(one_color && colours);
+            for (i, &at) in map.iter().enumerate().filter(|_| promise_kept) {
                 let got = vertex_bits(&cached[at as usize]);
                 assert!(got == vertex_bits(&single[i]), "case {case}, vertex {i}");
             }
