@@ -229,7 +229,7 @@ fn blend_state(state: &State) -> Option<super::blend::Blend> {
 ///
 /// Per pixel, so done without a conversion instruction: x = clamp(c)·255 lies in
 /// [0, 255], where x + 2^23 rounds x to an integer (ties to even, the FPU's mode) and
-/// holds it in the low mantissa bits, as `round_even` would. The clamp is written so
+/// holds it in the low mantissa bits, as `f32::round_ties_even` would. The clamp is written so
 /// that NaN fails the comparison and becomes 0.
 #[inline]
 pub fn unorm8(c: f32) -> u8 {
@@ -259,9 +259,9 @@ pub fn unorm8x4(c: [f32; 4]) -> [u8; 4] {
 /// bits are the value (round-to-nearest-even of z·65535.99...).
 ///
 /// The 24-bit product, below 2^24 and exact in double precision, is rounded to an
-/// integer, ties to even, by adding 2^52, where doubles are one apart: the round_even
-/// of the float product (the same real number), without its branch, and its low bits
-/// are the value. (Once per depth-tested fragment: with `round_even` and a saturating
+/// integer, ties to even, by adding 2^52, where doubles are one apart: the float
+/// product rounded to even (the same real number), without a branch, and its low bits
+/// are the value. (Once per depth-tested fragment: with a float rounding and a saturating
 /// conversion it was ~15% of the lecture scene's rasterizing.)
 #[inline(always)]
 pub fn quantize_depth(z: f32, max: f32) -> u32 {

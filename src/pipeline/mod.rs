@@ -107,9 +107,11 @@ impl FusedMulAdd for Native {
 /// software library call on CPUs built for without SSE4.1 (the x86-64 baseline), done
 /// here with the FPU's own rounding: below 2^23 in magnitude, adding and subtracting 2^23
 /// rounds to an integer in the default round-to-nearest-even mode; from 2^23 on every
-/// float is an integer already (and NaN and the infinities pass through).
-#[inline]
-pub fn round_even(x: f32) -> f32 {
+/// float is an integer already (and NaN and the infinities pass through). For the tests
+/// only, as the float rounding that the snapping (`raster::triangle::fixed`) and the
+/// depth quantization (`fragment::quantize_depth`) replaced and are checked against.
+#[cfg(test)]
+pub(crate) fn round_even(x: f32) -> f32 {
     const TWO_23: f32 = 8_388_608.0;
     if x.abs() < TWO_23 {
         let m = TWO_23.copysign(x);
@@ -507,7 +509,8 @@ const BAND_ROWS: usize = 16;
 /// (paired medians of 12; 32: 0.92, 128: slower again, 4 bands for 2 threads), the
 /// spheres and fill unchanged.
 const INTERLEAVED_ROWS: usize = 64;
-/// Batches with fewer vertices are shaded on one thread.
+/// Fewer items than this (a batch's vertices to shade, an indexed draw's elements to
+/// read or indices to mark and gather) are worked on by one thread (`parallel_part`).
 const PARALLEL_VERTICES: usize = 2048;
 /// Shares of a sifted batch's triangles per drawing thread (`rasterize`).
 const SIFT_SHARES: usize = 4;
@@ -522,6 +525,7 @@ pub(crate) fn parallel_part(n: usize) -> usize {
         n.max(1)
     }
 }
+
 /// Batches whose primitives cover fewer pixels than this (by their bounding box) are
 /// rasterized on one thread: handing work to a second thread costs more than it saves.
 /// (128 x 128: the lecture benchmark's objects at 512 x 512, about 2 ms of rasterizing
@@ -651,13 +655,8 @@ pub fn draw_batch(ds: &DrawState, fb: &mut Framebuffer, batch: &Batch, scratch: 
                 };
                 // On every thread for a large draw: on the calling thread alone, the
                 // gather of the sphere benchmark's 1.2M masks was 3% of its frame.
-                let threads = thread_count();
-                if threads > 1 && e.len() >= PARALLEL_VERTICES {
-                    let chunk = e.len().div_ceil(threads);
-                    run_parallel(k.chunks_mut(chunk).zip(e.chunks(chunk)), gather);
-                } else {
-                    gather((k, e));
-                }
+                let part = parallel_part(e.len());
+                run_parallel(k.chunks_mut(part).zip(e.chunks(part)), gather);
                 // An indexed draw's vertices are distinct, shaded each in its own slot
                 // (no cache): the map is then the identity, and the positions are their
                 // own map (a pass over the map instead of a gather of every position).
@@ -893,8 +892,8 @@ fn shade_parallel(
     // Each chunk of the batch is shaded into the same range of `shaded`, its distinct
     // vertices from the range's start on; `written` holds those runs.
     let mut written: [std::ops::Range<usize>; MAX_THREADS] = std::array::from_fn(|_| 0..0);
-    if threads > 1 && total >= PARALLEL_VERTICES {
-        let chunk = total.div_ceil(threads);
+    let chunk = parallel_part(total);
+    if chunk < total {
         let parts = shaded
             .chunks_mut(chunk)
             .zip(snapped.chunks_mut(chunk))
