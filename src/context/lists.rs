@@ -310,6 +310,9 @@ impl Context {
                 execute,
                 commands: Vec::new(),
             });
+            // (The commands are recorded by `Context::vertex`: glVertex3f's common case
+            // must not take them, `Context::vertex3_fast`.)
+            self.batch.set_slow(true);
             Ok(())
         })();
         self.check(r);
@@ -325,6 +328,7 @@ impl Context {
                 .take()
                 .ok_or(GlError::InvalidOperation)?;
             self.flush_vertices();
+            self.batch.set_slow(false);
             self.lists.lists.insert(c.name, Arc::from(c.commands));
             Ok(())
         })();

@@ -399,17 +399,12 @@ impl Context {
     }
 
     /// glVertex3f's common case, done without a call: a vertex between glBegin and
-    /// glEnd while no display list is compiled, with room in the batch (or any vertex
-    /// outside glBegin/glEnd, which is ignored). False, with nothing done, when the call
-    /// must take `vertex`.
+    /// glEnd while no display list is compiled, with room in the batch. False, with
+    /// nothing done, when the call must take `vertex`: the batch has no room outside
+    /// glBegin/glEnd or while a list is compiled (`Batch::set_slow`), so that the room
+    /// is the one test here (with the two others, glVertex3f took 31 instructions, not 26).
     #[inline(always)]
     pub fn vertex3_fast(&mut self, x: f32, y: f32, z: f32) -> bool {
-        if self.lists.recording() {
-            return false;
-        }
-        if self.batch.open_mode().is_none() {
-            return true;
-        }
         let v = self.current_vertex(Vec4::new(x, y, z, 1.0));
         self.batch.push_within_capacity(v)
     }

@@ -77,8 +77,15 @@ pub struct Batch {
     /// Emptied vectors of sealed runs, kept for the next runs.
     spare: Vec<Vec<BatchVertex>>,
     /// How many vertices `vertices` may hold before `push_within_capacity` refuses: its
-    /// capacity, but first SEALED_RUN, so that a run can be sealed when it is full.
+    /// capacity, but first SEALED_RUN, so that a run can be sealed when it is full, and
+    /// none while no primitive is open (so that glVertex3f's common case tests the room
+    /// alone: a vertex outside glBegin/glEnd takes the general path, which ignores it),
+    /// nor while `slow`.
     room: usize,
+    /// Whether every vertex is refused by `push_within_capacity`, for the caller's general
+    /// path to take (`Context::vertex`): while a display list is compiled, whose commands
+    /// that path records.
+    slow: bool,
     /// With an indexed draw (`push_indexed`), the vertex of each draw position: the
     /// draws then count positions in here. Empty otherwise.
     elements: Vec<u32>,
@@ -251,14 +258,22 @@ impl Batch {
 
     /// The vertices after the sealed runs may take room up to a full run first (where
     /// `push_within_capacity` refuses once, so that the run can be sealed), then up to
-    /// their capacity.
+    /// their capacity; none while no primitive is open.
     fn set_room(&mut self) {
         let cap = self.vertices.capacity();
-        self.room = if self.vertices.len() <= SEALED_RUN {
+        self.room = if self.open.is_none() || self.slow {
+            0
+        } else if self.vertices.len() <= SEALED_RUN {
             cap.min(SEALED_RUN)
         } else {
             cap
         };
+    }
+
+    /// Makes `push_within_capacity` refuse every vertex (`slow`), or take them again.
+    pub fn set_slow(&mut self, slow: bool) {
+        self.slow = slow;
+        self.set_room();
     }
 
     /// The draws, in call order.
@@ -279,6 +294,7 @@ impl Batch {
     /// glBegin: starts collecting vertices for `mode`.
     pub fn begin(&mut self, mode: PrimitiveMode) {
         self.open = Some((mode, self.len()));
+        self.set_room();
     }
 
     /// glMaterial between glBegin and glEnd: `materials` are the materials before the
@@ -314,8 +330,9 @@ impl Batch {
         }
     }
 
-    /// Adds a vertex if there is room for it without growing (and before a full run
-    /// that may be sealed); false (and nothing added) when there is not.
+    /// Adds a vertex to the open primitive if there is room for it without growing (and
+    /// before a full run that may be sealed); false (and nothing added) when there is
+    /// not, when no primitive is open, or while `slow`.
     #[inline(always)]
     pub fn push_within_capacity(&mut self, v: BatchVertex) -> bool {
         // (Against the capacity too, which `room` never exceeds: then push has no
@@ -347,11 +364,11 @@ impl Batch {
         for q in quads.chunks_exact(4) {
             self.vertices.extend([q[0], q[1], q[3], q[1], q[2], q[3]]);
         }
-        self.set_room();
         self.open = Some((
             PrimitiveMode::Triangles,
             start + self.sealed.len() * SEALED_RUN,
         ));
+        self.set_room();
     }
 
     /// glEnd: closes the open primitive and records (or merges) its draw.
@@ -359,6 +376,7 @@ impl Batch {
         let Some((mut mode, start)) = self.open.take() else {
             return;
         };
+        self.room = 0;
         let mut count = self.len() - start;
         if mode == PrimitiveMode::LineLoop {
             if count >= 2
@@ -466,9 +484,9 @@ impl Batch {
         }
         self.first = None;
         self.recycled = 0;
+        self.open = None;
         self.set_room();
         self.draws.clear();
-        self.open = None;
         self.materials_at_start = None;
         self.material_changes.clear();
         self.color_varying = false;

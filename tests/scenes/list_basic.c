@@ -76,7 +76,8 @@ int main(int argc, char **argv)
     glNewList(base + 2, GL_COMPILE_AND_EXECUTE); /* drawn now, at the origin */
     glColor3f(0.3f, 0.6f, 1.0f);
     glBegin(GL_LINE_LOOP);
-    glVertex2f(1, 1); glVertex2f(5, 1); glVertex2f(5, 5); glVertex2f(1, 5);
+    /* (glVertex3f: its common case must record, as the general one does.) */
+    glVertex3f(1, 1, 0); glVertex3f(5, 1, 0); glVertex3f(5, 5, 0); glVertex3f(1, 5, 0);
     glEnd();
     glTranslatef(8, 0, 0);
     glEndList();
