@@ -147,6 +147,35 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             }
             continue;
         }
+        if d.mode == PrimitiveMode::TriangleStrip {
+            // Triangle i of a strip is vertices i, i + 1, i + 2, the first two swapped
+            // when i is odd, provoking i + 2 (`assembly::triangle`): walked as windows of
+            // the map and masks (through `assembly::triangle`, with a bounds test for
+            // each of its seven entries, the sphere strips' sift took 1.2x the
+            // instructions). (The masks' order does not count: `sift_one` only ands and
+            // ors them.)
+            let range = from..to + 2;
+            let (Some(m), Some(k)) = (map.get(range.clone()), masks.get(range)) else {
+                continue;
+            };
+            for (j, (m, k)) in m.windows(3).zip(k.windows(3)).enumerate() {
+                let ids = if (from + j) % 2 == 1 {
+                    [m[1], m[0], m[2]]
+                } else {
+                    [m[0], m[1], m[2]]
+                };
+                sift_one(
+                    &v,
+                    ids,
+                    m[2],
+                    [k[0], k[1], k[2]],
+                    &mut pending,
+                    &dest,
+                    lists,
+                );
+            }
+            continue;
+        }
         for i in from..to {
             let (t, p, _) = assembly::triangle(d.mode, d.count, path, ds.flat, i);
             let (Some(&a), Some(&b), Some(&c), Some(&p)) =
@@ -378,7 +407,9 @@ mod tests {
 
     /// Quads and quad strips, flat and smooth, inside the view volume and crossing it,
     /// non-planar (so that the diagonal a quad is split on shows in the depth buffer):
-    /// sifted, they draw the colours and depths of the walk in `draw_shaded`.
+    /// sifted, they draw the colours and depths of the walk in `draw_shaded`. So do
+    /// triangle strips and fans, with back faces culled in half the rounds (so that the
+    /// winding of each strip triangle counts).
     #[test]
     fn sifted_quads_split_as_drawn() {
         let draw = |sift: bool| {
@@ -396,14 +427,13 @@ mod tests {
             c.frustum(-1.0, 1.0, -0.8, 0.8, 1.0, 10.0);
             c.set_enabled(GL_DEPTH_TEST, true);
             c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            for round in 0..16 {
+            for round in 0..64 {
                 c.shade_model(if round % 2 == 0 { GL_FLAT } else { GL_SMOOTH });
                 let scale = if round % 4 < 2 { 0.8 } else { 3.0 };
-                c.begin(if round % 8 < 4 {
-                    GL_QUADS
-                } else {
-                    GL_QUAD_STRIP
-                });
+                c.set_enabled(GL_CULL_FACE, round % 32 >= 16);
+                c.begin(
+                    [GL_QUADS, GL_QUAD_STRIP, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN][round % 16 / 4],
+                );
                 for _ in 0..80 {
                     c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
                     c.vertex(r.f(-scale, scale), r.f(-scale, scale), r.f(-6.0, -1.5), 1.0);
