@@ -295,8 +295,12 @@ impl Pending {
             return;
         }
         let placed = triangle::place_lanes(clip, &self.positions);
-        for (l, place) in placed.iter().enumerate().take(self.count) {
-            let kept = match *place {
+        // The lanes not empty, in order, of the `count` filled.
+        let mut live = placed.live & ((1 << self.count) - 1);
+        while live != 0 {
+            let l = live.trailing_zeros() as usize % PLACE_LANES;
+            live &= live - 1;
+            let kept = match placed.places[l] {
                 LanePlace::Empty => None,
                 LanePlace::Tiny { ccw, bounds, mask } => Kept::tiny(ccw, bounds, mask, &ds.faces),
                 LanePlace::Scalar => {

@@ -528,6 +528,17 @@ pub enum LanePlace {
     Scalar,
 }
 
+/// What `place_lanes` found of PLACE_LANES triangles: each lane's place, and which are
+/// not empty (so that the caller walks those alone: the benchmark sphere's lanes are two
+/// in three empty).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LanePlaces {
+    /// Each lane's place.
+    pub places: [LanePlace; PLACE_LANES],
+    /// Bit l set where lane l's place is not `LanePlace::Empty`.
+    pub live: u32,
+}
+
 /// Lanes whose every snapped coordinate lies within ±EXACT_LANE (4096 pixels) are
 /// placed in f64: every product and sum of the area and the edge functions stays below
 /// 2^44, exact. Any other lane is left to the scalar placement (its f64 area could round
@@ -538,7 +549,7 @@ const EXACT_LANE: i32 = 1 << 20;
 /// triangles at once, the edge functions of a box of at most 2 x 2 pixels evaluated in
 /// f64 lanes (exact: see EXACT_LANE), so the same integers as `Edge::at` and the same
 /// pixels. The facing and culling are left to the caller (`Kept::tiny`).
-pub fn place_lanes(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
+pub fn place_lanes(clip: PixelRect, p: &LanePositions) -> LanePlaces {
     match NATIVE_PLACE.get() {
         Some(native) => native(clip, p),
         None => place_lanes_with(clip, p, corners_portable),
@@ -552,7 +563,7 @@ pub fn place_lanes(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANE
 /// caller checks before it installs it.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-pub fn place_lanes_native(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
+pub fn place_lanes_native(clip: PixelRect, p: &LanePositions) -> LanePlaces {
     place_lanes_with(clip, p, |i| corners_avx2(i))
 }
 
@@ -564,12 +575,12 @@ pub fn place_lanes_native(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLA
 /// checks.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,avx512f,avx512vl")]
-pub fn place_lanes_avx512(clip: PixelRect, p: &LanePositions) -> [LanePlace; PLACE_LANES] {
+pub fn place_lanes_avx512(clip: PixelRect, p: &LanePositions) -> LanePlaces {
     place_lanes_with(clip, p, |i| corners_avx512(i))
 }
 
 /// The signature of `place_lanes`.
-pub type PlaceLanesFn = fn(PixelRect, &LanePositions) -> [LanePlace; PLACE_LANES];
+pub type PlaceLanesFn = fn(PixelRect, &LanePositions) -> LanePlaces;
 
 /// The kernel `place_lanes` uses instead of its portable one, once installed.
 static NATIVE_PLACE: std::sync::OnceLock<PlaceLanesFn> = std::sync::OnceLock::new();
@@ -600,7 +611,7 @@ fn place_lanes_with(
     clip: PixelRect,
     p: &LanePositions,
     corners: impl Fn(LaneInput) -> Corners,
-) -> [LanePlace; PLACE_LANES] {
+) -> LanePlaces {
     const L: usize = PLACE_LANES;
     let (x, y) = (&p.x, &p.y);
     // The pixel box (`centres`), in i32: the coordinates are below 2^29 (MAX_COORD).
@@ -627,33 +638,34 @@ fn place_lanes_with(
     let ox = bx0.map(|v| v * 256);
     let oy = by0.map(|v| v * 256);
     let c = corners((p, ox, oy));
-    // (A loop: array::from_fn's closure was compiled out of line, a call per lane.)
-    let mut out = [LanePlace::Empty; L];
-    for (l, out) in out.iter_mut().enumerate() {
+    // Empty: no centre in the box, or a zero area (known only in the exact range, where
+    // the f64 area's zero is the area's). Found for every lane without a branch, then
+    // only the others are walked, here and by the caller (`LanePlaces::live`: walking all
+    // eight lanes, a branch each, sphere_tris_1's sift took 1.034x the instructions).
+    let (mut some, mut exact_bits) = (0u32, 0u32);
+    for l in 0..L {
+        some |= u32::from(bx1[l] >= bx0[l] && by1[l] >= by0[l]) << l;
+        exact_bits |= u32::from(exact[l]) << l;
+    }
+    let live = some & !(c.zero & exact_bits);
+    let mut places = [LanePlace::Empty; L];
+    let mut rest = live;
+    while rest != 0 {
+        let l = rest.trailing_zeros() as usize % L;
+        rest &= rest - 1;
         let (w, h) = (bx1[l] - bx0[l] + 1, by1[l] - by0[l] + 1);
-        if w < 1 || h < 1 {
-            continue;
-        }
-        // (The exact range first: only there is the f64 area's zero the area's.)
-        if !exact[l] {
-            *out = LanePlace::Scalar;
-            continue;
-        }
-        if (c.zero >> l) & 1 != 0 {
-            continue;
-        }
-        if w > 2 || h > 2 {
-            *out = LanePlace::Scalar;
+        if !exact[l] || w > 2 || h > 2 {
+            places[l] = LanePlace::Scalar;
             continue;
         }
         let mask = box_mask(w.into(), h.into(), c.covered.map(|k| (k >> l) & 1));
-        *out = LanePlace::Tiny {
+        places[l] = LanePlace::Tiny {
             ccw: (c.ccw >> l) & 1 != 0,
             bounds: [bx0[l], bx1[l], by0[l], by1[l]],
             mask,
         };
     }
-    out
+    LanePlaces { places, live }
 }
 
 /// The f64 part of `place_lanes`, one lane after another: `fixed_area`, the swap of a
@@ -1938,7 +1950,12 @@ mod tests {
             for (name, kernel) in &kernels {
                 assert_eq!(kernel(clip, &p), portable, "round {round}: {name} differs");
             }
-            for (l, place) in portable.iter().enumerate() {
+            for (l, place) in portable.places.iter().enumerate() {
+                assert_eq!(
+                    (portable.live >> l) & 1 == 1,
+                    *place != LanePlace::Empty,
+                    "round {round} lane {l}: live"
+                );
                 let f = std::array::from_fn(|k| [p.x[k][l], p.y[k][l]]);
                 let placed = Placed::in_rect(clip, f, |_, _| true);
                 let faces = &faces[round % 2];
