@@ -931,7 +931,7 @@ impl VertexCache {
     /// API scenes, every vertex a hit, took 9-14% longer).
     #[inline(always)]
     fn touch(&self, next: &[BatchVertex], hits: usize) {
-        if self.used < 1 << Self::MAX_BITS || 4 * hits >= 3 * Self::BLOCK {
+        if !self.touches() || 4 * hits >= 3 * Self::BLOCK {
             return;
         }
         for v in next.iter().take(Self::BLOCK) {
@@ -941,11 +941,20 @@ impl VertexCache {
         }
     }
 
+    /// Whether `touch` may ask for entries: the largest table only.
+    #[inline(always)]
+    fn touches(&self) -> bool {
+        self.used >= 1 << Self::MAX_BITS
+    }
+
     /// The shading loops' step over hits: the hits (`take_hits`) from vertex `at` of a
-    /// run up to its block's end, the run's end or `limit` (above `at`: the next material
-    /// change, which may lie past the run), whichever is first. Returns how many it took
-    /// and that end: the vertex after the hits is a miss for the caller to shade when it
-    /// comes before it.
+    /// run up to its block's end (with a table `touch` asks for; else blocks are not
+    /// kept, and one step takes the hits of a run's first sixteen vertices and more: with
+    /// a step's end at every block's, the API scenes' shading took 1.12x the instructions
+    /// and sphere_tris_1's 1.03x), the run's end or `limit` (above `at`: the next material change, which
+    /// may lie past the run), whichever is first. Returns how many it took and that end:
+    /// the vertex after the hits is a miss for the caller to shade when it comes before
+    /// it.
     #[inline(always)]
     fn take_block(
         &self,
@@ -954,9 +963,12 @@ impl VertexCache {
         at: usize,
         limit: usize,
     ) -> (usize, usize) {
-        let end = limit
-            .min(vertices.len())
-            .min(at - at % Self::BLOCK + Self::BLOCK);
+        let block_end = if self.touches() {
+            at - at % Self::BLOCK + Self::BLOCK
+        } else {
+            usize::MAX
+        };
+        let end = limit.min(vertices.len()).min(block_end);
         let (vertices, map, masks) = (&vertices[at..end], &mut map[at..end], &mut masks[at..end]);
         let found = if self.colors {
             self.take_hits::<true>(vertices, map, masks)
