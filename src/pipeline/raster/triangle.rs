@@ -1260,6 +1260,60 @@ macro_rules! smooth_plain_kernel {
             if flat_q & 2 != 0 && flat_c & summed == summed {
                 return false;
             }
+            // A pixel or two of a small box (a fine mesh's triangles): each pixel's depth,
+            // 1/w and channels from the planes' lanes as they are, with `plain_spans`'
+            // operations in its order (the planes' fused multiply-adds, z plus the offset,
+            // the true division for 1/w, each channel times it, the secondary added), so
+            // the same bits. (Through `plain_spans`, with the planes taken out of their
+            // lanes first, sphere_tris_1's drawing took 1.19x the instructions; through
+            // groups of eight columns, sphere_strip_1's took 1.23x.)
+            if let Some(m) = spans.mask
+                && m.count_ones() <= 2
+            {
+                let (bx0, bx1, by0, _) = spans.bounds;
+                // (A small box's mask has a bit per pixel, row by row from the top: see
+                // `Spans::for_each`.)
+                let w = (bx1 - bx0 + 1).clamp(1, 31) as u32;
+                let mut bits = m;
+                while bits != 0 {
+                    let i = bits.trailing_zeros();
+                    bits &= bits - 1;
+                    let (px, py) = (bx0 + i64::from(i % w), by0 + i64::from(i / w));
+                    let Ok(x) = usize::try_from(px) else {
+                        continue;
+                    };
+                    let Some(row) = target.row(py) else {
+                        continue;
+                    };
+                    let (depth, color) = row.plain_row();
+                    let (Some(d), Some(c)) = (depth.get_mut(x), color.get_mut(x)) else {
+                        continue;
+                    };
+                    let (fx, fy) = (s(px as f32), s(py as f32));
+                    let zq_at = _mm256_castps256_ps128(_mm256_fmadd_ps(
+                        zq.2,
+                        fy,
+                        _mm256_fmadd_ps(zq.1, fx, zq.0),
+                    ));
+                    let q = quantize_depth(_mm_cvtss_f32(zq_at) + t.z_offset, PLAIN_DEPTH_MAX);
+                    if !(q < *d || (t.lequal && q == *d)) {
+                        continue;
+                    }
+                    *d = q;
+                    let oow = 1.0 / _mm_cvtss_f32(_mm_movehdup_ps(zq_at));
+                    let at = _mm256_mul_ps(
+                        _mm256_fmadd_ps(colour.2, fy, _mm256_fmadd_ps(colour.1, fx, colour.0)),
+                        s(oow),
+                    );
+                    let prim = _mm256_castps256_ps128(at);
+                    let sum = match t.secondary {
+                        Some(_) => _mm_add_ps(prim, _mm256_extractf128_ps::<1>(at)),
+                        None => prim,
+                    };
+                    *c = unorm8x4(bytemuck::cast(sum));
+                }
+                return true;
+            }
             let (a0, dx, dy): ([f32; 8], [f32; 8], [f32; 8]) = (
                 bytemuck::cast(colour.0),
                 bytemuck::cast(colour.1),
@@ -1298,10 +1352,9 @@ macro_rules! smooth_plain_kernel {
             let (Ok(x0), Ok(x1)) = (usize::try_from(bx0), usize::try_from(bx1)) else {
                 return true;
             };
-            // A pixel or two (a fine mesh's triangles) costs less in the scalar loop than a
-            // group of eight (through groups, sphere_strip_1's drawing took 1.23x the
-            // instructions).
-            if width < L || x1 >= width || spans.mask.is_some_and(|m| m.count_ones() <= 2) {
+            // A framebuffer narrower than eight pixels, or a box at its right edge, takes
+            // the scalar loop.
+            if width < L || x1 >= width {
                 plain_spans::<Native>(
                     target,
                     spans,
@@ -1467,8 +1520,9 @@ smooth_plain_kernel!(
     ///   span by span: each row's coverage is the small box's mask, or the three edge
     ///   functions at the group's eight centres in i64 lanes (`Edge::at`'s integers, so the
     ///   same pixels).
-    /// - A framebuffer narrower than eight pixels, and a triangle of one or two pixels,
-    ///   take the scalar loop (with the planes set up here).
+    /// - A triangle of one or two pixels of a small box is drawn a pixel at a time from
+    ///   the planes' lanes; a framebuffer narrower than eight pixels takes the scalar
+    ///   loop (with the planes set up here).
     ///
     /// # Safety
     /// Only on a CPU with AVX2 and FMA (running it elsewhere is undefined):
@@ -1770,7 +1824,7 @@ mod tests {
         }
         let odd = [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 1e30];
         let mut r = crate::pipeline::TestRng(0x5BA4_C0DE);
-        let (mut masked, mut narrow, mut wide) = (0, 0, 0);
+        let (mut few, mut masked, mut narrow, mut wide) = (0, 0, 0, 0);
         for (w, h) in [(40, 30), (6, 12)] {
             for round in 0..300 {
                 let lequal = round % 2 == 1;
@@ -1850,8 +1904,8 @@ mod tests {
                     };
                     let (x0, x1, _, _) = covered.spans.bounds;
                     match (covered.spans.mask, x1 - x0 < 8) {
-                        // A pixel or two take the scalar loop.
-                        (Some(m), _) if m.count_ones() <= 2 => {}
+                        // A pixel or two are taken one at a time.
+                        (Some(m), _) if m.count_ones() <= 2 => few += 1,
                         (Some(_), _) => masked += 1,
                         (None, true) => narrow += 1,
                         (None, false) => wide += 1,
@@ -1883,8 +1937,8 @@ mod tests {
             }
         }
         assert!(
-            masked > 1000 && narrow > 1000 && wide > 1000,
-            "{masked} {narrow} {wide}"
+            few > 1000 && masked > 1000 && narrow > 1000 && wide > 1000,
+            "{few} {masked} {narrow} {wide}"
         );
     }
 
