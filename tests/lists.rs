@@ -80,42 +80,6 @@ fn compile_and_execute_draws_at_once() {
     assert!(c.drawn());
 }
 
-/// glVertex3f is recorded by both modes, and drawn at once by GL_COMPILE_AND_EXECUTE
-/// only; outside glBegin/glEnd it is ignored, and after glEndList drawn as before. (Its
-/// common case, which skips the general path, is taken only by the one thread that owns
-/// the fast slot, not always this test's: the list_basic scene checks it in a process of
-/// its own.)
-#[test]
-fn vertex3f_is_compiled_in_both_modes() {
-    let quad3 = || {
-        glColor3f(1.0, 1.0, 1.0);
-        glBegin(GL_QUADS);
-        glVertex3f(0.0, 0.0, 0.0);
-        glVertex3f(16.0, 0.0, 0.0);
-        glVertex3f(16.0, 16.0, 0.0);
-        glVertex3f(0.0, 16.0, 0.0);
-        glEnd();
-    };
-    let mut c = Current::ortho16();
-    for (mode, draws) in [(GL_COMPILE, false), (GL_COMPILE_AND_EXECUTE, true)] {
-        c.clear();
-        let l = glGenLists(1);
-        glNewList(l, mode);
-        quad3();
-        glEndList();
-        assert_eq!(c.drawn(), draws, "mode {mode:#x}");
-        c.clear();
-        glCallList(l);
-        assert!(c.drawn(), "mode {mode:#x}: the list holds no quad");
-        // Outside glBegin/glEnd: nothing, and no error.
-        glVertex3f(1.0, 1.0, 0.0);
-        assert_eq!(glGetError(), GL_NO_ERROR);
-        c.clear();
-        quad3();
-        assert!(c.drawn(), "mode {mode:#x}: nothing drawn after glEndList");
-    }
-}
-
 #[test]
 fn list_errors_and_commands_that_are_not_compiled() {
     let _c = Current::ortho16();

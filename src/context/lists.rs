@@ -327,8 +327,8 @@ impl Context {
                 .compiling
                 .take()
                 .ok_or(GlError::InvalidOperation)?;
-            self.flush_vertices();
             self.batch.set_slow(false);
+            self.flush_vertices();
             self.lists.lists.insert(c.name, Arc::from(c.commands));
             Ok(())
         })();

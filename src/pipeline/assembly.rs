@@ -258,7 +258,7 @@ impl Batch {
 
     /// The vertices after the sealed runs may take room up to a full run first (where
     /// `push_within_capacity` refuses once, so that the run can be sealed), then up to
-    /// their capacity; none while no primitive is open.
+    /// their capacity; none while no primitive is open or while `slow`.
     fn set_room(&mut self) {
         let cap = self.vertices.capacity();
         self.room = if self.open.is_none() || self.slow {

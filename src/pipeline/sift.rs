@@ -151,7 +151,7 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             // Triangle i of a strip is vertices i, i + 1, i + 2, the first two swapped
             // when i is odd, provoking i + 2 (`assembly::triangle`): walked as windows of
             // the map and masks (through `assembly::triangle`, with a bounds test for
-            // each of its seven entries, the sphere strips' sift took 1.2x the
+            // each of its seven entries, the sphere strips' sift took 1.07x the
             // instructions). (The masks' order does not count: `sift_one` only ands and
             // ors them.)
             let range = from..to + 2;
@@ -301,6 +301,7 @@ impl Pending {
             let l = live.trailing_zeros() as usize % PLACE_LANES;
             live &= live - 1;
             let kept = match placed.places[l] {
+                // (Not met: an empty lane is not live.)
                 LanePlace::Empty => None,
                 LanePlace::Tiny { ccw, bounds, mask } => Kept::tiny(ccw, bounds, mask, &ds.faces),
                 LanePlace::Scalar => {
@@ -413,7 +414,8 @@ mod tests {
     /// non-planar (so that the diagonal a quad is split on shows in the depth buffer):
     /// sifted, they draw the colours and depths of the walk in `draw_shaded`. So do
     /// triangle strips and fans, with back faces culled in half the rounds (so that the
-    /// winding of each strip triangle counts).
+    /// winding of each strip triangle counts, also in a share that starts at an odd
+    /// one).
     #[test]
     fn sifted_quads_split_as_drawn() {
         let draw = |sift: bool| {
@@ -438,7 +440,9 @@ mod tests {
                 c.begin(
                     [GL_QUADS, GL_QUAD_STRIP, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN][round % 16 / 4],
                 );
-                for _ in 0..80 {
+                // (71 to 74 vertices: with eight shares or sixteen, some start at an odd
+                // triangle of a strip.)
+                for _ in 0..71 + round % 4 {
                     c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
                     c.vertex(r.f(-scale, scale), r.f(-scale, scale), r.f(-6.0, -1.5), 1.0);
                 }

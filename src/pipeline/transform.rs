@@ -948,13 +948,12 @@ impl VertexCache {
     }
 
     /// The shading loops' step over hits: the hits (`take_hits`) from vertex `at` of a
-    /// run up to its block's end (with a table `touch` asks for; else blocks are not
-    /// kept, and one step takes the hits of a run's first sixteen vertices and more: with
-    /// a step's end at every block's, the API scenes' shading took 1.12x the instructions
-    /// and sphere_tris_1's 1.03x), the run's end or `limit` (above `at`: the next material change, which
-    /// may lie past the run), whichever is first. Returns how many it took and that end:
-    /// the vertex after the hits is a miss for the caller to shade when it comes before
-    /// it.
+    /// run up to the run's end, `limit` (above `at`: the next material change, which may
+    /// lie past the run) or, with a table `touch` asks for, the block's end, whichever is
+    /// first. Returns how many it took and that end: the vertex after the hits is a miss
+    /// for the caller to shade when it comes before it. (Blocks matter to `touch` only:
+    /// with a step's end at every block's for every table, the API scenes' shading took
+    /// 1.12x the instructions and sphere_tris_1's 1.03x.)
     #[inline(always)]
     fn take_block(
         &self,
@@ -1327,9 +1326,8 @@ mod tests {
     /// A vertex sent again after a glMaterial call between glBegin and glEnd is lit
     /// again, with the new material: the shading's hits stop at the change. A row of
     /// lit quads, each with its own diffuse colour and sharing its left edge's vertices,
-    /// bit for bit, with the quad before (changes at vertices 6, 12, 18, ..., most of them
-    /// inside a block of `VertexCache::BLOCK`), draws the pixels of the same quads drawn
-    /// one batch each.
+    /// bit for bit, with the quad before (changes at vertices 6, 12, 18, ..., inside a
+    /// step over hits), draws the pixels of the same quads drawn one batch each.
     #[test]
     fn a_material_change_ends_the_hits_of_repeated_vertices() {
         use crate::consts::*;
