@@ -253,12 +253,7 @@ pub(crate) fn shade_kernels() -> Vec<(&'static str, crate::pipeline::transform::
 /// The thread's current context pointer (null if none).
 #[inline]
 pub(crate) fn current_ptr() -> *mut osmesa_context {
-    if let Some(tp) = fast::thread_pointer()
-        && fast::OWNER.load(Ordering::Relaxed) == tp
-    {
-        return fast::CONTEXT.load(Ordering::Relaxed);
-    }
-    CURRENT.with(|c| c.get())
+    fast::owned().unwrap_or_else(|| CURRENT.with(|c| c.get()))
 }
 
 pub(crate) fn set_current_ptr(p: *mut osmesa_context) {
@@ -333,6 +328,14 @@ mod fast {
 
     thread_local! {
         static RETIRE: std::cell::Cell<Option<Retire>> = const { std::cell::Cell::new(None) };
+    }
+
+    /// The owner's current pointer (null if none), on the owner thread only; None on
+    /// any other, which keeps its own in thread-local storage.
+    #[inline(always)]
+    pub fn owned() -> Option<*mut osmesa_context> {
+        let tp = thread_pointer()?;
+        (OWNER.load(Ordering::Relaxed) == tp).then(|| CONTEXT.load(Ordering::Relaxed))
     }
 
     /// Records the calling thread's new current pointer, claiming the slot if it is free.
@@ -418,11 +421,7 @@ pub(crate) fn with_current<R: Default>(what: &str, f: impl FnOnce(&mut Context) 
 /// was a call rather than a jump.)
 #[inline(always)]
 pub(crate) fn current_core<'a>() -> Option<&'a mut Context> {
-    let tp = fast::thread_pointer()?;
-    if fast::OWNER.load(Ordering::Relaxed) != tp {
-        return None;
-    }
-    let p = fast::CONTEXT.load(Ordering::Relaxed);
+    let p = fast::owned()?;
     // SAFETY: as in `with_current`: a non-null current pointer refers to a live context,
     // current on this thread only, and the caller holds the borrow only for the call.
     (!p.is_null()).then(|| unsafe { &mut (*p).core })

@@ -148,26 +148,26 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             continue;
         }
         if d.mode == PrimitiveMode::TriangleStrip {
-            // Triangle i of a strip is vertices i, i + 1, i + 2, the first two swapped
-            // when i is odd, provoking i + 2 (`assembly::triangle`): walked as windows of
-            // the map and masks (through `assembly::triangle`, with a bounds test for
-            // each of its seven entries, the sphere strips' sift took 1.07x the
-            // instructions). (The masks' order does not count: `sift_one` only ands and
-            // ors them.)
+            // Triangle i of a strip has vertices i, i + 1 and i + 2 only: walked as
+            // windows of the map and masks, each ordered by `assembly::triangle` (with a
+            // lookup and bounds test in the whole map for each of its seven entries, the
+            // sphere strips' sift took 1.07x the instructions). (The masks' order does
+            // not count: `sift_one` only ands and ors them.)
             let range = from..to + 2;
             let (Some(m), Some(k)) = (map.get(range.clone()), masks.get(range)) else {
                 continue;
             };
             for (j, (m, k)) in m.windows(3).zip(k.windows(3)).enumerate() {
-                let ids = if (from + j) % 2 == 1 {
-                    [m[1], m[0], m[2]]
-                } else {
-                    [m[0], m[1], m[2]]
-                };
+                let i = from + j;
+                // (Its vertices and provoking vertex as `assembly::triangle` orders them,
+                // within the window that starts at vertex i.)
+                let (t, p, _) = assembly::triangle(d.mode, d.count, path, ds.flat, i);
+                let at = |x: usize| m[x.wrapping_sub(i) % 3];
+                let ids = t.map(at);
                 sift_one(
                     &v,
                     ids,
-                    m[2],
+                    at(p),
                     [k[0], k[1], k[2]],
                     &mut pending,
                     &dest,

@@ -1271,8 +1271,9 @@ macro_rules! smooth_plain_kernel {
                 && m.count_ones() <= 2
             {
                 let (bx0, bx1, by0, _) = spans.bounds;
-                // (A small box's mask has a bit per pixel, row by row from the top: see
-                // `Spans::for_each`.)
+                // (A small box's mask has a bit per pixel, row by row from the top, as
+                // `Spans::for_each` walks it: through its runs, sphere_tris_1's drawing
+                // took 1.09x the instructions of this walk of the bits.)
                 let w = (bx1 - bx0 + 1).clamp(1, 31) as u32;
                 let mut bits = m;
                 while bits != 0 {
