@@ -307,22 +307,16 @@ static PREFETCH: std::sync::OnceLock<PrefetchFn> = std::sync::OnceLock::new();
 /// each).
 pub type PrefetchFn = fn(&[*const u8]);
 
-/// Makes `prefetch` call `f`, which must only hint the CPU to load the cache line at
+/// Makes `prefetch_all` call `f`, which must only hint the CPU to load the cache line at
 /// each address it is given (the C boundary installs the x86 PREFETCHT0 instruction,
 /// whose intrinsic takes a raw pointer). The first installation stays.
 pub fn install_prefetch(f: PrefetchFn) {
     let _ = PREFETCH.set(f);
 }
 
-/// Hints the CPU to bring the cache line holding `x` in: a hint only, with no effect on
-/// any result (nothing without an installed hint). Used where the next data to read is
-/// known ahead and its loads would wait on memory.
-#[inline(always)]
-pub(crate) fn prefetch<T>(x: &T) {
-    prefetch_all([x]);
-}
-
-/// `prefetch` for each of `xs`, in one call of the hint.
+/// Hints the CPU to bring the cache lines holding each of `xs` in, in one call of the
+/// hint: a hint only, with no effect on any result (nothing without an installed hint).
+/// Used where the next data to read is known ahead and its loads would wait on memory.
 #[inline(always)]
 pub(crate) fn prefetch_all<T, const N: usize>(xs: [&T; N]) {
     if let Some(f) = PREFETCH.get() {

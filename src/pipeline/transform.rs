@@ -483,15 +483,9 @@ fn shade_run_with<F: FusedMulAdd>(
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
         cache.start(run.distinct, run.keep_cache, vertices.len(), !run.one_color);
-        let mut hits = 0;
         let mut offset = 0;
         while offset < vertices.len() {
-            if offset.is_multiple_of(VertexCache::BLOCK) {
-                cache.touch(&vertices[offset..], hits);
-                hits = 0;
-            }
-            let (found, end) = cache.take_block(vertices, (map, masks), offset, usize::MAX);
-            hits += found;
+            let (found, end) = cache.take_hits_from(vertices, (map, masks), offset, usize::MAX);
             offset += found;
             if offset == end {
                 continue;
@@ -550,13 +544,8 @@ fn shade_run_with<F: FusedMulAdd>(
     // vertex has the same one.
     let colors = !run.one_color && (lit.color_material.is_some() || ds.phong.is_some());
     cache.start(run.distinct, run.keep_cache, vertices.len(), colors);
-    let mut hits = 0;
     let mut offset = 0;
     while offset < vertices.len() {
-        if offset.is_multiple_of(VertexCache::BLOCK) {
-            cache.touch(&vertices[offset..], hits);
-            hits = 0;
-        }
         let index = range.start + offset;
         if next_change < changes.len() && changes[next_change].vertex <= index {
             if let Some(terms) = &terms {
@@ -577,8 +566,7 @@ fn shade_run_with<F: FusedMulAdd>(
             Some(c) => c.vertex - range.start,
             None => usize::MAX,
         };
-        let (found, end) = cache.take_block(vertices, (map, masks), offset, limit);
-        hits += found;
+        let (found, end) = cache.take_hits_from(vertices, (map, masks), offset, limit);
         offset += found;
         if offset == end {
             continue;
@@ -776,13 +764,37 @@ fn light_front_back<T: MaterialTerms>(
 }
 
 /// A direct-mapped cache of shaded vertices, keyed by the bits of a vertex's position,
-/// colour and normal: each entry holds a key and where in the output that vertex was
-/// shaded (an index, not a copy, so that the table stays small). The table is kept
-/// between batches (`Scratch`) and emptied by a new stamp rather than rewritten: a batch
-/// of the lecture benchmark wrote 96-192 KiB of empty entries per thread before.
-#[derive(Debug, Default)]
+/// colour and normal: each entry holds where in the output that vertex was shaded (an
+/// index, not a copy, so that the table stays small), and its key lies in a ring of keys
+/// at that index (`keys`). The table is kept between batches (`Scratch`) and emptied by
+/// a new stamp rather than rewritten: a batch of the lecture benchmark wrote 96-192 KiB
+/// of empty entries per thread before.
+///
+/// An entry is eight bytes, so a run's 8192 entries take 64 KiB, where with the key in
+/// each entry (a cache line) its 4096 took 256 KiB; the keys are written in the order
+/// shaded, and read back mostly a strip or a row of quads later, from lines written
+/// shortly before. A hit reads two lines instead of one (the API scenes' shading, every
+/// vertex a hit, took 1.055x the instructions), but with twice the entries in a quarter
+/// of the bytes the sphere benchmarks shade fewer vertices (shading instructions:
+/// sphere_strip_8 1408M -> 1273M, sphere_strip_1 577M -> 515M, sphere_tris_1 705M ->
+/// 672M), and took less time (medians of 14 pairs: sphere_tris_1 0.937, sphere_strip_8
+/// 0.965, sphere_strip_1 0.986, api_offscreen 0.978, lecture 0.994). With the keys in
+/// the entries, 8192 entries shaded as few vertices but took 1.03-1.07x the time of
+/// 4096. (The prefetch of a block's entries before their lookups went with the large
+/// entries: 64 KiB of them stay in the second-level cache.)
+///
+/// A hit is always right: an entry is found only if the key at its index is the one
+/// looked up. A later put of another vertex at an index KEY_RING on overwrites that key
+/// and so loses the entry (a miss, never a wrong vertex); and if the key there is the
+/// one looked up, the put that wrote it also wrote this slot of the table (the slot is
+/// the key's), so the entry is that put's, unless a later put to the slot replaced it,
+/// and that put wrote its own key at its own index.
+#[derive(Debug)]
 pub struct VertexCache {
     entries: Vec<Entry>,
+    /// The key of each vertex put, at its `at` modulo KEY_RING: an entry's key is read
+    /// from here.
+    keys: Box<[Key; KEY_RING]>,
     /// How many of `entries` this run uses (a power of two; 0: the cache is off, for a
     /// batch whose vertices are distinct already, an indexed draw's).
     used: usize,
@@ -804,14 +816,31 @@ pub struct VertexCache {
 /// out (`VertexCache::colors`).
 type Key = [u64; 6];
 
-/// (A cache line each: at 56 bytes an entry could straddle two lines, and with AVX-512
-/// its key was read back by one masked 64-byte load, which waits for the stores of an
-/// entry written just before to retire instead of taking their values: the API scenes,
-/// every vertex the one three before, took 2.3x the time.)
+/// How many keys `VertexCache::keys` holds: two runs' (`ShadeRun::base` is a multiple of
+/// SEALED_RUN), so that a run's keys leave those of the run before and the run after in
+/// place, whichever order a thread shades them in. A fixed length, so that its index
+/// needs no bounds test; zeroed pages from the allocator, touched only where written.
+const KEY_RING: usize = 2 * super::SEALED_RUN;
+
+impl Default for VertexCache {
+    fn default() -> VertexCache {
+        let keys: Box<[Key]> = vec![Key::default(); KEY_RING].into_boxed_slice();
+        VertexCache {
+            entries: Vec::new(),
+            keys: keys
+                .try_into()
+                .unwrap_or_else(|_| unreachable!("KEY_RING keys")),
+            used: 0,
+            shift: 0,
+            colors: false,
+            stamp: 0,
+        }
+    }
+}
+
+/// A table entry: its key is `VertexCache::keys[at % KEY_RING]`.
 #[derive(Clone, Copy, Debug, Default)]
-#[repr(C, align(64))]
 struct Entry {
-    key: Key,
     /// What `map` holds for the vertex: where it was shaded (`ShadeRun::base` + its
     /// slot of the output).
     at: u32,
@@ -820,18 +849,18 @@ struct Entry {
 }
 
 impl VertexCache {
-    /// Slots for batches of many vertices: 8192 (512 KiB). A strip of a mesh meets its
-    /// vertices again one strip later, a triangle list one row of quads later (about 800
-    /// distinct vertices on for the benchmark's sphere); with 1024 slots fewer than half
-    /// of those were still there, with 8192 about nine in ten (sphere_strip_8 did 20%
-    /// fewer instructions).
+    /// Slots for batches of many vertices: 8192 (64 KiB), a sealed run's vertices. A
+    /// strip of a mesh meets its vertices again one strip later, a triangle list one row
+    /// of quads later (about 800 distinct vertices on for the benchmark's sphere); with
+    /// 1024 slots fewer than half of those were still there, with 8192 about nine in ten
+    /// (sphere_strip_8 did 20% fewer instructions than with 1024; 4096, the table of
+    /// entries that held their keys, shaded 118.5k vertices of its 100.7k distinct, 8192
+    /// 110.1k, by a model of the strips' sphere in one thread).
     const MAX_BITS: u32 = 13;
 
-    /// Starts a run of `len` vertices, with nothing cached: no more slots than half the
-    /// vertices (up to 8192), so that a small batch's entries stay close together (and
-    /// a short program touches fewer pages: a table as large as the vertices cost a GLUT
-    /// teapot program ~110 more page faults, 0.3 ms, and the lecture scene shaded only
-    /// 1.5% fewer vertices with it); none for an indexed draw, whose distinct elements
+    /// Starts a run of `len` vertices, with nothing cached: as many slots as vertices
+    /// (up to 8192), so that a small batch's entries stay close together (and a short
+    /// program touches fewer pages); none for an indexed draw, whose distinct elements
     /// were found before (`Batch::push_indexed`). With `keep`, a table of the same size
     /// whose keys hold the colour or not as `colors` says keeps its entries.
     fn start(&mut self, distinct: bool, keep: bool, len: usize, colors: bool) {
@@ -839,7 +868,7 @@ impl VertexCache {
             self.used = 0;
             return;
         }
-        let bits = (len / 2)
+        let bits = len
             .next_power_of_two()
             .trailing_zeros()
             .clamp(4, Self::MAX_BITS);
@@ -860,9 +889,9 @@ impl VertexCache {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             // Once in 2^16 runs: stamp 0 is the one no live entry may carry.
-            self.entries
+            self.keys
                 .iter_mut()
-                .for_each(|e| e.key[5] &= u64::from(u32::MAX));
+                .for_each(|k| k[5] &= u64::from(u32::MAX));
             self.stamp = 1;
         }
     }
@@ -911,63 +940,20 @@ impl VertexCache {
         Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize)
     }
 
-    /// How many vertices `touch` looks up at once.
-    const BLOCK: usize = 16;
-
-    /// Asks for the entries of the next `BLOCK` vertices together (`super::prefetch`),
-    /// before they are looked up one by one: the table may be larger than the CPU's
-    /// second-level cache (it was on the machine measured; this VM's EPYC has 1 MiB a
-    /// core), and a lookup that misses it stalls the shading, one after another when
-    /// each waits for the last; asked for together, their misses overlap.
-    /// (This only decides how fast; the lookups themselves are unchanged. Read with
-    /// loads, the sphere strips, each vertex sent twice, took ~4% less time; with the
-    /// prefetch hint, which waits for nothing, sphere_strip_1 took 0.95 of that and
-    /// sphere_tris_1 0.94.)
-    ///
-    /// Only for the largest table (smaller ones stay in cache: the lecture scene's batches
-    /// took 2% longer for the touching), and only at a run's start or after a block of
-    /// `hits` hits out of `BLOCK` with more than a quarter missed: vertices found again
-    /// mostly hit entries written just before, and there the touching was pure cost (the
-    /// API scenes, every vertex a hit, took 9-14% longer).
-    #[inline(always)]
-    fn touch(&self, next: &[BatchVertex], hits: usize) {
-        if !self.touches() || 4 * hits >= 3 * Self::BLOCK {
-            return;
-        }
-        for v in next.iter().take(Self::BLOCK) {
-            if let Some(e) = self.slot(&self.key(v)).and_then(|s| self.entries.get(s)) {
-                super::prefetch(&e.key[0]);
-            }
-        }
-    }
-
-    /// Whether `touch` may ask for entries: the largest table only.
-    #[inline(always)]
-    fn touches(&self) -> bool {
-        self.used >= 1 << Self::MAX_BITS
-    }
-
     /// The shading loops' step over hits: the hits (`take_hits`) from vertex `at` of a
-    /// run up to the run's end, `limit` (above `at`: the next material change, which may
-    /// lie past the run) or, with a table `touch` asks for, the block's end, whichever is
-    /// first. Returns how many it took and that end: the vertex after the hits is a miss
-    /// for the caller to shade when it comes before it. (Blocks matter to `touch` only:
-    /// with a step's end at every block's for every table, the API scenes' shading took
-    /// 1.12x the instructions and sphere_tris_1's 1.03x.)
+    /// run up to the run's end or `limit` (above `at`: the next material change, which
+    /// may lie past the run), whichever is first. Returns how many it took and that end:
+    /// the vertex after the hits is a miss for the caller to shade when it comes before
+    /// it.
     #[inline(always)]
-    fn take_block(
+    fn take_hits_from(
         &self,
         vertices: &[BatchVertex],
         (map, masks): (&mut [u32], &mut [u16]),
         at: usize,
         limit: usize,
     ) -> (usize, usize) {
-        let block_end = if self.touches() {
-            at - at % Self::BLOCK + Self::BLOCK
-        } else {
-            usize::MAX
-        };
-        let end = limit.min(vertices.len()).min(block_end);
+        let end = limit.min(vertices.len());
         let (vertices, map, masks) = (&vertices[at..end], &mut map[at..end], &mut masks[at..end]);
         let found = if self.colors {
             self.take_hits::<true>(vertices, map, masks)
@@ -1016,12 +1002,13 @@ impl VertexCache {
     #[inline(always)]
     fn find<const COLORS: bool>(&self, key: &Key) -> Option<&Entry> {
         let e = self.entries.get(self.slot(key)?)?;
+        let stored = &self.keys[e.at as usize % KEY_RING];
         // Word by word, each compare a branch (as a fold of the differences without one,
         // it was vectorized: with AVX-512 into one masked load of the key, which waits
         // for the stores of an entry written just before to retire rather than taking
         // their values, and the API scenes, every vertex a hit on the one three before,
         // took 1.3x the time).
-        let words = e.key.iter().zip(key).enumerate();
+        let words = stored.iter().zip(key).enumerate();
         let same = words
             .filter(|(i, _)| COLORS || !matches!(i, 2 | 3))
             .all(|(_, (a, b))| a == b);
@@ -1032,10 +1019,11 @@ impl VertexCache {
     fn put(&mut self, key: Key, at: usize, mask: u16) {
         // An index that does not fit (never: runs are far shorter) is simply not cached;
         // nor is anything when the cache is off.
-        if let (Ok(at), Some(slot)) = (u32::try_from(at), self.slot(&key))
+        if let (Ok(at32), Some(slot)) = (u32::try_from(at), self.slot(&key))
             && let Some(e) = self.entries.get_mut(slot)
         {
-            *e = Entry { key, at, mask };
+            *e = Entry { at: at32, mask };
+            self.keys[at % KEY_RING] = key;
         }
     }
 }
@@ -1321,6 +1309,35 @@ mod tests {
         put(&mut cache, &v(0.0), 1);
         assert_eq!(get(&cache, &v(-0.0)), None);
         assert_eq!(get(&cache, &v(0.0)), Some((1, 0b10)));
+    }
+
+    #[test]
+    fn a_vertex_cache_entry_whose_key_was_overwritten_is_lost() {
+        // Two vertices of different table slots, put at indices KEY_RING apart: the
+        // second's key takes the first's place in the ring, so the first is no longer
+        // found (its entry is still in the table, and must not be taken for the
+        // second's vertex, nor the second's for the first's).
+        let v = |x: f32| BatchVertex {
+            position: Vec4::new(x, 0.5, -2.0, 1.0),
+            color: Vec4::ONE,
+            normal: glam::Vec3A::Y,
+        };
+        let mut cache = VertexCache::default();
+        cache.start(false, false, 8192, false);
+        let slot = |c: &VertexCache, v: &BatchVertex| c.slot(&c.key(v));
+        let a = v(1.0);
+        let b = (2..100)
+            .map(|k| v(k as f32))
+            .find(|b| slot(&cache, b) != slot(&cache, &a))
+            .expect("a vertex of another slot");
+        cache.put(cache.key(&a), 5, 1);
+        cache.put(cache.key(&b), 5 + KEY_RING, 2);
+        assert_eq!(cache.get(&cache.key(&a)), None);
+        assert_eq!(cache.get(&cache.key(&b)), Some((5 + KEY_RING, 2)));
+        // Put again, the first is found again, and the second is lost in its turn.
+        cache.put(cache.key(&a), 5, 1);
+        assert_eq!(cache.get(&cache.key(&a)), Some((5, 1)));
+        assert_eq!(cache.get(&cache.key(&b)), None);
     }
 
     /// A vertex sent again after a glMaterial call between glBegin and glEnd is lit
