@@ -510,11 +510,12 @@ pub struct LanePositions {
 /// What `place_lanes` found of one triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LanePlace {
-    /// It covers no pixel centre of the clip rectangle (or has zero area).
+    /// It covers no pixel centre of the clip rectangle, or has zero area (for a lane
+    /// that is not Scalar, both are known).
     Empty,
-    /// Its box is at most 2 x 2 pixels: it is placed, with its area's sign (positive
-    /// is counter-clockwise in storage orientation, `fixed_area`), box and mask (which
-    /// may be empty).
+    /// Its box is at most 2 x 2 pixels and it covers a centre of it: it is placed, with
+    /// its area's sign (positive is counter-clockwise in storage orientation,
+    /// `fixed_area`), box and mask (not empty).
     Tiny {
         /// Whether its fixed-point area is positive.
         ccw: bool,
@@ -642,12 +643,23 @@ fn place_lanes_with(
     // the f64 area's zero is the area's). Found for every lane without a branch, then
     // only the others are walked, here and by the caller (`LanePlaces::live`: walking all
     // eight lanes, a branch each, sphere_tris_1's sift took 1.034x the instructions).
+    // So is a tiny lane (exact, its box at most 2 x 2) that covers none of its box's
+    // centres, the box's width and height telling which of the four are in it: the
+    // benchmark sphere's tiny triangles cover none in about half their boxes, and each
+    // was placed with its empty mask and then dropped by `Kept::tiny`.
     let (mut some, mut exact_bits) = (0u32, 0u32);
+    let (mut small, mut wide, mut tall) = (0u32, 0u32, 0u32);
     for l in 0..L {
-        some |= u32::from(bx1[l] >= bx0[l] && by1[l] >= by0[l]) << l;
+        let (w, h) = (bx1[l] - bx0[l] + 1, by1[l] - by0[l] + 1);
+        some |= u32::from(w >= 1 && h >= 1) << l;
         exact_bits |= u32::from(exact[l]) << l;
+        small |= u32::from(exact[l] && w <= 2 && h <= 2) << l;
+        wide |= u32::from(w == 2) << l;
+        tall |= u32::from(h == 2) << l;
     }
-    let live = some & !(c.zero & exact_bits);
+    let [a, b, cc, d] = c.covered;
+    let covers = a | (b & wide) | (cc & tall) | (d & wide & tall);
+    let live = some & !(c.zero & exact_bits) & (!small | covers);
     let mut places = [LanePlace::Empty; L];
     let mut rest = live;
     while rest != 0 {
@@ -2018,9 +2030,14 @@ mod tests {
                     .and_then(|pl| Covered::new(&pl, faces))
                     .map(|c| c.kept());
                 match *place {
-                    LanePlace::Empty => assert!(placed.is_none(), "round {round} lane {l}"),
+                    // No pixel, whichever faces are culled.
+                    LanePlace::Empty => {
+                        let any = placed.and_then(|pl| Covered::new(&pl, &FACES));
+                        assert!(any.is_none(), "round {round} lane {l}: empty");
+                    }
                     LanePlace::Tiny { ccw, bounds, mask } => {
                         tiny += 1;
+                        assert_ne!(mask, 0, "round {round} lane {l}: an empty mask");
                         let got = Kept::tiny(ccw, bounds, mask, faces);
                         assert_eq!(got.is_some(), expected.is_some(), "round {round} lane {l}");
                         if let (Some(g), Some(e)) = (got, expected) {
