@@ -456,15 +456,16 @@ fn spot_lanes(l: &EyeLight, cos_cutoff: f32, vp: &[Lane; 3]) -> Lane {
         std::array::from_fn(|k| (v[0][k] * v[0][k]) + (v[1][k] * v[1][k]) + (v[2][k] * v[2][k]));
     let len: [f32; LANES] = std::array::from_fn(|k| squared[k].sqrt());
     let inv: [f32; LANES] = std::array::from_fn(|k| 1.0 / len[k]);
-    let unit: [[f32; LANES]; 3] = std::array::from_fn(|c| {
-        std::array::from_fn(|k| {
+    // (Loops: as nested `array::from_fn`s, the inner one was a call for each
+    // component, about 3% of sphere_strip_8's shading instructions.)
+    let mut unit = v;
+    for (u, v) in unit.iter_mut().zip(&v) {
+        for k in 0..LANES {
             if len[k] > 0.0 {
-                v[c][k] * inv[k]
-            } else {
-                v[c][k]
+                u[k] = v[k] * inv[k];
             }
-        })
-    });
+        }
+    }
     let inside: [bool; LANES] = std::array::from_fn(|k| {
         -((unit[0][k] * d.x) + (unit[1][k] * d.y) + (unit[2][k] * d.z)) > cos_cutoff
     });
@@ -510,10 +511,13 @@ pub fn light_lanes<const S: usize>(
         let base = m.material().base;
         side.0 = std::array::from_fn(|c| [base[c]; LANES]);
     }
-    let to_viewer = setup.local_viewer.then(|| {
+    // (Not `bool::then`: its closure was called, and its 192-byte result copied.)
+    let to_viewer = if setup.local_viewer {
         let minus: [Lane; 3] = std::array::from_fn(|c| lane(|k| -eye[c][k]));
-        unit_lanes(&minus)
-    });
+        Some(unit_lanes(&minus))
+    } else {
+        None
+    };
     for (i, l) in setup.lights.iter().enumerate() {
         let (vp, attenuation) = match l.directional {
             None => {
