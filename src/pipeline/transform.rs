@@ -771,24 +771,28 @@ fn light_front_back<T: MaterialTerms>(
 /// of empty entries per thread before.
 ///
 /// An entry is eight bytes, so a run's 8192 entries take 64 KiB, where with the key in
-/// each entry (a cache line) its 4096 took 256 KiB; the keys are written in the order
-/// shaded, and read back mostly a strip or a row of quads later, from lines written
-/// shortly before. A hit reads two lines instead of one (the API scenes' shading, every
-/// vertex a hit, took 1.055x the instructions), but with twice the entries in a quarter
-/// of the bytes the sphere benchmarks shade fewer vertices (shading instructions:
-/// sphere_strip_8 1408M -> 1273M, sphere_strip_1 577M -> 515M, sphere_tris_1 705M ->
-/// 672M), and took less time (medians of 14 pairs: sphere_tris_1 0.937, sphere_strip_8
-/// 0.965, sphere_strip_1 0.986, api_offscreen 0.978, lecture 0.994). With the keys in
-/// the entries, 8192 entries shaded as few vertices but took 1.03-1.07x the time of
-/// 4096. (The prefetch of a block's entries before their lookups went with the large
-/// entries: 64 KiB of them stay in the second-level cache.)
+/// each entry (a cache line) its 4096 took 256 KiB. The ring is 768 KiB a cache, but
+/// its keys are written in the order shaded and read back mostly a strip or a row of
+/// quads later, from lines written shortly before, so only its recent part is in use.
+/// A hit reads two lines instead of one (the API scenes' shading, every vertex a hit,
+/// took 1.055x the instructions), but with twice the entries the sphere benchmarks shade
+/// fewer vertices (shading instructions: sphere_strip_8 1408M -> 1273M, sphere_strip_1
+/// 577M -> 515-529M, sphere_tris_1 705M -> 672M), and took less time (medians of 14
+/// pairs: sphere_tris_1 0.937, sphere_strip_8 0.965, sphere_strip_1 0.986,
+/// api_offscreen 0.978, lecture 0.994). With the keys in the entries, 8192 entries
+/// shaded as few vertices but took 1.03-1.07x the time of 4096. (The prefetch of a
+/// block's entries before their lookups went with the large entries: 64 KiB of entries
+/// stay in the second-level cache.)
 ///
 /// A hit is always right: an entry is found only if the key at its index is the one
-/// looked up. A later put of another vertex at an index KEY_RING on overwrites that key
-/// and so loses the entry (a miss, never a wrong vertex); and if the key there is the
-/// one looked up, the put that wrote it also wrote this slot of the table (the slot is
-/// the key's), so the entry is that put's, unless a later put to the slot replaced it,
-/// and that put wrote its own key at its own index.
+/// looked up. A later put of another vertex at an index congruent modulo KEY_RING (above
+/// or below: a thread may shade runs out of order) overwrites that key and so loses the
+/// entry (a miss, never a wrong vertex); and if the key there is the one looked up, the
+/// put that wrote it also wrote this slot of the table (the slot is the key's), so the
+/// entry is that put's, unless a later put to the slot replaced it, and that put wrote
+/// its own key at its own index. This rests on two things: the slot of a key does not
+/// change while the stamp stays (`shift` changes only in `start`, which clears), and a
+/// stamp is not used again while a key in the ring carries it (`clear`'s wrap).
 #[derive(Debug)]
 pub struct VertexCache {
     entries: Vec<Entry>,
@@ -804,7 +808,8 @@ pub struct VertexCache {
     /// zero words in its place, and the lookups compare four words, not six (the API
     /// scenes' hits took ~47 instructions each with six).
     colors: bool,
-    /// The stamp of this run's entries; an entry with another one is empty.
+    /// The stamp of the keys put since the last clear; a key with another one is found
+    /// by no lookup.
     stamp: u16,
 }
 
@@ -816,10 +821,12 @@ pub struct VertexCache {
 /// out (`VertexCache::colors`).
 type Key = [u64; 6];
 
-/// How many keys `VertexCache::keys` holds: two runs' (`ShadeRun::base` is a multiple of
-/// SEALED_RUN), so that a run's keys leave those of the run before and the run after in
-/// place, whichever order a thread shades them in. A fixed length, so that its index
-/// needs no bounds test; zeroed pages from the allocator, touched only where written.
+/// How many keys `VertexCache::keys` holds: two sealed runs' (a sealed run's
+/// `ShadeRun::base` is a multiple of SEALED_RUN), so that a run's keys leave those of the
+/// run before and the run after in place, whichever order a thread shades them in. (A
+/// longer run of `shade_parallel` only overwrites its own older keys: lost hits.) A
+/// fixed length, so that its index needs no bounds test; zeroed by the allocator, and
+/// touched where keys are written (all of it at the stamp's wrap, once in 2^16 clears).
 const KEY_RING: usize = 2 * super::SEALED_RUN;
 
 impl Default for VertexCache {
@@ -888,7 +895,7 @@ impl VertexCache {
     fn clear(&mut self) {
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
-            // Once in 2^16 runs: stamp 0 is the one no live entry may carry.
+            // Once in 2^16 clears: stamp 0 is the one no live key may carry.
             self.keys
                 .iter_mut()
                 .for_each(|k| k[5] &= u64::from(u32::MAX));
@@ -1315,8 +1322,7 @@ mod tests {
     fn a_vertex_cache_entry_whose_key_was_overwritten_is_lost() {
         // Two vertices of different table slots, put at indices KEY_RING apart: the
         // second's key takes the first's place in the ring, so the first is no longer
-        // found (its entry is still in the table, and must not be taken for the
-        // second's vertex, nor the second's for the first's).
+        // found (its entry is still in the table, and must not be taken for its own).
         let v = |x: f32| BatchVertex {
             position: Vec4::new(x, 0.5, -2.0, 1.0),
             color: Vec4::ONE,
@@ -1338,6 +1344,66 @@ mod tests {
         cache.put(cache.key(&a), 5, 1);
         assert_eq!(cache.get(&cache.key(&a)), Some((5, 1)));
         assert_eq!(cache.get(&cache.key(&b)), None);
+    }
+
+    #[test]
+    fn every_vertex_cache_hit_is_the_last_put_of_its_key() {
+        // Random puts, lookups, clears and starts (kept or not, of several sizes, with
+        // and without the colour), against a model: the last put of each key since the
+        // stamp last changed. Indices are random, or near multiples of KEY_RING and of
+        // half of it, so that keys overwrite one another in the ring. Every hit must be
+        // the model's (a wrong ring index, a key left unchecked or a stamp not compared
+        // each give wrong hits here).
+        let v = |x: u64| BatchVertex {
+            position: Vec4::new((x % 40) as f32, 0.5, -2.0, 1.0),
+            color: Vec4::new((x / 40) as f32, 1.0, 1.0, 1.0),
+            normal: glam::Vec3A::Y,
+        };
+        let mut r = crate::pipeline::TestRng(0xBEEF);
+        let mut cache = VertexCache::default();
+        cache.start(false, false, 16, true);
+        let mut model = std::collections::HashMap::new();
+        let (mut wrong, mut hits) = (0, 0);
+        for step in 0..400_000u32 {
+            let stamp = cache.stamp;
+            let key = cache.key(&v(r.below(80)));
+            match r.below(1000) {
+                0..=2 => cache.clear(),
+                3..=9 => {
+                    let len = [16, 17, 100, 8192, 20000][r.below(5) as usize];
+                    cache.start(false, r.below(2) == 0, len, r.below(3) != 0);
+                }
+                // Through the stamp's wrap now and then.
+                10 => (0..r.below(20_000)).for_each(|_| cache.clear()),
+                11..=400 => {
+                    let at = match r.below(3) {
+                        0 => r.below(1 << 20) as usize,
+                        1 => r.below(6) as usize * KEY_RING + r.below(4) as usize,
+                        _ => r.below(6) as usize * (KEY_RING / 2) + r.below(4) as usize,
+                    };
+                    let mask = step as u16;
+                    cache.put(key, at, mask);
+                    model.insert(key, (at, mask));
+                }
+                _ => {
+                    let found = match cache.colors {
+                        true => cache.find::<true>(&key),
+                        false => cache.find::<false>(&key),
+                    };
+                    if let Some(e) = found {
+                        hits += 1;
+                        if model.get(&key) != Some(&(e.at as usize, e.mask)) {
+                            wrong += 1;
+                        }
+                    }
+                }
+            }
+            if cache.stamp != stamp {
+                model.clear();
+            }
+        }
+        assert!(hits > 10_000, "only {hits} hits");
+        assert_eq!(wrong, 0, "wrong hits, of {hits}");
     }
 
     /// A vertex sent again after a glMaterial call between glBegin and glEnd is lit

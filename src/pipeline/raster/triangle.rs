@@ -510,8 +510,9 @@ pub struct LanePositions {
 /// What `place_lanes` found of one triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LanePlace {
-    /// It covers no pixel centre of the clip rectangle, or has zero area (for a lane
-    /// that is not Scalar, both are known).
+    /// It writes no pixel: its box (within the clip rectangle) holds no pixel centre;
+    /// or, in the lanes' exact range, its area is zero; or its box is at most 2 x 2
+    /// pixels, in the exact range, and it covers none of the box's centres.
     Empty,
     /// Its box is at most 2 x 2 pixels and it covers a centre of it: it is placed, with
     /// its area's sign (positive is counter-clockwise in storage orientation,
@@ -530,8 +531,8 @@ pub enum LanePlace {
 }
 
 /// What `place_lanes` found of PLACE_LANES triangles: each lane's place, and which are
-/// not empty (so that the caller walks those alone: the benchmark sphere's lanes are two
-/// in three empty).
+/// not empty (so that the caller walks those alone: most of the benchmark sphere's
+/// lanes are empty).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LanePlaces {
     /// Each lane's place.
