@@ -744,9 +744,12 @@ fn corners_avx2((p, ox, oy): LaneInput) -> Corners {
     }
 }
 
-/// `corners_avx2` for the four lanes from `h` on (their bits from bit 0).
+/// `corners_avx2` for the four lanes from `h` on (their bits from bit 0). (Inlined into
+/// it: called twice for each eight triangles, the sphere strips' place_lanes took 1.02x
+/// the instructions.)
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
+#[inline]
 fn corners_avx2_half((p, ox, oy): LaneInput, h: usize) -> Corners {
     use std::arch::x86_64::*;
     let lanes = |v: &[i32; PLACE_LANES]| {
