@@ -375,7 +375,7 @@ impl Batch {
         let Some((mut mode, start)) = self.open.take() else {
             return;
         };
-        self.room = 0;
+        self.set_room();
         let mut count = self.len() - start;
         if mode == PrimitiveMode::LineLoop {
             if count >= 2

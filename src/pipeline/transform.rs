@@ -845,7 +845,7 @@ impl Default for VertexCache {
     }
 }
 
-/// A table entry: its key is `VertexCache::keys[at % KEY_RING]`.
+/// A table entry: its key is `VertexCache::keys[VertexCache::ring(at)]`.
 #[derive(Clone, Copy, Debug, Default)]
 struct Entry {
     /// What `map` holds for the vertex: where it was shaded (`ShadeRun::base` + its
@@ -997,11 +997,23 @@ impl VertexCache {
     }
 
     /// The `map` and `masks` entries of a vertex with this key (`Entry::at`,
-    /// `Entry::mask`), if the cache holds it: for the tests (the shading takes its hits
-    /// in `take_hits`).
+    /// `Entry::mask`), if the cache holds it, compared as `colors` says: for the tests
+    /// (the shading takes its hits in `take_hits`).
     #[cfg(test)]
     fn get(&self, key: &Key) -> Option<(usize, u16)> {
-        self.find::<true>(key).map(|e| (e.at as usize, e.mask))
+        let e = if self.colors {
+            self.find::<true>(key)
+        } else {
+            self.find::<false>(key)
+        };
+        e.map(|e| (e.at as usize, e.mask))
+    }
+
+    /// Where in `keys` the key of the vertex shaded at `at` lies: the one rule `put`
+    /// writes by and `find` reads by.
+    #[inline(always)]
+    fn ring(at: usize) -> usize {
+        at % KEY_RING
     }
 
     /// The entry of this key, if the cache holds it; without `COLORS`, the colour words
@@ -1009,7 +1021,7 @@ impl VertexCache {
     #[inline(always)]
     fn find<const COLORS: bool>(&self, key: &Key) -> Option<&Entry> {
         let e = self.entries.get(self.slot(key)?)?;
-        let stored = &self.keys[e.at as usize % KEY_RING];
+        let stored = &self.keys[Self::ring(e.at as usize)];
         // Word by word, each compare a branch (as a fold of the differences without one,
         // it was vectorized: with AVX-512 into one masked load of the key, which waits
         // for the stores of an entry written just before to retire rather than taking
@@ -1030,7 +1042,7 @@ impl VertexCache {
             && let Some(e) = self.entries.get_mut(slot)
         {
             *e = Entry { at: at32, mask };
-            self.keys[at % KEY_RING] = key;
+            self.keys[Self::ring(at)] = key;
         }
     }
 }
@@ -1386,13 +1398,9 @@ mod tests {
                     model.insert(key, (at, mask));
                 }
                 _ => {
-                    let found = match cache.colors {
-                        true => cache.find::<true>(&key),
-                        false => cache.find::<false>(&key),
-                    };
-                    if let Some(e) = found {
+                    if let Some(hit) = cache.get(&key) {
                         hits += 1;
-                        if model.get(&key) != Some(&(e.at as usize, e.mask)) {
+                        if model.get(&key) != Some(&hit) {
                             wrong += 1;
                         }
                     }

@@ -666,11 +666,11 @@ fn place_lanes_with(
     while rest != 0 {
         let l = rest.trailing_zeros() as usize % L;
         rest &= rest - 1;
-        let (w, h) = (bx1[l] - bx0[l] + 1, by1[l] - by0[l] + 1);
-        if !exact[l] || w > 2 || h > 2 {
+        if (small >> l) & 1 == 0 {
             places[l] = LanePlace::Scalar;
             continue;
         }
+        let (w, h) = (bx1[l] - bx0[l] + 1, by1[l] - by0[l] + 1);
         let mask = box_mask(w.into(), h.into(), c.covered.map(|k| (k >> l) & 1));
         places[l] = LanePlace::Tiny {
             ccw: (c.ccw >> l) & 1 != 0,
