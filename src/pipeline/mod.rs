@@ -492,6 +492,23 @@ pub(crate) fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl F
     }
 }
 
+/// Runs `work(i)` for each i in 0..count on up to `threads` threads (`run_parallel`),
+/// each thread taking the next i no thread has taken yet until none is left: a thread
+/// that gets through its items sooner takes more of them. For work whose outcome does
+/// not depend on which thread does which item.
+pub(crate) fn run_claimed(count: usize, threads: usize, work: impl Fn(usize) + Sync) {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    run_parallel(0..threads.min(count), |_| {
+        loop {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            if i >= count {
+                break;
+            }
+            work(i);
+        }
+    });
+}
+
 /// The most threads that draw.
 const MAX_THREADS: usize = 64;
 /// Rows per band when a batch is drawn band by band (`Layout::Bands`).
@@ -938,26 +955,34 @@ fn rasterize<'a, V: VertexSource<'a>>(
             match draws.first() {
                 Some(d) if sift::applies(ds, draws) => {
                     // The triangles in SIFT_SHARES shares per thread, each sifted for
-                    // every target; thread t sifts shares t, t + n, t + 2n, ... (a mesh's
-                    // cost varies along it: of two halves, one per thread, one thread
-                    // sifted the benchmark sphere's for ~20% longer than the other, then
-                    // waited). Then each thread draws its target's lists of every
-                    // share, in share order.
+                    // every target, each thread taking the next share no thread has
+                    // (a mesh's cost varies along it, and so do the threads' speeds:
+                    // with shares t, t + n, t + 2n, ... for thread t, the pool's thread
+                    // sifted the benchmark sphere for up to twice as long as the drawing
+                    // thread, which then waited). Then each thread draws its target's
+                    // lists of every share, in share order: which thread sifted a share
+                    // changes nothing drawn.
                     let n = targets.len();
                     let k = n * SIFT_SHARES;
                     if sifted.len() < k * n {
                         sifted.resize_with(k * n, Vec::new);
                     }
-                    let mut work: Vec<Vec<_>> = (0..n).map(|_| Vec::new()).collect();
-                    for (share, lists) in sifted[..k * n].chunks_mut(n).enumerate() {
-                        work[share % n].push((share, lists));
-                    }
+                    let shares: Vec<std::sync::Mutex<&mut [Vec<sift::Survivor>]>> = sifted[..k * n]
+                        .chunks_mut(n)
+                        .map(std::sync::Mutex::new)
+                        .collect();
                     let rows = (ds.fragment.clip_rect, INTERLEAVED_ROWS);
-                    run_parallel(work.into_iter(), |shares| {
-                        for (share, lists) in shares {
-                            sift::sift_share(ds, draws, &vertices, rows, (share, k), lists)
+                    run_claimed(k, n, |share| {
+                        if let Some(lists) = shares.get(share) {
+                            // (Each share's lock is taken once, by the thread that
+                            // claimed it.)
+                            let mut lists = lists
+                                .lock()
+                                .unwrap_or_else(std::sync::PoisonError::into_inner);
+                            sift::sift_share(ds, draws, &vertices, rows, (share, k), &mut lists)
                         }
                     });
+                    drop(shares);
                     let lists = &sifted[..k * n];
                     run_parallel(targets.iter_mut().enumerate(), |(i, target)| {
                         let lists = lists.iter().skip(i).step_by(n);
@@ -1599,6 +1624,39 @@ mod tests {
         assert_eq!(v.len(), 100_000);
         grow_zeroed(&mut v, 100_001);
         assert_eq!(v.len(), 200_000);
+    }
+
+    /// `run_claimed` does every item once, whatever the number of threads and items;
+    /// and with a pool, items that take a while are spread over its threads too (the
+    /// calling thread does not take them all: tried up to 20 times, since the tests
+    /// running beside this one share the pool, and may keep its threads busy).
+    #[test]
+    fn run_claimed_does_each_item_once() {
+        use std::sync::Mutex;
+        let run = |threads: usize, count: usize, pause: u64| {
+            let done: Vec<Mutex<Vec<std::thread::ThreadId>>> =
+                (0..count).map(|_| Mutex::default()).collect();
+            super::run_claimed(count, threads, |i| {
+                std::thread::sleep(std::time::Duration::from_millis(pause));
+                done[i].lock().unwrap().push(std::thread::current().id());
+            });
+            let runs: Vec<Vec<_>> = done.into_iter().map(|m| m.into_inner().unwrap()).collect();
+            assert!(
+                runs.iter().all(|r| r.len() == 1),
+                "{threads} threads, {count} items"
+            );
+            runs.iter().map(|r| r[0]).collect::<Vec<_>>()
+        };
+        for threads in 1..4 {
+            for count in [0, 1, 2, 7, 100] {
+                run(threads, count, 0);
+            }
+        }
+        if super::drawing_pool().is_some() {
+            let me = std::thread::current().id();
+            let spread = (0..20).any(|_| run(2, 7, 3).iter().any(|&t| t != me));
+            assert!(spread, "every item on the calling thread, 20 times");
+        }
     }
 
     /// The same random batches drawn in each layout must leave the same colour, depth and
