@@ -148,7 +148,8 @@ fn array_draws_leave_the_current_colour_and_normal() {
 /// the draw (a table of first uses), each with and without a colour array, and
 /// compiled into a display list with GL_COMPILE and GL_COMPILE_AND_EXECUTE; of a small
 /// grid, and of one large enough that its elements are read and marked in parts on the
-/// drawing threads (`pipeline::parallel_part`).
+/// drawing threads (`pipeline::parallel_part`), and its vertices shaded in parts each
+/// thread takes in turn (`pipeline::run_claimed`).
 #[test]
 fn indexed_draws_draw_their_elements_written_out() {
     let mut c = Current::new(48, 48);

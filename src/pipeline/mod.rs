@@ -525,6 +525,8 @@ const INTERLEAVED_ROWS: usize = 64;
 const PARALLEL_VERTICES: usize = 2048;
 /// Shares of a sifted batch's triangles per drawing thread (`rasterize`).
 const SIFT_SHARES: usize = 4;
+/// Parts of an indexed draw's distinct vertices per drawing thread (`shade_parallel`).
+const SHADE_SHARES: usize = 4;
 
 /// How long each part of `n` items is when they are shared among the drawing threads
 /// (`run_parallel`): one part per thread from PARALLEL_VERTICES items on, else one.
@@ -904,7 +906,33 @@ fn shade_parallel(
     // vertices from the range's start on; `written` holds those runs.
     let mut written: [std::ops::Range<usize>; MAX_THREADS] = std::array::from_fn(|_| 0..0);
     let chunk = parallel_part(total);
-    if chunk < total {
+    if chunk < total && batch.elements().is_some() {
+        // An indexed draw's distinct vertices, which no cache serves: in SHADE_SHARES
+        // parts per thread, each taken by the next thread free (`run_claimed`; a part
+        // per thread waited for the slower thread).
+        let parts = (threads * SHADE_SHARES).min(MAX_THREADS);
+        let chunk = total.div_ceil(parts);
+        if scratch.caches.len() < parts {
+            scratch.caches.resize_with(parts, Default::default);
+        }
+        let parts: Vec<_> = shaded
+            .chunks_mut(chunk)
+            .zip(snapped.chunks_mut(chunk))
+            .zip(map.chunks_mut(chunk).zip(masks.chunks_mut(chunk)))
+            .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
+            .map(std::sync::Mutex::new)
+            .collect();
+        run_claimed(parts.len(), threads, |i| {
+            if let Some(part) = parts.get(i) {
+                let mut part = part
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner);
+                let (((out, s), (m, k)), (w, cache)) = &mut *part;
+                let n = transform::shade_run(ds, &run(i * chunk, m.len()), out, s, m, k, cache);
+                **w = i * chunk..i * chunk + n;
+            }
+        });
+    } else if chunk < total {
         let parts = shaded
             .chunks_mut(chunk)
             .zip(snapped.chunks_mut(chunk))
