@@ -482,7 +482,7 @@ fn shade_run_with<F: FusedMulAdd>(
     let Some(lit) = &ds.lighting else {
         // Unlit vertices that repeat are also taken from the cache (see below): the
         // result is as pure a function of the vertex.
-        cache.start(run.distinct, run.keep_cache, vertices.len(), !run.one_color);
+        cache.start(run.distinct, run.keep_cache, !run.one_color);
         let mut offset = 0;
         while offset < vertices.len() {
             let (found, end) = cache.take_hits_from(vertices, (map, masks), offset, usize::MAX);
@@ -543,7 +543,7 @@ fn shade_run_with<F: FusedMulAdd>(
     // lighting (which reads it): else the keys leave it out, as they do where every
     // vertex has the same one.
     let colors = !run.one_color && (lit.color_material.is_some() || ds.phong.is_some());
-    cache.start(run.distinct, run.keep_cache, vertices.len(), colors);
+    cache.start(run.distinct, run.keep_cache, colors);
     let mut offset = 0;
     while offset < vertices.len() {
         let index = range.start + offset;
@@ -790,20 +790,20 @@ fn light_front_back<T: MaterialTerms>(
 /// entry (a miss, never a wrong vertex); and if the key there is the one looked up, the
 /// put that wrote it also wrote this slot of the table (the slot is the key's), so the
 /// entry is that put's, unless a later put to the slot replaced it, and that put wrote
-/// its own key at its own index. This rests on two things: the slot of a key does not
-/// change while the stamp stays (`shift` changes only in `start`, which clears), and a
-/// stamp is not used again while a key in the ring carries it (`clear`'s wrap).
+/// its own key at its own index. This rests on two things: the slot of a key never
+/// changes (the table's size is fixed), and a stamp is not used again while a key in
+/// the ring carries it (`clear`'s wrap).
 #[derive(Debug)]
 pub struct VertexCache {
-    entries: Vec<Entry>,
+    /// The table: a fixed length, so that a slot needs no bounds test (64 KiB, written
+    /// once, when the thread's cache is made).
+    entries: Box<[Entry; TABLE]>,
     /// The key of each vertex put, at its `at` modulo KEY_RING: an entry's key is read
     /// from here.
     keys: Box<[Key; KEY_RING]>,
-    /// How many of `entries` this run uses (a power of two; 0: the cache is off, for a
-    /// batch whose vertices are distinct already, an indexed draw's).
-    used: usize,
-    /// 64 − log2(used): the hash's top bits pick the entry.
-    shift: u32,
+    /// Whether the cache is on: off for a batch whose vertices are distinct already (an
+    /// indexed draw's).
+    on: bool,
     /// Whether the keys hold the colour (`key`): where it changes no result, they hold
     /// zero words in its place, and the lookups compare four words, not six (the API
     /// scenes' hits took ~47 instructions each with six).
@@ -829,16 +829,21 @@ type Key = [u64; 6];
 /// touched where keys are written (all of it at the stamp's wrap, once in 2^16 clears).
 const KEY_RING: usize = 2 * super::SEALED_RUN;
 
+/// How many entries `VertexCache::entries` holds.
+const TABLE: usize = 1 << VertexCache::BITS;
+
 impl Default for VertexCache {
     fn default() -> VertexCache {
         let keys: Box<[Key]> = vec![Key::default(); KEY_RING].into_boxed_slice();
+        let entries: Box<[Entry]> = vec![Entry::default(); TABLE].into_boxed_slice();
         VertexCache {
-            entries: Vec::new(),
+            entries: entries
+                .try_into()
+                .unwrap_or_else(|_| unreachable!("TABLE entries")),
             keys: keys
                 .try_into()
                 .unwrap_or_else(|_| unreachable!("KEY_RING keys")),
-            used: 0,
-            shift: 0,
+            on: false,
             colors: false,
             stamp: 0,
         }
@@ -863,31 +868,28 @@ impl VertexCache {
     /// (sphere_strip_8 did 20% fewer instructions than with 1024; 4096, the table of
     /// entries that held their keys, shaded 118.5k vertices of its 100.7k distinct, 8192
     /// 110.1k, by a model of the strips' sphere in one thread).
-    const MAX_BITS: u32 = 13;
+    /// Every run uses all of them, however short: the slot is then the hash's top 13
+    /// bits, a shift by a constant, and below the table's length. (With as many slots
+    /// as the run's vertices, up to 8192, a hit loaded the shift and the table's length
+    /// from the stack and tested the slot against it: the API scenes, every vertex a
+    /// hit, took 1.086x the shading instructions, and 14 pairs of api_offscreen 1.06x
+    /// the time. The table's 16 pages are written when the thread's cache is made,
+    /// where a short program's small batches touched a few.)
+    const BITS: u32 = 13;
 
-    /// Starts a run of `len` vertices, with nothing cached: as many slots as vertices
-    /// (up to 8192), so that a small batch's entries stay close together (and a short
-    /// program touches fewer pages); none for an indexed draw, whose distinct elements
-    /// were found before (`Batch::push_indexed`). With `keep`, a table of the same size
-    /// whose keys hold the colour or not as `colors` says keeps its entries.
-    fn start(&mut self, distinct: bool, keep: bool, len: usize, colors: bool) {
+    /// Starts a run, with nothing cached (none at all for an indexed draw, whose distinct
+    /// elements were found before, `Batch::push_indexed`). With `keep`, a cache whose
+    /// keys hold the colour or not as `colors` says keeps its entries.
+    fn start(&mut self, distinct: bool, keep: bool, colors: bool) {
         if distinct {
-            self.used = 0;
+            self.on = false;
             return;
         }
-        let bits = len
-            .next_power_of_two()
-            .trailing_zeros()
-            .clamp(4, Self::MAX_BITS);
-        if keep && self.used == 1 << bits && self.colors == colors {
+        if keep && self.on && self.colors == colors {
             return;
         }
         self.colors = colors;
-        self.used = 1 << bits;
-        self.shift = 64 - bits;
-        if self.entries.len() < self.used {
-            self.entries.resize(self.used, Entry::default());
-        }
+        self.on = true;
         self.clear();
     }
 
@@ -940,11 +942,11 @@ impl VertexCache {
     /// often vertices are found, never what is drawn).
     #[inline(always)]
     fn slot(&self, key: &Key) -> Option<usize> {
-        if self.used == 0 {
+        if !self.on {
             return None;
         }
         let h = key[0] ^ key[1].rotate_left(21) ^ key[4].rotate_left(42) ^ key[2].rotate_left(11);
-        Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize)
+        Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - Self::BITS)) as usize)
     }
 
     /// The shading loops' step over hits: the hits (`take_hits`) from vertex `at` of a
@@ -982,7 +984,7 @@ impl VertexCache {
         map: &mut [u32],
         masks: &mut [u16],
     ) -> usize {
-        if self.used == 0 {
+        if !self.on {
             return 0;
         }
         let outputs = map.iter_mut().zip(masks.iter_mut());
@@ -1301,7 +1303,7 @@ mod tests {
         // Looked up and put with their keys as the cache makes them now.
         let get = |c: &VertexCache, v: &BatchVertex| c.get(&c.key(v));
         let put = |c: &mut VertexCache, v: &BatchVertex, at| c.put(c.key(v), at, 0b10);
-        cache.start(false, false, 100, true);
+        cache.start(false, false, true);
         assert_eq!(get(&cache, &a), None);
         put(&mut cache, &a, 7);
         assert_eq!(get(&cache, &a), Some((7, 0b10)));
@@ -1311,7 +1313,7 @@ mod tests {
         cache.clear();
         assert_eq!(get(&cache, &a), None);
         put(&mut cache, &a, 8);
-        cache.start(false, false, 5000, true);
+        cache.start(false, false, true);
         assert_eq!(get(&cache, &a), None);
         cache.stamp = u16::MAX;
         put(&mut cache, &b, 9);
@@ -1341,7 +1343,7 @@ mod tests {
             normal: glam::Vec3A::Y,
         };
         let mut cache = VertexCache::default();
-        cache.start(false, false, 8192, false);
+        cache.start(false, false, false);
         let slot = |c: &VertexCache, v: &BatchVertex| c.slot(&c.key(v));
         let a = v(1.0);
         let b = (2..100)
@@ -1373,7 +1375,7 @@ mod tests {
         };
         let mut r = crate::pipeline::TestRng(0xBEEF);
         let mut cache = VertexCache::default();
-        cache.start(false, false, 16, true);
+        cache.start(false, false, true);
         let mut model = std::collections::HashMap::new();
         let (mut wrong, mut hits) = (0, 0);
         for step in 0..400_000u32 {
@@ -1382,8 +1384,7 @@ mod tests {
             match r.below(1000) {
                 0..=2 => cache.clear(),
                 3..=9 => {
-                    let len = [16, 17, 100, 8192, 20000][r.below(5) as usize];
-                    cache.start(false, r.below(2) == 0, len, r.below(3) != 0);
+                    cache.start(false, r.below(2) == 0, r.below(3) != 0);
                 }
                 // Through the stamp's wrap now and then.
                 10 => (0..r.below(20_000)).for_each(|_| cache.clear()),
@@ -1544,7 +1545,7 @@ mod tests {
             normal: glam::Vec3A::Z,
         };
         let mut cache = VertexCache::default();
-        cache.start(false, false, 100, true);
+        cache.start(false, false, true);
         cache.put(cache.key(&v(1.0)), 7, 0b10);
         cache.put(cache.key(&v(2.0)), 8, 0b01);
         let vertices = [v(1.0), v(2.0), v(1.0), v(3.0), v(2.0)];
@@ -1561,7 +1562,7 @@ mod tests {
             0
         );
         // With the cache off (an indexed draw's distinct vertices), nothing is found.
-        cache.start(true, false, 100, true);
+        cache.start(true, false, true);
         assert_eq!(cache.take_hits::<true>(&vertices, &mut map, &mut masks), 0);
     }
 
