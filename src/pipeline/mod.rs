@@ -291,7 +291,7 @@ pub struct Scratch {
     /// `indexed_map`, the same for its positions: `indexed_masks`.
     masks: Vec<u16>,
     indexed_masks: Vec<u16>,
-    /// The repeated-vertex cache of each shading thread.
+    /// The repeated-vertex cache of each shading thread (`shade_parallel`'s).
     caches: Vec<transform::VertexCache>,
     /// The runs of the batch being recorded that are shaded meanwhile.
     pub early: early::EarlyShading,
@@ -492,19 +492,31 @@ pub(crate) fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl F
     }
 }
 
-/// Runs `work(i)` for each i in 0..count on up to `threads` threads (`run_parallel`),
-/// each thread taking the next i no thread has taken yet until none is left: a thread
-/// that gets through its items sooner takes more of them. For work whose outcome does
-/// not depend on which thread does which item.
+/// Runs `work(i)` for each i in 0..count on up to `threads` threads (at least one,
+/// `run_parallel`), each thread taking the next i no thread has taken yet until none is
+/// left: a thread that gets through its items sooner takes more of them. For work whose
+/// outcome does not depend on which thread does which item.
 pub(crate) fn run_claimed(count: usize, threads: usize, work: impl Fn(usize) + Sync) {
+    // (A vector of unit values: no allocation.)
+    run_claimed_with(count, &mut vec![(); threads.max(1)], |_, i| work(i));
+}
+
+/// `run_claimed` on one thread for each of `states` (at most), each thread working with
+/// the one it was given: `work(state, i)`.
+pub(crate) fn run_claimed_with<S: Send>(
+    count: usize,
+    states: &mut [S],
+    work: impl Fn(&mut S, usize) + Sync,
+) {
     let next = std::sync::atomic::AtomicUsize::new(0);
-    run_parallel(0..threads.min(count), |_| {
+    let threads = states.len().min(count);
+    run_parallel(states[..threads].iter_mut(), |state| {
         loop {
             let i = next.fetch_add(1, Ordering::Relaxed);
             if i >= count {
                 break;
             }
-            work(i);
+            work(state, i);
         }
     });
 }
@@ -908,26 +920,26 @@ fn shade_parallel(
     let chunk = parallel_part(total);
     if chunk < total && batch.elements().is_some() {
         // An indexed draw's distinct vertices, which no cache serves: in SHADE_SHARES
-        // parts per thread, each taken by the next thread free (`run_claimed`; a part
-        // per thread waited for the slower thread).
+        // parts per thread, each taken by the next thread free, which shades it with its
+        // own cache (`run_claimed_with`; a part per thread waited for the slower
+        // thread).
         let parts = (threads * SHADE_SHARES).min(MAX_THREADS);
         let chunk = total.div_ceil(parts);
-        if scratch.caches.len() < parts {
-            scratch.caches.resize_with(parts, Default::default);
-        }
         let parts: Vec<_> = shaded
             .chunks_mut(chunk)
             .zip(snapped.chunks_mut(chunk))
             .zip(map.chunks_mut(chunk).zip(masks.chunks_mut(chunk)))
-            .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
+            .zip(written.iter_mut())
             .map(std::sync::Mutex::new)
             .collect();
-        run_claimed(parts.len(), threads, |i| {
+        let caches = &mut scratch.caches[..threads];
+        run_claimed_with(parts.len(), caches, |cache, i| {
             if let Some(part) = parts.get(i) {
+                // (Each part's lock is taken once, by the thread that claimed it.)
                 let mut part = part
                     .lock()
                     .unwrap_or_else(std::sync::PoisonError::into_inner);
-                let (((out, s), (m, k)), (w, cache)) = &mut *part;
+                let (((out, s), (m, k)), w) = &mut *part;
                 let n = transform::shade_run(ds, &run(i * chunk, m.len()), out, s, m, k, cache);
                 **w = i * chunk..i * chunk + n;
             }

@@ -796,7 +796,7 @@ fn light_front_back<T: MaterialTerms>(
 #[derive(Debug)]
 pub struct VertexCache {
     /// The table: a fixed length, so that a slot needs no bounds test (64 KiB, written
-    /// once, when the thread's cache is made).
+    /// once, when the cache is made).
     entries: Box<[Entry; TABLE]>,
     /// The key of each vertex put, at its `at` modulo KEY_RING: an entry's key is read
     /// from here.
@@ -861,7 +861,7 @@ struct Entry {
 }
 
 impl VertexCache {
-    /// Slots for batches of many vertices: 8192 (64 KiB), a sealed run's vertices. A
+    /// Slots: 8192 (64 KiB), a sealed run's vertices. A
     /// strip of a mesh meets its vertices again one strip later, a triangle list one row
     /// of quads later (about 800 distinct vertices on for the benchmark's sphere); with
     /// 1024 slots fewer than half of those were still there, with 8192 about nine in ten
@@ -873,13 +873,14 @@ impl VertexCache {
     /// as the run's vertices, up to 8192, a hit loaded the shift and the table's length
     /// from the stack and tested the slot against it: the API scenes, every vertex a
     /// hit, took 1.086x the shading instructions, and 14 pairs of api_offscreen 1.06x
-    /// the time. The table's 16 pages are written when the thread's cache is made,
-    /// where a short program's small batches touched a few.)
+    /// the time. The table's 16 pages are written when the cache is made, where a short
+    /// program's small batches touched a few.)
     const BITS: u32 = 13;
 
     /// Starts a run, with nothing cached (none at all for an indexed draw, whose distinct
-    /// elements were found before, `Batch::push_indexed`). With `keep`, a cache whose
-    /// keys hold the colour or not as `colors` says keeps its entries.
+    /// elements were found before, `Batch::push_indexed`). With `keep`, a cache that is
+    /// on (its last run was not an indexed draw's) and whose keys hold the colour or not
+    /// as `colors` says keeps its entries.
     fn start(&mut self, distinct: bool, keep: bool, colors: bool) {
         if distinct {
             self.on = false;
@@ -1308,8 +1309,7 @@ mod tests {
         put(&mut cache, &a, 7);
         assert_eq!(get(&cache, &a), Some((7, 0b10)));
         assert_eq!(get(&cache, &b), None);
-        // A material change, a new run (of another size), and the stamp's wrap each
-        // forget what was kept.
+        // A material change, a new run, and the stamp's wrap each forget what was kept.
         cache.clear();
         assert_eq!(get(&cache, &a), None);
         put(&mut cache, &a, 8);
@@ -1330,6 +1330,26 @@ mod tests {
         put(&mut cache, &v(0.0), 1);
         assert_eq!(get(&cache, &v(-0.0)), None);
         assert_eq!(get(&cache, &v(0.0)), Some((1, 0b10)));
+        // A kept cache whose keys left the colour out is not kept for a run whose keys
+        // hold it (a later run of a batch whose colour began to vary): a vertex that
+        // differs only in its colour is another vertex then. Nor is a cache kept through
+        // an indexed draw's run, which turns it off.
+        cache.start(false, false, false);
+        put(&mut cache, &a, 4);
+        let red = BatchVertex {
+            color: Vec4::new(1.0, 0.0, 0.0, 1.0),
+            ..a
+        };
+        assert_eq!(get(&cache, &red), Some((4, 0b10)));
+        cache.start(false, true, true);
+        assert_eq!(get(&cache, &red), None);
+        put(&mut cache, &a, 5);
+        cache.start(false, true, true);
+        assert_eq!(get(&cache, &a), Some((5, 0b10)));
+        cache.start(true, true, true);
+        assert_eq!(get(&cache, &a), None);
+        cache.start(false, true, true);
+        assert_eq!(get(&cache, &a), None);
     }
 
     #[test]
@@ -1362,17 +1382,39 @@ mod tests {
 
     #[test]
     fn every_vertex_cache_hit_is_the_last_put_of_its_key() {
-        // Random puts, lookups, clears and starts (kept or not, of several sizes, with
-        // and without the colour), against a model: the last put of each key since the
-        // stamp last changed. Indices are random, or near multiples of KEY_RING and of
-        // half of it, so that keys overwrite one another in the ring. Every hit must be
-        // the model's (a wrong ring index, a key left unchecked or a stamp not compared
-        // each give wrong hits here).
-        let v = |x: u64| BatchVertex {
-            position: Vec4::new((x % 40) as f32, 0.5, -2.0, 1.0),
-            color: Vec4::new((x / 40) as f32, 1.0, 1.0, 1.0),
+        // Random puts, lookups, clears and starts (kept or not, with and without the
+        // colour), against a model: the last put of each key since the stamp last
+        // changed. Indices are random, or near multiples of KEY_RING and of half of it,
+        // so that keys overwrite one another in the ring; and the 80 vertices share 16
+        // of the table's slots, with their colour and without it, so that later puts
+        // replace entries in the table as well. Every hit must be the model's (a wrong
+        // ring index, a key left unchecked or a stamp not compared each give wrong hits
+        // here).
+        let vertex = |p: u32, c: u32| BatchVertex {
+            position: Vec4::new(p as f32, 0.5, -2.0, 1.0),
+            color: Vec4::new(c as f32, 1.0, 1.0, 1.0),
             normal: glam::Vec3A::Y,
         };
+        let mut probe = VertexCache::default();
+        let mut slot = |colors: bool, v: &BatchVertex| {
+            probe.start(false, false, colors);
+            probe.slot(&probe.key(v)).unwrap_or(usize::MAX)
+        };
+        // 40 positions whose keys without the colour lie in slots 0-15, each with two
+        // colours whose keys with it do.
+        let positions: Vec<u32> = (0..)
+            .filter(|&p| slot(false, &vertex(p, 0)) < 16)
+            .take(40)
+            .collect();
+        let vertices: Vec<BatchVertex> = positions
+            .iter()
+            .flat_map(|&p| {
+                let mut colours = (0..).filter(|&c| slot(true, &vertex(p, c)) < 16);
+                [colours.next(), colours.next()].map(|c| vertex(p, c.unwrap_or(0)))
+            })
+            .collect();
+        assert_eq!(vertices.len(), 80);
+        let v = |x: u64| vertices[x as usize % 80];
         let mut r = crate::pipeline::TestRng(0xBEEF);
         let mut cache = VertexCache::default();
         cache.start(false, false, true);
