@@ -861,13 +861,14 @@ struct Entry {
 }
 
 impl VertexCache {
-    /// Slots: 8192 (64 KiB), a sealed run's vertices. A
-    /// strip of a mesh meets its vertices again one strip later, a triangle list one row
-    /// of quads later (about 800 distinct vertices on for the benchmark's sphere); with
-    /// 1024 slots fewer than half of those were still there, with 8192 about nine in ten
-    /// (sphere_strip_8 did 20% fewer instructions than with 1024; 4096, the table of
-    /// entries that held their keys, shaded 118.5k vertices of its 100.7k distinct, 8192
-    /// 110.1k, by a model of the strips' sphere in one thread).
+    /// Slots: 8192 (64 KiB), a sealed run's vertices. A strip of a mesh meets its
+    /// vertices again one strip later, a triangle list one row of quads later (about 800
+    /// distinct vertices on for the benchmark's sphere); with 1024 slots fewer than half
+    /// of those were still there, with 8192 about nine in ten (sphere_strip_8 did 20%
+    /// fewer instructions than with 1024; 4096, the table of entries that held their
+    /// keys, shaded 118.5k vertices of its 100.7k distinct, 8192 110.1k, by a model of
+    /// the strips' sphere in one thread).
+    ///
     /// Every run uses all of them, however short: the slot is then the hash's top 13
     /// bits, a shift by a constant, and below the table's length. (With as many slots
     /// as the run's vertices, up to 8192, a hit loaded the shift and the table's length
