@@ -53,9 +53,9 @@ pub struct Draw {
 /// being recorded and shaded by the drawing pool meanwhile (`Batch::seal`). (With the
 /// runs' vectors given back once shaded, 8192 vertices, 384 KiB, a run: sphere_tris_1
 /// took 0.91 of the time of 16384, sphere_tris_8 0.97, api_offscreen 0.95, with the
-/// same instructions; 4096 took 1.02-1.06 of 8192. A run's repeated-vertex table, as
-/// many slots as the run has vertices, is then 8192 slots, which the shading thread
-/// keeps across the runs of a batch.)
+/// same instructions; 4096 took 1.02-1.06 of 8192. The repeated-vertex table, which
+/// the shading thread keeps across the runs of a batch, has as many slots as a run has
+/// vertices, `VertexCache::BITS`.)
 pub const SEALED_RUN: usize = 1 << 13;
 
 /// Vertices and draws waiting to be drawn.

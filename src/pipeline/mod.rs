@@ -492,31 +492,34 @@ pub(crate) fn run_parallel<T: Send>(items: impl Iterator<Item = T>, work: impl F
     }
 }
 
-/// Runs `work(i)` for each i in 0..count on up to `threads` threads (at least one,
-/// `run_parallel`), each thread taking the next i no thread has taken yet until none is
-/// left: a thread that gets through its items sooner takes more of them. For work whose
-/// outcome does not depend on which thread does which item.
-pub(crate) fn run_claimed(count: usize, threads: usize, work: impl Fn(usize) + Sync) {
-    // (A vector of unit values: no allocation.)
-    run_claimed_with(count, &mut vec![(); threads.max(1)], |_, i| work(i));
-}
-
-/// `run_claimed` on one thread for each of `states` (at most), each thread working with
-/// the one it was given: `work(state, i)`.
-pub(crate) fn run_claimed_with<S: Send>(
-    count: usize,
+/// Runs `work(state, i, item)` for each item i of `items`, on one thread for each of
+/// `states` (at most; `run_parallel`), each thread with the state it was given and
+/// taking the next item no thread has taken yet until none is left: a thread that gets
+/// through its items sooner takes more of them. For work whose outcome does not depend
+/// on which thread does which item. (`states` must not be empty: then nothing runs.)
+pub(crate) fn run_claimed<T: Send, S: Send>(
+    items: impl IntoIterator<Item = T>,
     states: &mut [S],
-    work: impl Fn(&mut S, usize) + Sync,
+    work: impl Fn(&mut S, usize, &mut T) + Sync,
 ) {
+    let items: Vec<std::sync::Mutex<T>> = items.into_iter().map(std::sync::Mutex::new).collect();
+    debug_assert!(
+        !states.is_empty() || items.is_empty(),
+        "no thread to run them"
+    );
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let threads = states.len().min(count);
+    let threads = states.len().min(items.len());
     run_parallel(states[..threads].iter_mut(), |state| {
         loop {
             let i = next.fetch_add(1, Ordering::Relaxed);
-            if i >= count {
+            let Some(item) = items.get(i) else {
                 break;
-            }
-            work(state, i);
+            };
+            // (Each item's lock is taken once, by the thread that claimed it.)
+            let mut item = item
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            work(state, i, &mut item);
         }
     });
 }
@@ -917,49 +920,27 @@ fn shade_parallel(
     // Each chunk of the batch is shaded into the same range of `shaded`, its distinct
     // vertices from the range's start on; `written` holds those runs.
     let mut written: [std::ops::Range<usize>; MAX_THREADS] = std::array::from_fn(|_| 0..0);
-    let chunk = parallel_part(total);
-    if chunk < total && batch.elements().is_some() {
-        // An indexed draw's distinct vertices, which no cache serves: in SHADE_SHARES
-        // parts per thread, each taken by the next thread free, which shades it with its
-        // own cache (`run_claimed_with`; a part per thread waited for the slower
-        // thread).
-        let parts = (threads * SHADE_SHARES).min(MAX_THREADS);
-        let chunk = total.div_ceil(parts);
-        let parts: Vec<_> = shaded
-            .chunks_mut(chunk)
-            .zip(snapped.chunks_mut(chunk))
-            .zip(map.chunks_mut(chunk).zip(masks.chunks_mut(chunk)))
-            .zip(written.iter_mut())
-            .map(std::sync::Mutex::new)
-            .collect();
-        let caches = &mut scratch.caches[..threads];
-        run_claimed_with(parts.len(), caches, |cache, i| {
-            if let Some(part) = parts.get(i) {
-                // (Each part's lock is taken once, by the thread that claimed it.)
-                let mut part = part
-                    .lock()
-                    .unwrap_or_else(std::sync::PoisonError::into_inner);
-                let (((out, s), (m, k)), w) = &mut *part;
-                let n = transform::shade_run(ds, &run(i * chunk, m.len()), out, s, m, k, cache);
-                **w = i * chunk..i * chunk + n;
-            }
-        });
-    } else if chunk < total {
-        let parts = shaded
-            .chunks_mut(chunk)
-            .zip(snapped.chunks_mut(chunk))
-            .zip(map.chunks_mut(chunk).zip(masks.chunks_mut(chunk)))
-            .zip(written.iter_mut().zip(scratch.caches.iter_mut()))
-            .enumerate();
-        run_parallel(parts, |(i, (((part, s), (m, k)), (w, cache)))| {
-            let n = transform::shade_run(ds, &run(i * chunk, m.len()), part, s, m, k, cache);
-            *w = i * chunk..i * chunk + n;
-        });
-    } else {
-        let cache = &mut scratch.caches[0];
-        let n = transform::shade_run(ds, &run(0, total), shaded, snapped, map, masks, cache);
-        written[0] = 0..n;
-    }
+    // An indexed draw's distinct vertices, which no cache serves, in SHADE_SHARES parts
+    // per thread, others' in one part per thread (`parallel_part`: a part of a mesh is
+    // served by its thread's cache); each part taken by the next thread free, which
+    // shades it with its own cache (with a part per thread dealt out, an indexed draw
+    // waited for the slower thread).
+    let chunk = match parallel_part(total) {
+        chunk if chunk < total && batch.elements().is_some() => {
+            total.div_ceil((threads * SHADE_SHARES).min(MAX_THREADS))
+        }
+        chunk => chunk,
+    };
+    let parts = shaded
+        .chunks_mut(chunk)
+        .zip(snapped.chunks_mut(chunk))
+        .zip(map.chunks_mut(chunk).zip(masks.chunks_mut(chunk)))
+        .zip(written.iter_mut());
+    let caches = &mut scratch.caches[..threads];
+    run_claimed(parts, caches, |cache, i, (((out, s), (m, k)), w)| {
+        let n = transform::shade_run(ds, &run(i * chunk, m.len()), out, s, m, k, cache);
+        **w = i * chunk..i * chunk + n;
+    });
     written
 }
 
@@ -1007,22 +988,12 @@ fn rasterize<'a, V: VertexSource<'a>>(
                     if sifted.len() < k * n {
                         sifted.resize_with(k * n, Vec::new);
                     }
-                    let shares: Vec<std::sync::Mutex<&mut [Vec<sift::Survivor>]>> = sifted[..k * n]
-                        .chunks_mut(n)
-                        .map(std::sync::Mutex::new)
-                        .collect();
                     let rows = (ds.fragment.clip_rect, INTERLEAVED_ROWS);
-                    run_claimed(k, n, |share| {
-                        if let Some(lists) = shares.get(share) {
-                            // (Each share's lock is taken once, by the thread that
-                            // claimed it.)
-                            let mut lists = lists
-                                .lock()
-                                .unwrap_or_else(std::sync::PoisonError::into_inner);
-                            sift::sift_share(ds, draws, &vertices, rows, (share, k), &mut lists)
-                        }
+                    // (One unit state a thread: no allocation.)
+                    let shares = sifted[..k * n].chunks_mut(n);
+                    run_claimed(shares, &mut vec![(); n], |_, share, lists| {
+                        sift::sift_share(ds, draws, &vertices, rows, (share, k), lists)
                     });
-                    drop(shares);
                     let lists = &sifted[..k * n];
                     run_parallel(targets.iter_mut().enumerate(), |(i, target)| {
                         let lists = lists.iter().skip(i).step_by(n);
@@ -1676,7 +1647,8 @@ mod tests {
         let run = |threads: usize, count: usize, pause: u64| {
             let done: Vec<Mutex<Vec<std::thread::ThreadId>>> =
                 (0..count).map(|_| Mutex::default()).collect();
-            super::run_claimed(count, threads, |i| {
+            super::run_claimed(0..count, &mut vec![(); threads], |_, i, item| {
+                assert_eq!(i, *item, "item {i} given as {item}");
                 std::thread::sleep(std::time::Duration::from_millis(pause));
                 done[i].lock().unwrap().push(std::thread::current().id());
             });
