@@ -180,6 +180,12 @@ impl Context {
         &self.state
     }
 
+    /// The memory the draws reuse (for a test to fill it first).
+    #[cfg(test)]
+    pub(crate) fn scratch_mut(&mut self) -> &mut Scratch {
+        &mut self.scratch
+    }
+
     /// The framebuffer (after `finish`, it holds everything drawn so far).
     pub fn framebuffer(&self) -> &Framebuffer {
         &self.fb

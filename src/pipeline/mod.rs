@@ -299,6 +299,28 @@ pub struct Scratch {
     sifted: Vec<Vec<sift::Survivor>>,
 }
 
+impl Scratch {
+    /// Makes the shaded buffer `n` vertices long at least, every value of it `value` (and
+    /// every clip mask all ones): what a slot may hold from an earlier batch.
+    #[cfg(test)]
+    pub(crate) fn fill_shaded_with(&mut self, n: usize, v: f32) {
+        self.shaded.grow(n);
+        self.shaded.fill(ShadedVertex {
+            win: WinVertex {
+                x: v,
+                y: v,
+                z: v,
+                inv_w: v,
+                attr: [v; MAX_ATTRS],
+            },
+            clip: [v; 4],
+            clip_mask: u16::MAX,
+            pad: u16::MAX,
+            user: [v; 6],
+        });
+    }
+}
+
 /// The CPU's prefetch hint, once the C boundary installs it (`install_prefetch`).
 static PREFETCH: std::sync::OnceLock<PrefetchFn> = std::sync::OnceLock::new();
 
@@ -1785,6 +1807,64 @@ mod tests {
             );
             assert!(images[0] == images[2], "seed {seed}: band by band differs");
             assert!(images[0] == images[3], "seed {seed}: the sift differs");
+        }
+    }
+
+    /// What a shaded vertex holds that its state does not read may be anything: the
+    /// attribute slots from `DrawState::attrs` on, and the user-plane distances with no
+    /// plane enabled, which the shading of lit vertices leaves as an earlier batch wrote
+    /// them (`LitGroup::write`, `finish_position`). Drawn after every value of the shaded
+    /// buffer was made 0.73, the pixels are those drawn with a fresh one: lit one-sided
+    /// and two-sided (with the light behind some faces), smooth and flat, filled and as
+    /// lines and points, with triangles that cross the clip volume.
+    #[test]
+    fn values_a_state_does_not_read_may_hold_anything() {
+        use crate::consts::*;
+        use crate::context::{Context, ContextConfig};
+        let draw = |two_sided: bool, flat: bool, poison: bool| {
+            let mut c = Context::new(ContextConfig::default());
+            c.bind_framebuffer(80, 60).unwrap();
+            if poison {
+                // (Not NaN, nor 0: a NaN colour is drawn as 0, as a fresh buffer's.)
+                c.scratch_mut().fill_shaded_with(4096, 0.73);
+            }
+            c.matrix_mode(GL_PROJECTION);
+            c.frustum(-1.0, 1.0, -0.75, 0.75, 1.0, 10.0);
+            c.matrix_mode(GL_MODELVIEW);
+            c.set_enabled(GL_DEPTH_TEST, true);
+            c.set_enabled(GL_LIGHTING, true);
+            c.set_enabled(GL_LIGHT0, true);
+            c.light(GL_LIGHT0, GL_POSITION, &[0.3, 0.5, 1.0, 0.0]);
+            c.light_model(GL_LIGHT_MODEL_TWO_SIDE, &[f32::from(u8::from(two_sided))]);
+            c.material(GL_BACK, GL_DIFFUSE, &[0.2, 0.9, 0.3, 1.0]);
+            c.shade_model(if flat { GL_FLAT } else { GL_SMOOTH });
+            c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            let mut r = super::TestRng(0x5EED_0FAA);
+            for mode in [GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_LINES, GL_POINTS] {
+                c.polygon_mode(GL_FRONT_AND_BACK, GL_FILL);
+                c.begin(mode);
+                for _ in 0..600 {
+                    c.normal(r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0));
+                    // Some vertices beside or behind the view volume: clipped triangles.
+                    c.vertex(r.f(-5.0, 5.0), r.f(-4.0, 4.0), r.f(-8.0, -0.2), 1.0);
+                }
+                c.end();
+                c.finish();
+            }
+            let fb = c.framebuffer();
+            (fb.color().to_vec(), fb.depth().to_vec())
+        };
+        for (two_sided, flat) in [(false, false), (true, false), (false, true), (true, true)] {
+            let fresh = draw(two_sided, flat, false);
+            let drawn = fresh.0.iter().filter(|p| p[..3] != [0, 0, 0]).count();
+            assert!(
+                drawn > 1000,
+                "{two_sided} {flat}: only {drawn} pixels drawn"
+            );
+            assert!(
+                fresh == draw(two_sided, flat, true),
+                "two-sided {two_sided}, flat {flat}: the pixels differ"
+            );
         }
     }
 

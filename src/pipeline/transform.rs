@@ -330,23 +330,38 @@ fn finish<F: FusedMulAdd>(
     position: Vec4,
     (out, snapped): (&mut ShadedVertex, &mut [i32; 2]),
 ) {
-    let (user, user_mask) = if ds.user_planes.is_empty() {
-        ([0.0; 6], 0)
-    } else {
-        user_clip(&transform_point(&ds.modelview, position), &ds.user_planes)
-    };
-    let clip_mask = mask | user_mask;
+    out.win.attr = *attr;
+    finish_position::<F>(ds, clip, mask, position, (out, snapped));
+}
+
+/// `finish` for a vertex whose attributes are in `out` already: all of it but them.
+///
+/// The distances to the user clip planes are written only when some are enabled: they
+/// are read only for the mask's bits of those planes (`clip::distance`), and for the
+/// clipper's new vertices, whose own distances are then never read either.
+#[inline(always)]
+fn finish_position<F: FusedMulAdd>(
+    ds: &DrawState,
+    clip: [f32; 4],
+    mask: u16,
+    position: Vec4,
+    (out, snapped): (&mut ShadedVertex, &mut [i32; 2]),
+) {
+    let mut clip_mask = mask;
+    if !ds.user_planes.is_empty() {
+        let (user, user_mask) =
+            user_clip(&transform_point(&ds.modelview, position), &ds.user_planes);
+        out.user = user;
+        clip_mask |= user_mask;
+    }
     out.clip = clip;
     out.clip_mask = clip_mask;
-    out.user = user;
+    let win = &mut out.win;
     if clip_mask == 0 {
-        out.win = ds.viewport.to_window_with::<F>(&clip, *attr);
-        *snapped = super::raster::triangle::fixed(&out.win).unwrap_or(NOT_SNAPPED);
+        ds.viewport.position_with::<F>(&clip, win);
+        *snapped = super::raster::triangle::fixed(win).unwrap_or(NOT_SNAPPED);
     } else {
-        out.win = WinVertex {
-            attr: *attr,
-            ..WinVertex::default()
-        };
+        (win.x, win.y, win.z, win.inv_w) = (0.0, 0.0, 0.0, 0.0);
         *snapped = NOT_SNAPPED;
     }
 }
@@ -710,6 +725,25 @@ impl LitGroup {
         colours: &LitLanes<S>,
         (out, snapped): (&mut [ShadedVertex], &mut [[i32; 2]]),
     ) {
+        // Only the lit primary colours are read (of every slot below `ds.attrs`): they
+        // are written into the output alone, with no attributes built and copied, nor
+        // the slots above zeroed, which nothing reads (sphere_strip_1's shading took
+        // 0.933 of the instructions).
+        if !ds.fog && !ds.separate_specular && ds.attrs == 4 * S {
+            for k in 0..self.len {
+                let slot = self.slot[k];
+                let (Some(o), Some(s)) = (out.get_mut(slot), snapped.get_mut(slot)) else {
+                    continue;
+                };
+                put(&mut o.win.attr, slots::FRONT, colours.color(0, k).primary);
+                if S == 2 {
+                    put(&mut o.win.attr, slots::BACK, colours.color(1, k).primary);
+                }
+                let (clip, mask) = (self.clip[k], self.mask[k]);
+                finish_position::<F>(ds, clip, mask, self.position[k], (o, s));
+            }
+            return;
+        }
         for k in 0..self.len {
             let mut attr = [0.0; MAX_ATTRS];
             if ds.fog {

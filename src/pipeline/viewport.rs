@@ -82,14 +82,23 @@ impl ViewportTransform {
         clip: &[f32; 4],
         attr: Attributes,
     ) -> WinVertex {
-        let oow = 1.0 / clip[3];
-        WinVertex {
-            x: F::fma(clip[0] * oow, self.scale[0], self.translate[0]),
-            y: F::fma(clip[1] * oow, self.scale[1], self.translate[1]),
-            z: F::fma(clip[2] * oow, self.scale[2], self.translate[2]),
-            inv_w: oow,
+        let mut w = WinVertex {
             attr,
-        }
+            ..WinVertex::default()
+        };
+        self.position_with::<F>(clip, &mut w);
+        w
+    }
+
+    /// Writes the window position of an unclipped vertex into `w` (as `to_window_with`),
+    /// leaving its attributes as they are.
+    #[inline(always)]
+    pub fn position_with<F: super::FusedMulAdd>(&self, clip: &[f32; 4], w: &mut WinVertex) {
+        let oow = 1.0 / clip[3];
+        w.x = F::fma(clip[0] * oow, self.scale[0], self.translate[0]);
+        w.y = F::fma(clip[1] * oow, self.scale[1], self.translate[1]);
+        w.z = F::fma(clip[2] * oow, self.scale[2], self.translate[2]);
+        w.inv_w = oow;
     }
 
     /// Window coordinates of a vertex made by the clipper: Mesa's clip stage computes these
