@@ -500,13 +500,13 @@ fn shade_run_with<F: FusedMulAdd>(
         cache.start(run.distinct, run.keep_cache, !run.one_color);
         let mut offset = 0;
         while offset < vertices.len() {
-            let (found, end) = cache.take_hits_from(vertices, (map, masks), offset, usize::MAX);
+            let (found, end, miss) =
+                cache.take_hits_from(vertices, (map, masks), offset, usize::MAX);
             offset += found;
             if offset == end {
                 continue;
             }
             let v = &vertices[offset];
-            let key = cache.key(v);
             let clip = transform_point(&ds.mvp, v.position);
             let mut attr = [0.0; MAX_ATTRS];
             put(&mut attr, slots::FRONT, v.color.as_dvec4());
@@ -518,7 +518,7 @@ fn shade_run_with<F: FusedMulAdd>(
             finish::<F>(ds, clip, mask, &attr, v.position, slot);
             map[offset] = (start + written) as u32;
             masks[offset] = mask;
-            cache.put(key, start + written, mask);
+            cache.put_miss(miss, start + written, mask);
             written += 1;
             offset += 1;
         }
@@ -581,13 +581,12 @@ fn shade_run_with<F: FusedMulAdd>(
             Some(c) => c.vertex - range.start,
             None => usize::MAX,
         };
-        let (found, end) = cache.take_hits_from(vertices, (map, masks), offset, limit);
+        let (found, end, miss) = cache.take_hits_from(vertices, (map, masks), offset, limit);
         offset += found;
         if offset == end {
             continue;
         }
         let v = &vertices[offset];
-        let key = cache.key(v);
         let clip = transform_point(&ds.mvp, v.position);
         let eye = if needs_eye {
             lit.eye_position(v.position)
@@ -603,7 +602,7 @@ fn shade_run_with<F: FusedMulAdd>(
             }
             map[offset] = (start + written) as u32;
             masks[offset] = mask;
-            cache.put(key, start + written, mask);
+            cache.put_miss(miss, start + written, mask);
             written += 1;
             offset += 1;
             continue;
@@ -634,7 +633,7 @@ fn shade_run_with<F: FusedMulAdd>(
         finish::<F>(ds, clip, mask, &attr, v.position, slot);
         map[offset] = (start + written) as u32;
         masks[offset] = mask;
-        cache.put(key, start + written, mask);
+        cache.put_miss(miss, start + written, mask);
         written += 1;
         offset += 1;
     }
@@ -884,6 +883,13 @@ impl Default for VertexCache {
     }
 }
 
+/// A vertex the cache was asked for and does not hold: its key and its slot.
+#[derive(Clone, Copy, Debug)]
+struct Miss {
+    key: Key,
+    slot: usize,
+}
+
 /// A table entry: its key is `VertexCache::keys[VertexCache::ring(at)]`.
 #[derive(Clone, Copy, Debug, Default)]
 struct Entry {
@@ -943,6 +949,7 @@ impl VertexCache {
 
     /// The key of `v` in this cache (with or without its colour, `colors`, and with its
     /// stamp).
+    #[cfg(test)]
     #[inline(always)]
     fn key(&self, v: &BatchVertex) -> Key {
         if self.colors {
@@ -972,24 +979,28 @@ impl VertexCache {
         ]
     }
 
-    /// The slot of a key, or None with the cache off: one multiply-mix of the words that
-    /// tell a mesh's vertices apart, the position, the normal's x and y and the colour's
-    /// red and green (the full key is compared on a hit, so the hash only decides how
-    /// often vertices are found, never what is drawn).
+    /// The slot of a key, or None with the cache off (`slot_of`).
+    #[cfg(test)]
     #[inline(always)]
     fn slot(&self, key: &Key) -> Option<usize> {
-        if !self.on {
-            return None;
-        }
+        self.on.then(|| Self::slot_of(key))
+    }
+
+    /// The slot of a key: one multiply-mix of the words that tell a mesh's vertices
+    /// apart, the position, the normal's x and y and the colour's red and green (the full
+    /// key is compared on a hit, so the hash only decides how often vertices are found,
+    /// never what is drawn). Below TABLE.
+    #[inline(always)]
+    fn slot_of(key: &Key) -> usize {
         let h = key[0] ^ key[1].rotate_left(21) ^ key[4].rotate_left(42) ^ key[2].rotate_left(11);
-        Some((h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - Self::BITS)) as usize)
+        (h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - Self::BITS)) as usize
     }
 
     /// The shading loops' step over hits: the hits (`take_hits`) from vertex `at` of a
     /// run up to the run's end or `limit` (above `at`: the next material change, which
-    /// may lie past the run), whichever is first. Returns how many it took and that end:
-    /// the vertex after the hits is a miss for the caller to shade when it comes before
-    /// it.
+    /// may lie past the run), whichever is first. Returns how many it took, that end,
+    /// and the miss: the vertex after the hits, for the caller to shade and `put_miss`
+    /// when it comes before the end (None with the cache off).
     #[inline(always)]
     fn take_hits_from(
         &self,
@@ -997,41 +1008,45 @@ impl VertexCache {
         (map, masks): (&mut [u32], &mut [u16]),
         at: usize,
         limit: usize,
-    ) -> (usize, usize) {
+    ) -> (usize, usize, Option<Miss>) {
         let end = limit.min(vertices.len());
         let (vertices, map, masks) = (&vertices[at..end], &mut map[at..end], &mut masks[at..end]);
-        let found = if self.colors {
+        let (found, miss) = if self.colors {
             self.take_hits::<true>(vertices, map, masks)
         } else {
             self.take_hits::<false>(vertices, map, masks)
         };
-        (found, end)
+        (found, end, miss)
     }
 
     /// Writes the `map` and `masks` entries of the first of `vertices` that the cache
-    /// holds, up to the first it does not (or all); returns how many it wrote. (Its own
-    /// loop: within the shading loop, whose misses take many registers, a hit took ~68
-    /// instructions, with its pointers reloaded from the stack.)
-    /// (`COLORS`: as `colors`, a loop for each.)
+    /// holds, up to the first it does not (or all); returns how many it wrote, and the
+    /// key and slot of the one it does not hold (that vertex's `put_miss` then neither
+    /// builds its key nor hashes it again: sphere_strip_1's shading took 0.973 of the
+    /// instructions). (Its own loop: within the shading loop, whose misses take many
+    /// registers, a hit took ~68 instructions, with its pointers reloaded from the
+    /// stack.) (`COLORS`: as `colors`, a loop for each.)
     #[inline(always)]
     fn take_hits<const COLORS: bool>(
         &self,
         vertices: &[BatchVertex],
         map: &mut [u32],
         masks: &mut [u16],
-    ) -> usize {
+    ) -> (usize, Option<Miss>) {
         if !self.on {
-            return 0;
+            return (0, None);
         }
         let outputs = map.iter_mut().zip(masks.iter_mut());
         for (found, (v, (m, k))) in vertices.iter().zip(outputs).enumerate() {
-            let Some(e) = self.find::<COLORS>(&self.key_with::<COLORS>(v)) else {
-                return found;
+            let key = self.key_with::<COLORS>(v);
+            let slot = Self::slot_of(&key);
+            let Some(e) = self.find_at::<COLORS>(&key, slot) else {
+                return (found, Some(Miss { key, slot }));
             };
             *m = e.at;
             *k = e.mask;
         }
-        vertices.len().min(map.len()).min(masks.len())
+        (vertices.len().min(map.len()).min(masks.len()), None)
     }
 
     /// The `map` and `masks` entries of a vertex with this key (`Entry::at`,
@@ -1056,9 +1071,16 @@ impl VertexCache {
 
     /// The entry of this key, if the cache holds it; without `COLORS`, the colour words
     /// are not compared (zero in every key of a cache that leaves the colour out).
+    #[cfg(test)]
     #[inline(always)]
     fn find<const COLORS: bool>(&self, key: &Key) -> Option<&Entry> {
-        let e = self.entries.get(self.slot(key)?)?;
+        self.find_at::<COLORS>(key, self.slot(key)?)
+    }
+
+    /// `find` of a key whose slot is `slot`.
+    #[inline(always)]
+    fn find_at<const COLORS: bool>(&self, key: &Key, slot: usize) -> Option<&Entry> {
+        let e = self.entries.get(slot)?;
         let stored = &self.keys[Self::ring(e.at as usize)];
         // Word by word, each compare a branch (as a fold of the differences without one,
         // it was vectorized: with AVX-512 into one masked load of the key, which waits
@@ -1072,11 +1094,20 @@ impl VertexCache {
         same.then_some(e)
     }
 
+    #[cfg(test)]
     #[inline(always)]
     fn put(&mut self, key: Key, at: usize, mask: u16) {
-        // An index that does not fit (never: runs are far shorter) is simply not cached;
-        // nor is anything when the cache is off.
-        if let (Ok(at32), Some(slot)) = (u32::try_from(at), self.slot(&key))
+        if let Some(slot) = self.slot(&key) {
+            self.put_miss(Some(Miss { key, slot }), at, mask);
+        }
+    }
+
+    /// Caches the vertex that `take_hits` did not find (nothing with None: the cache is
+    /// off), shaded at `at` with clip mask `mask`.
+    #[inline(always)]
+    fn put_miss(&mut self, miss: Option<Miss>, at: usize, mask: u16) {
+        // An index that does not fit (never: runs are far shorter) is simply not cached.
+        if let (Ok(at32), Some(Miss { key, slot })) = (u32::try_from(at), miss)
             && let Some(e) = self.entries.get_mut(slot)
         {
             *e = Entry { at: at32, mask };
@@ -1614,6 +1645,8 @@ mod tests {
         }
     }
 
+    /// `take_hits` stops at the first vertex not cached and gives back its key and slot,
+    /// which `put_miss` caches it by.
     #[test]
     fn take_hits_stops_at_the_first_vertex_not_cached() {
         let v = |x: f32| BatchVertex {
@@ -1627,20 +1660,34 @@ mod tests {
         cache.put(cache.key(&v(2.0)), 8, 0b01);
         let vertices = [v(1.0), v(2.0), v(1.0), v(3.0), v(2.0)];
         let (mut map, mut masks) = ([0; 5], [0; 5]);
-        assert_eq!(cache.take_hits::<true>(&vertices, &mut map, &mut masks), 3);
+        let (found, miss) = cache.take_hits::<true>(&vertices, &mut map, &mut masks);
         assert_eq!((map, masks), ([7, 8, 7, 0, 0], [0b10, 0b01, 0b10, 0, 0]));
-        // All found: all written; none at the start: none.
+        let key = cache.key(&v(3.0));
+        let slot = cache.slot(&key);
+        assert_eq!(found, 3);
+        assert!(miss.is_some_and(|m| m.key == key && Some(m.slot) == slot));
+        // All found: all written, and no miss; none at the start: none.
+        let hits = |c: &VertexCache, v: &[BatchVertex], map: &mut [u32], masks: &mut [u16]| {
+            let (found, miss) = c.take_hits::<true>(v, map, masks);
+            (found, miss.is_some())
+        };
         assert_eq!(
-            cache.take_hits::<true>(&vertices[..3], &mut map, &mut masks),
-            3
+            hits(&cache, &vertices[..3], &mut map, &mut masks),
+            (3, false)
         );
         assert_eq!(
-            cache.take_hits::<true>(&vertices[3..], &mut map, &mut masks),
-            0
+            hits(&cache, &vertices[3..], &mut map, &mut masks),
+            (0, true)
         );
-        // With the cache off (an indexed draw's distinct vertices), nothing is found.
+        // The miss put: found, at its index.
+        cache.put_miss(miss, 9, 0b100);
+        assert_eq!(cache.get(&key), Some((9, 0b100)));
+        assert_eq!(hits(&cache, &vertices, &mut map, &mut masks), (5, false));
+        assert_eq!((map[3], masks[3]), (9, 0b100));
+        // With the cache off (an indexed draw's distinct vertices), nothing is found, and
+        // no miss is given back (there is nothing to put it into).
         cache.start(true, false, true);
-        assert_eq!(cache.take_hits::<true>(&vertices, &mut map, &mut masks), 0);
+        assert_eq!(hits(&cache, &vertices, &mut map, &mut masks), (0, false));
     }
 
     /// The lit groups (`LitGroup`, taken with a batch's material terms) shade each vertex
