@@ -883,11 +883,12 @@ impl Default for VertexCache {
     }
 }
 
-/// A vertex the cache was asked for and does not hold: its key and its slot.
+/// A vertex the cache was asked for and does not hold: its key, its slot and its tag.
 #[derive(Clone, Copy, Debug)]
 struct Miss {
     key: Key,
     slot: usize,
+    tag: u16,
 }
 
 /// A table entry: its key is `VertexCache::keys[VertexCache::ring(at)]`.
@@ -898,6 +899,15 @@ struct Entry {
     at: u32,
     /// What `masks` holds for it (its clip mask against the view volume).
     mask: u16,
+    /// The next 16 bits of its key's hash after the slot's (`VertexCache::slot_of`),
+    /// in the two bytes the entry had spare. A lookup whose tag differs is a miss with
+    /// no look at the ring's key: a miss's entry is mostly an older vertex's, whose key
+    /// lies in a line long out of the caches (a strip's vertices are one in two a miss:
+    /// 14 pairs, sphere_strip_1 took 0.934 of the time, sphere_strip_8 0.945,
+    /// sphere_tris_1 0.999, api_offscreen 0.958; a hit takes three instructions more,
+    /// the API scenes' shading 1.079x). It turns away no key that the ring's compare
+    /// would take: an entry is written by the put of a key with that key's tag.
+    tag: u16,
 }
 
 impl VertexCache {
@@ -979,21 +989,26 @@ impl VertexCache {
         ]
     }
 
-    /// The slot of a key, or None with the cache off (`slot_of`).
+    /// The slot and the tag of a key, or None with the cache off (`slot_of`).
     #[cfg(test)]
     #[inline(always)]
-    fn slot(&self, key: &Key) -> Option<usize> {
+    fn slot(&self, key: &Key) -> Option<(usize, u16)> {
         self.on.then(|| Self::slot_of(key))
     }
 
-    /// The slot of a key: one multiply-mix of the words that tell a mesh's vertices
-    /// apart, the position, the normal's x and y and the colour's red and green (the full
-    /// key is compared on a hit, so the hash only decides how often vertices are found,
-    /// never what is drawn). Below TABLE.
+    /// The slot of a key and its tag (`Entry::tag`): the top 13 bits and the next 16 of
+    /// one multiply-mix of the words that tell a mesh's vertices apart, the position,
+    /// the normal's x and y and the colour's red and green (the full key is compared on
+    /// a hit, so the hash only decides how often vertices are found, never what is
+    /// drawn). The slot is below TABLE.
     #[inline(always)]
-    fn slot_of(key: &Key) -> usize {
+    fn slot_of(key: &Key) -> (usize, u16) {
         let h = key[0] ^ key[1].rotate_left(21) ^ key[4].rotate_left(42) ^ key[2].rotate_left(11);
-        (h.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - Self::BITS)) as usize
+        let h = h.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        (
+            (h >> (64 - Self::BITS)) as usize,
+            (h >> (48 - Self::BITS)) as u16,
+        )
     }
 
     /// The shading loops' step over hits: the hits (`take_hits`) from vertex `at` of a
@@ -1039,9 +1054,9 @@ impl VertexCache {
         let outputs = map.iter_mut().zip(masks.iter_mut());
         for (found, (v, (m, k))) in vertices.iter().zip(outputs).enumerate() {
             let key = self.key_with::<COLORS>(v);
-            let slot = Self::slot_of(&key);
-            let Some(e) = self.find_at::<COLORS>(&key, slot) else {
-                return (found, Some(Miss { key, slot }));
+            let (slot, tag) = Self::slot_of(&key);
+            let Some(e) = self.find_at::<COLORS>(&key, (slot, tag)) else {
+                return (found, Some(Miss { key, slot, tag }));
             };
             *m = e.at;
             *k = e.mask;
@@ -1077,10 +1092,13 @@ impl VertexCache {
         self.find_at::<COLORS>(key, self.slot(key)?)
     }
 
-    /// `find` of a key whose slot is `slot`.
+    /// `find` of a key whose slot and tag are `(slot, tag)`.
     #[inline(always)]
-    fn find_at<const COLORS: bool>(&self, key: &Key, slot: usize) -> Option<&Entry> {
+    fn find_at<const COLORS: bool>(&self, key: &Key, (slot, tag): (usize, u16)) -> Option<&Entry> {
         let e = self.entries.get(slot)?;
+        if e.tag != tag {
+            return None;
+        }
         let stored = &self.keys[Self::ring(e.at as usize)];
         // Word by word, each compare a branch (as a fold of the differences without one,
         // it was vectorized: with AVX-512 into one masked load of the key, which waits
@@ -1097,8 +1115,8 @@ impl VertexCache {
     #[cfg(test)]
     #[inline(always)]
     fn put(&mut self, key: Key, at: usize, mask: u16) {
-        if let Some(slot) = self.slot(&key) {
-            self.put_miss(Some(Miss { key, slot }), at, mask);
+        if let Some((slot, tag)) = self.slot(&key) {
+            self.put_miss(Some(Miss { key, slot, tag }), at, mask);
         }
     }
 
@@ -1107,10 +1125,14 @@ impl VertexCache {
     #[inline(always)]
     fn put_miss(&mut self, miss: Option<Miss>, at: usize, mask: u16) {
         // An index that does not fit (never: runs are far shorter) is simply not cached.
-        if let (Ok(at32), Some(Miss { key, slot })) = (u32::try_from(at), miss)
+        if let (Ok(at32), Some(Miss { key, slot, tag })) = (u32::try_from(at), miss)
             && let Some(e) = self.entries.get_mut(slot)
         {
-            *e = Entry { at: at32, mask };
+            *e = Entry {
+                at: at32,
+                mask,
+                tag,
+            };
             self.keys[Self::ring(at)] = key;
         }
     }
@@ -1455,7 +1477,7 @@ mod tests {
         // of the table's slots, with their colour and without it, so that later puts
         // replace entries in the table as well. Every hit must be the model's (a wrong
         // ring index, a key left unchecked or a stamp not compared each give wrong hits
-        // here).
+        // here), and a key must be found right after its put.
         let vertex = |p: u32, c: u32| BatchVertex {
             position: Vec4::new(p as f32, 0.5, -2.0, 1.0),
             color: Vec4::new(c as f32, 1.0, 1.0, 1.0),
@@ -1464,7 +1486,9 @@ mod tests {
         let mut probe = VertexCache::default();
         let mut slot = |colors: bool, v: &BatchVertex| {
             probe.start(false, false, colors);
-            probe.slot(&probe.key(v)).unwrap_or(usize::MAX)
+            probe
+                .slot(&probe.key(v))
+                .map_or(usize::MAX, |(slot, _)| slot)
         };
         // 40 positions whose keys without the colour lie in slots 0-15, each with two
         // colours whose keys with it do.
@@ -1485,7 +1509,7 @@ mod tests {
         let mut cache = VertexCache::default();
         cache.start(false, false, true);
         let mut model = std::collections::HashMap::new();
-        let (mut wrong, mut hits) = (0, 0);
+        let (mut wrong, mut hits, mut lost) = (0, 0, 0);
         for step in 0..400_000u32 {
             let stamp = cache.stamp;
             let key = cache.key(&v(r.below(80)));
@@ -1505,6 +1529,10 @@ mod tests {
                     let mask = step as u16;
                     cache.put(key, at, mask);
                     model.insert(key, (at, mask));
+                    // The key just put is found (its tag is the one a lookup compares).
+                    if cache.get(&key) != Some((at, mask)) {
+                        lost += 1;
+                    }
                 }
                 _ => {
                     if let Some(hit) = cache.get(&key) {
@@ -1521,6 +1549,7 @@ mod tests {
         }
         assert!(hits > 10_000, "only {hits} hits");
         assert_eq!(wrong, 0, "wrong hits, of {hits}");
+        assert_eq!(lost, 0, "keys not found right after their put");
     }
 
     /// A vertex sent again after a glMaterial call between glBegin and glEnd is lit
@@ -1665,7 +1694,7 @@ mod tests {
         let key = cache.key(&v(3.0));
         let slot = cache.slot(&key);
         assert_eq!(found, 3);
-        assert!(miss.is_some_and(|m| m.key == key && Some(m.slot) == slot));
+        assert!(miss.is_some_and(|m| m.key == key && Some((m.slot, m.tag)) == slot));
         // All found: all written, and no miss; none at the start: none.
         let hits = |c: &VertexCache, v: &[BatchVertex], map: &mut [u32], masks: &mut [u16]| {
             let (found, miss) = c.take_hits::<true>(v, map, masks);
