@@ -160,7 +160,8 @@ pub struct DrawState {
     pub polygon_mode: [PolygonMode; 2],
     /// Polygon offset for polygons drawn as points, lines and filled (None when off).
     pub offset: [Option<PolygonOffset>; 3],
-    /// How many attribute slots vertices carry (what the clipper interpolates).
+    /// How many attribute slots vertices carry (what the clipper interpolates): the
+    /// slots from here on are read by nothing, and a shaded vertex may hold anything there.
     pub attrs: usize,
     /// GL_POINT_SIZE, clamped to the supported range.
     pub point_size: f32,
@@ -300,8 +301,9 @@ pub struct Scratch {
 }
 
 impl Scratch {
-    /// Makes the shaded buffer `n` vertices long at least, every value of it `value` (and
-    /// every clip mask all ones): what a slot may hold from an earlier batch.
+    /// Makes the shaded buffer `n` vertices long at least, every value of it `v` (the
+    /// user-plane distances -v, and every clip mask all ones): what a slot may hold from
+    /// an earlier batch.
     #[cfg(test)]
     pub(crate) fn fill_shaded_with(&mut self, n: usize, v: f32) {
         self.shaded.grow(n);
@@ -316,7 +318,7 @@ impl Scratch {
             clip: [v; 4],
             clip_mask: u16::MAX,
             pad: u16::MAX,
-            user: [v; 6],
+            user: [-v; 6],
         });
     }
 }
@@ -1811,19 +1813,25 @@ mod tests {
     }
 
     /// What a shaded vertex holds that its state does not read may be anything: the
-    /// attribute slots from `DrawState::attrs` on, and the user-plane distances with no
-    /// plane enabled, which the shading of lit vertices leaves as an earlier batch wrote
-    /// them (`LitGroup::write`, `finish_position`). Drawn after every value of the shaded
-    /// buffer was made 0.73, the pixels are those drawn with a fresh one: lit one-sided
-    /// and two-sided (with the light behind some faces), smooth and flat, filled and as
-    /// lines and points, with triangles that cross the clip volume.
+    /// attribute slots from `DrawState::attrs` on (which the lit groups' shading leaves
+    /// as an earlier batch wrote them, `LitGroup::write`), and the user-plane distances
+    /// with no plane enabled (which no shading writes then, `finish_position`). Drawn
+    /// after every value of the shaded buffer was made 0.73 (and every distance -0.73:
+    /// outside), the pixels are those drawn with a fresh buffer, in 32 states that take
+    /// each of these both ways: lighting, two-sided lighting, the separate specular
+    /// colour, fog, glColorMaterial, a user clip plane (in every other batch); each
+    /// shade model (smooth, flat, Phong) and polygon mode (filled, lines, points); with
+    /// triangles, strips, lines and points, some of them crossing the view volume. (The
+    /// buffers of runs shaded while a batch is recorded, `early::ShadedRun`, are reused
+    /// the same way; they are not filled here.)
     #[test]
     fn values_a_state_does_not_read_may_hold_anything() {
         use crate::consts::*;
         use crate::context::{Context, ContextConfig};
-        let draw = |two_sided: bool, flat: bool, poison: bool| {
+        let draw = |state: u32, poison: bool| {
+            let on = |bit: u32| state & bit != 0;
             let mut c = Context::new(ContextConfig::default());
-            c.bind_framebuffer(80, 60).unwrap();
+            c.bind_framebuffer(64, 48).unwrap();
             if poison {
                 // (Not NaN, nor 0: a NaN colour is drawn as 0, as a fresh buffer's.)
                 c.scratch_mut().fill_shaded_with(4096, 0.73);
@@ -1832,18 +1840,37 @@ mod tests {
             c.frustum(-1.0, 1.0, -0.75, 0.75, 1.0, 10.0);
             c.matrix_mode(GL_MODELVIEW);
             c.set_enabled(GL_DEPTH_TEST, true);
-            c.set_enabled(GL_LIGHTING, true);
+            c.set_enabled(GL_LIGHTING, on(1));
             c.set_enabled(GL_LIGHT0, true);
             c.light(GL_LIGHT0, GL_POSITION, &[0.3, 0.5, 1.0, 0.0]);
-            c.light_model(GL_LIGHT_MODEL_TWO_SIDE, &[f32::from(u8::from(two_sided))]);
+            c.light(GL_LIGHT0, GL_SPECULAR, &[0.8, 0.8, 0.8, 1.0]);
+            c.material(GL_FRONT_AND_BACK, GL_SPECULAR, &[0.6, 0.6, 0.6, 1.0]);
+            c.material_scalar(GL_FRONT_AND_BACK, GL_SHININESS, 20.0);
+            c.light_model(GL_LIGHT_MODEL_TWO_SIDE, &[f32::from(u8::from(on(2)))]);
+            let control = if on(4) {
+                GL_SEPARATE_SPECULAR_COLOR
+            } else {
+                GL_SINGLE_COLOR
+            };
+            c.light_model(GL_LIGHT_MODEL_COLOR_CONTROL, &[control as f32]);
             c.material(GL_BACK, GL_DIFFUSE, &[0.2, 0.9, 0.3, 1.0]);
-            c.shade_model(if flat { GL_FLAT } else { GL_SMOOTH });
+            c.set_enabled(GL_FOG, on(8));
+            c.fog(GL_FOG_MODE, &[GL_LINEAR as f32]);
+            c.fog(GL_FOG_END, &[8.0]);
+            c.set_enabled(GL_COLOR_MATERIAL, on(16));
+            let shade = [GL_SMOOTH, GL_FLAT, GL_PHONG_WIN][state as usize % 3];
+            c.shade_model(shade);
+            let mode = [GL_FILL, GL_LINE, GL_POINT][state as usize / 3 % 3];
+            c.polygon_mode(GL_FRONT_AND_BACK, mode);
+            c.clip_plane(GL_CLIP_PLANE0, [0.3, 1.0, 0.0, 1.0]);
             c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            let mut r = super::TestRng(0x5EED_0FAA);
-            for mode in [GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_LINES, GL_POINTS] {
-                c.polygon_mode(GL_FRONT_AND_BACK, GL_FILL);
-                c.begin(mode);
-                for _ in 0..600 {
+            let mut r = super::TestRng(0x5EED_0FAA + u64::from(state));
+            let modes = [GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_LINES, GL_POINTS];
+            for (batch, primitive) in modes.into_iter().enumerate() {
+                c.set_enabled(GL_CLIP_PLANE0, batch % 2 == 1);
+                c.begin(primitive);
+                for _ in 0..300 {
+                    c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
                     c.normal(r.f(-1.0, 1.0), r.f(-1.0, 1.0), r.f(-1.0, 1.0));
                     // Some vertices beside or behind the view volume: clipped triangles.
                     c.vertex(r.f(-5.0, 5.0), r.f(-4.0, 4.0), r.f(-8.0, -0.2), 1.0);
@@ -1854,16 +1881,13 @@ mod tests {
             let fb = c.framebuffer();
             (fb.color().to_vec(), fb.depth().to_vec())
         };
-        for (two_sided, flat) in [(false, false), (true, false), (false, true), (true, true)] {
-            let fresh = draw(two_sided, flat, false);
+        for state in 0..32 {
+            let fresh = draw(state, false);
             let drawn = fresh.0.iter().filter(|p| p[..3] != [0, 0, 0]).count();
+            assert!(drawn > 100, "state {state}: only {drawn} pixels drawn");
             assert!(
-                drawn > 1000,
-                "{two_sided} {flat}: only {drawn} pixels drawn"
-            );
-            assert!(
-                fresh == draw(two_sided, flat, true),
-                "two-sided {two_sided}, flat {flat}: the pixels differ"
+                fresh == draw(state, true),
+                "state {state}: the pixels differ"
             );
         }
     }

@@ -65,7 +65,9 @@ pub struct ShadedVertex {
     /// Unused: the two bytes before `user` made a field, so that a shaded vertex has no
     /// padding and its buffer can hold it as plain 16-byte words (`ShadedBuffer`).
     pub pad: u16,
-    /// The distances to the enabled user clip planes (bit 6 + i of the mask).
+    /// The distances to the enabled user clip planes (bit 6 + i of the mask). Written
+    /// only when some plane is enabled (`finish_position`): with none, they may hold
+    /// anything, and nothing reads them.
     pub user: [f32; 6],
 }
 
@@ -315,12 +317,12 @@ fn put(attr: &mut Attributes, slot: usize, v: DVec4) {
 }
 
 /// Writes into `out` the shaded vertex at clip position `clip` (of view-volume clip mask
-/// `mask`, `clip_mask(&clip)`) with attributes `attr`, and its snapped position (or
-/// NOT_SNAPPED) into `snapped`, the compact copy the sift reads (`pipeline::sift`).
-/// Vertices outside the clip volume get no window position: only the clipper's new
-/// vertices, computed from clip coordinates, are ever rasterized in their place. (Written
-/// in place: returned by value, the 140-byte vertex was copied twice on its way to the
-/// output, about 50 of a lit vertex's ~700 instructions.)
+/// `mask`, `clip_mask(&clip)`) with attributes `attr` (`finish_position` says what else
+/// it writes), and its snapped position (or NOT_SNAPPED) into `snapped`, the compact copy
+/// the sift reads (`pipeline::sift`). Vertices outside the clip volume get no window
+/// position: only the clipper's new vertices, computed from clip coordinates, are ever
+/// rasterized in their place. (Written in place: returned by value, the vertex was copied
+/// twice on its way to the output, about 50 of a lit vertex's ~700 instructions.)
 #[inline(always)]
 fn finish<F: FusedMulAdd>(
     ds: &DrawState,
@@ -337,8 +339,10 @@ fn finish<F: FusedMulAdd>(
 /// `finish` for a vertex whose attributes are in `out` already: all of it but them.
 ///
 /// The distances to the user clip planes are written only when some are enabled: they
-/// are read only for the mask's bits of those planes (`clip::distance`), and for the
-/// clipper's new vertices, whose own distances are then never read either.
+/// are read only for the mask's bits of the enabled planes (`clip::plane_distance`), bits
+/// that no vertex has with none enabled. (With some enabled, all six are written, and a
+/// vertex the clipper makes interpolates them; those of planes not enabled are never
+/// read.)
 #[inline(always)]
 fn finish_position<F: FusedMulAdd>(
     ds: &DrawState,
@@ -722,51 +726,54 @@ impl LitGroup {
         &self,
         ds: &DrawState,
         colours: &LitLanes<S>,
+        out: (&mut [ShadedVertex], &mut [[i32; 2]]),
+    ) {
+        // Where only the lit primary colours are read (of every slot below `ds.attrs`),
+        // they are written into the output alone, with no attributes built and copied,
+        // nor the slots above zeroed, which nothing reads (sphere_strip_1's shading
+        // instructions 508.9M -> 466.0M, with `finish_position` writing the user-plane
+        // distances only with planes enabled; a loop for each, as the test of `lean` in
+        // one loop took 1.5% more).
+        if !ds.fog && !ds.separate_specular && ds.attrs == 4 * S {
+            self.write_as::<F, S, true>(ds, colours, out);
+        } else {
+            self.write_as::<F, S, false>(ds, colours, out);
+        }
+    }
+
+    /// `write`, with only the primary colours if `LEAN`.
+    #[inline(always)]
+    fn write_as<F: FusedMulAdd, const S: usize, const LEAN: bool>(
+        &self,
+        ds: &DrawState,
+        colours: &LitLanes<S>,
         (out, snapped): (&mut [ShadedVertex], &mut [[i32; 2]]),
     ) {
-        // Only the lit primary colours are read (of every slot below `ds.attrs`): they
-        // are written into the output alone, with no attributes built and copied, nor
-        // the slots above zeroed, which nothing reads (sphere_strip_1's shading took
-        // 0.933 of the instructions).
-        if !ds.fog && !ds.separate_specular && ds.attrs == 4 * S {
-            for k in 0..self.len {
-                let slot = self.slot[k];
-                let (Some(o), Some(s)) = (out.get_mut(slot), snapped.get_mut(slot)) else {
-                    continue;
-                };
-                put(&mut o.win.attr, slots::FRONT, colours.color(0, k).primary);
-                if S == 2 {
-                    put(&mut o.win.attr, slots::BACK, colours.color(1, k).primary);
-                }
-                let (clip, mask) = (self.clip[k], self.mask[k]);
-                finish_position::<F>(ds, clip, mask, self.position[k], (o, s));
-            }
-            return;
-        }
         for k in 0..self.len {
-            let mut attr = [0.0; MAX_ATTRS];
-            if ds.fog {
-                attr[slots::FOG] = self.eye[2][k] as f32;
-            }
-            let front = colours.color(0, k);
-            put(&mut attr, slots::FRONT, front.primary);
-            put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
-            if S == 2 {
-                let back = colours.color(1, k);
-                put(&mut attr, slots::BACK, back.primary);
-                put(&mut attr, slots::BACK_SECONDARY, back.secondary);
-            }
             let slot = self.slot[k];
-            if let (Some(o), Some(s)) = (out.get_mut(slot), snapped.get_mut(slot)) {
-                finish::<F>(
-                    ds,
-                    self.clip[k],
-                    self.mask[k],
-                    &attr,
-                    self.position[k],
-                    (o, s),
-                );
+            let (Some(o), Some(s)) = (out.get_mut(slot), snapped.get_mut(slot)) else {
+                continue;
+            };
+            let front = colours.color(0, k);
+            let back = (S == 2).then(|| colours.color(1, k));
+            if !LEAN {
+                // Every slot below `ds.attrs`, zero where nothing is lit into it.
+                let mut attr = [0.0; MAX_ATTRS];
+                if ds.fog {
+                    attr[slots::FOG] = self.eye[2][k] as f32;
+                }
+                put(&mut attr, slots::FRONT_SECONDARY, front.secondary);
+                if let Some(back) = &back {
+                    put(&mut attr, slots::BACK_SECONDARY, back.secondary);
+                }
+                o.win.attr = attr;
             }
+            put(&mut o.win.attr, slots::FRONT, front.primary);
+            if let Some(back) = &back {
+                put(&mut o.win.attr, slots::BACK, back.primary);
+            }
+            let (clip, mask) = (self.clip[k], self.mask[k]);
+            finish_position::<F>(ds, clip, mask, self.position[k], (o, s));
         }
     }
 }
@@ -822,8 +829,9 @@ fn light_front_back<T: MaterialTerms>(
 /// or below: a thread may shade runs out of order) overwrites that key and so loses the
 /// entry (a miss, never a wrong vertex); and if the key there is the one looked up, the
 /// put that wrote it also wrote this slot of the table (the slot is the key's), so the
-/// entry is that put's, unless a later put to the slot replaced it, and that put wrote
-/// its own key at its own index. This rests on two things: the slot of a key never
+/// entry is that put's (with the key's tag, `Entry::tag`), unless a later put to the
+/// slot replaced it, and that put wrote its own key at its own index. This rests on two
+/// things: the slot of a key never
 /// changes (the table's size is fixed), and a stamp is not used again while a key in
 /// the ring carries it (`clear`'s wrap).
 #[derive(Debug)]
@@ -1036,11 +1044,13 @@ impl VertexCache {
 
     /// Writes the `map` and `masks` entries of the first of `vertices` that the cache
     /// holds, up to the first it does not (or all); returns how many it wrote, and the
-    /// key and slot of the one it does not hold (that vertex's `put_miss` then neither
-    /// builds its key nor hashes it again: sphere_strip_1's shading took 0.973 of the
-    /// instructions). (Its own loop: within the shading loop, whose misses take many
+    /// key, slot and tag of the one it does not hold (that vertex's `put_miss` then
+    /// neither builds its key nor hashes it again: sphere_strip_1's shading took 0.973 of
+    /// the instructions). (Its own loop: within the shading loop, whose misses take many
     /// registers, a hit took ~68 instructions, with its pointers reloaded from the
-    /// stack.) (`COLORS`: as `colors`, a loop for each.)
+    /// stack; out of line, its loop still kept the key's six words and its pointers in
+    /// more registers than there are, and the shading took more instructions.)
+    /// (`COLORS`: as `colors`, a loop for each.)
     #[inline(always)]
     fn take_hits<const COLORS: bool>(
         &self,
@@ -1077,8 +1087,8 @@ impl VertexCache {
         e.map(|e| (e.at as usize, e.mask))
     }
 
-    /// Where in `keys` the key of the vertex shaded at `at` lies: the one rule `put`
-    /// writes by and `find` reads by.
+    /// Where in `keys` the key of the vertex shaded at `at` lies: the one rule `put_miss`
+    /// writes by and `find_at` reads by.
     #[inline(always)]
     fn ring(at: usize) -> usize {
         at % KEY_RING
@@ -1150,7 +1160,8 @@ pub(crate) fn apply_change(materials: &mut [Material; 2], c: &super::assembly::M
 mod tests {
     use super::*;
 
-    /// A shaded vertex's every value as bits (what two shadings must agree on).
+    /// A shaded vertex's every value as bits (what two shadings into fresh buffers must
+    /// agree on: a slot nothing reads keeps what the buffer held, zero in a fresh one).
     fn vertex_bits(v: &ShadedVertex) -> Vec<u32> {
         let w = &v.win;
         let mut b: Vec<u32> = [w.x, w.y, w.z, w.inv_w].map(f32::to_bits).to_vec();
@@ -1674,8 +1685,8 @@ mod tests {
         }
     }
 
-    /// `take_hits` stops at the first vertex not cached and gives back its key and slot,
-    /// which `put_miss` caches it by.
+    /// `take_hits` stops at the first vertex not cached and gives back its key, slot and
+    /// tag, which `put_miss` caches it by.
     #[test]
     fn take_hits_stops_at_the_first_vertex_not_cached() {
         let v = |x: f32| BatchVertex {

@@ -23,7 +23,9 @@ pub struct WinVertex {
     /// 1 / w_clip, for perspective-correct interpolation.
     pub inv_w: f32,
     /// The vertex's attributes (colours, or normal and position for Phong shading), laid
-    /// out as `super::slots` says.
+    /// out as `super::slots` says. Only the slots below the draw's `DrawState::attrs` are
+    /// read; those from it on may hold anything (a shaded vertex keeps there what an
+    /// earlier batch wrote).
     pub attr: Attributes,
 }
 
@@ -68,30 +70,21 @@ impl ViewportTransform {
         }
     }
 
-    /// Window coordinates of an unclipped vertex: the divide as a multiply by 1/w, then a
-    /// fused multiply-add, as llvmpipe's generated vertex code does (`draw_llvm.c`).
-    #[inline]
+    /// Window coordinates of an unclipped vertex (`position_with`, with the emulated
+    /// fused multiply-add), for the tests.
+    #[cfg(test)]
     pub fn to_window(&self, clip: &[f32; 4], attr: Attributes) -> WinVertex {
-        self.to_window_with::<super::Emulated>(clip, attr)
-    }
-
-    /// `to_window` with `F`'s fused multiply-add.
-    #[inline(always)]
-    pub fn to_window_with<F: super::FusedMulAdd>(
-        &self,
-        clip: &[f32; 4],
-        attr: Attributes,
-    ) -> WinVertex {
         let mut w = WinVertex {
             attr,
             ..WinVertex::default()
         };
-        self.position_with::<F>(clip, &mut w);
+        self.position_with::<super::Emulated>(clip, &mut w);
         w
     }
 
-    /// Writes the window position of an unclipped vertex into `w` (as `to_window_with`),
-    /// leaving its attributes as they are.
+    /// Writes the window position of an unclipped vertex into `w`, leaving its
+    /// attributes as they are: the divide as a multiply by 1/w, then `F`'s fused
+    /// multiply-add, as llvmpipe's generated vertex code does (`draw_llvm.c`).
     #[inline(always)]
     pub fn position_with<F: super::FusedMulAdd>(&self, clip: &[f32; 4], w: &mut WinVertex) {
         let oow = 1.0 / clip[3];
