@@ -831,9 +831,8 @@ fn light_front_back<T: MaterialTerms>(
 /// put that wrote it also wrote this slot of the table (the slot is the key's), so the
 /// entry is that put's (with the key's tag, `Entry::tag`), unless a later put to the
 /// slot replaced it, and that put wrote its own key at its own index. This rests on two
-/// things: the slot of a key never
-/// changes (the table's size is fixed), and a stamp is not used again while a key in
-/// the ring carries it (`clear`'s wrap).
+/// things: the slot of a key never changes (the table's size is fixed), and a stamp is
+/// not used again while a key in the ring carries it (`clear`'s wrap).
 #[derive(Debug)]
 pub struct VertexCache {
     /// The table: a fixed length, so that a slot needs no bounds test (64 KiB, written
