@@ -360,14 +360,13 @@ fn finish_position<F: FusedMulAdd>(
     }
     out.clip = clip;
     out.clip_mask = clip_mask;
-    let win = &mut out.win;
-    if clip_mask == 0 {
-        ds.viewport.position_with::<F>(&clip, win);
-        *snapped = super::raster::triangle::fixed(win).unwrap_or(NOT_SNAPPED);
+    // (Outside, the window position is left as it was: nothing reads it, `ShadedVertex`.)
+    *snapped = if clip_mask == 0 {
+        ds.viewport.position_with::<F>(&clip, &mut out.win);
+        super::raster::triangle::fixed(&out.win).unwrap_or(NOT_SNAPPED)
     } else {
-        (win.x, win.y, win.z, win.inv_w) = (0.0, 0.0, 0.0, 0.0);
-        *snapped = NOT_SNAPPED;
-    }
+        NOT_SNAPPED
+    };
 }
 
 /// What the compact array of snapped positions beside the shaded vertices holds for a
@@ -728,13 +727,14 @@ impl LitGroup {
         colours: &LitLanes<S>,
         out: (&mut [ShadedVertex], &mut [[i32; 2]]),
     ) {
-        // Where only the lit primary colours are read (of every slot below `ds.attrs`),
-        // they are written into the output alone, with no attributes built and copied,
-        // nor the slots above zeroed, which nothing reads (sphere_strip_1's shading
-        // instructions 508.9M -> 466.0M, with `finish_position` writing the user-plane
-        // distances only with planes enabled; a loop for each, as the test of `lean` in
-        // one loop took 1.5% more).
-        if !ds.fog && !ds.separate_specular && ds.attrs == 4 * S {
+        // Where the slots below `ds.attrs` are the lit primary colours alone (four a side:
+        // no fog, secondary colour or Phong slots, `DrawState::new`), those are written
+        // into the output alone, with no attributes built and copied, nor the slots above
+        // zeroed, which nothing reads (sphere_strip_1's shading instructions 508.9M ->
+        // 466.0M, with `finish_position` writing the user-plane distances only with
+        // planes enabled; a loop for each, as the test of `lean` in one loop took 1.5%
+        // more).
+        if ds.attrs == 4 * S {
             self.write_as::<F, S, true>(ds, colours, out);
         } else {
             self.write_as::<F, S, false>(ds, colours, out);
