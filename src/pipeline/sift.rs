@@ -141,9 +141,15 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             let (Some(m), Some(k)) = (map.get(range.clone()), masks.get(range)) else {
                 continue;
             };
-            for (m, k) in m.chunks_exact(3).zip(k.chunks_exact(3)) {
-                let (ids, k) = ([m[0], m[1], m[2]], [k[0], k[1], k[2]]);
-                sift_one(&v, ids, m[2], k, &mut pending, &dest, lists);
+            let chunk = 3 * OUTSIDE_CHUNK;
+            for (m, k) in m.chunks(chunk).zip(k.chunks(chunk)) {
+                if outside_one_plane(k) {
+                    continue;
+                }
+                for (m, k) in m.chunks_exact(3).zip(k.chunks_exact(3)) {
+                    let (ids, k) = ([m[0], m[1], m[2]], [k[0], k[1], k[2]]);
+                    sift_one(&v, ids, m[2], k, &mut pending, &dest, lists);
+                }
             }
             continue;
         }
@@ -157,22 +163,33 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             let (Some(m), Some(k)) = (map.get(range.clone()), masks.get(range)) else {
                 continue;
             };
-            for (j, (m, k)) in m.windows(3).zip(k.windows(3)).enumerate() {
-                let i = from + j;
-                // (Its vertices and provoking vertex as `assembly::triangle` orders them,
-                // within the window that starts at vertex i.)
-                let (t, p, _) = assembly::triangle(d.mode, d.count, path, ds.flat, i);
-                let at = |x: usize| m[x.wrapping_sub(i) % 3];
-                let ids = t.map(at);
-                sift_one(
-                    &v,
-                    ids,
-                    at(p),
-                    [k[0], k[1], k[2]],
-                    &mut pending,
-                    &dest,
-                    lists,
-                );
+            // Chunks of OUTSIDE_CHUNK triangles: those of c0..c1 have the vertices
+            // c0..c1 + 2 (relative to `from`).
+            for c0 in (0..to - from).step_by(OUTSIDE_CHUNK) {
+                let c1 = (c0 + OUTSIDE_CHUNK).min(to - from);
+                let (Some(m), Some(k)) = (m.get(c0..c1 + 2), k.get(c0..c1 + 2)) else {
+                    continue;
+                };
+                if outside_one_plane(k) {
+                    continue;
+                }
+                for (j, (m, k)) in m.windows(3).zip(k.windows(3)).enumerate() {
+                    let i = from + c0 + j;
+                    // (Its vertices and provoking vertex as `assembly::triangle` orders
+                    // them, within the window that starts at vertex i.)
+                    let (t, p, _) = assembly::triangle(d.mode, d.count, path, ds.flat, i);
+                    let at = |x: usize| m[x.wrapping_sub(i) % 3];
+                    let ids = t.map(at);
+                    sift_one(
+                        &v,
+                        ids,
+                        at(p),
+                        [k[0], k[1], k[2]],
+                        &mut pending,
+                        &dest,
+                        lists,
+                    );
+                }
             }
             continue;
         }
@@ -192,6 +209,21 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
         }
     }
     pending.place(&dest, lists);
+}
+
+/// How many triangles of a list or a strip `sift_share` tests at once for lying wholly
+/// outside one plane of the view volume (`outside_one_plane`).
+const OUTSIDE_CHUNK: usize = 256;
+
+/// Whether every vertex of `masks` (clip masks) is outside one same plane of the view
+/// volume: then so is every triangle of them, and `sift_one` drops each. (The masks of
+/// a sifted batch have no user-plane bits, `applies`.) For triangles off the screen, as
+/// a program sends for an object out of view, `sift_one`'s test took ~14 instructions a
+/// triangle; this and of the masks is vectorized, and where the first vertex is inside
+/// (a visible mesh's are, mostly) it is not made at all.
+#[inline(always)]
+fn outside_one_plane(masks: &[u16]) -> bool {
+    masks.first().is_some_and(|&k| k != 0) && masks.iter().fold(u16::MAX, |a, &b| a & b) != 0
 }
 
 /// Sifts one triangle (map entries `ids`, provoking `p`, clip masks `k`): dropped, or
@@ -457,6 +489,79 @@ mod tests {
         let (walked, sifted) = (draw(false), draw(true));
         let drawn = walked.0.iter().filter(|p| **p != walked.0[0]).count();
         assert!(drawn > 1000, "only {drawn} pixels drawn");
+        assert!(walked == sifted, "the sift draws other pixels");
+    }
+
+    /// Triangle lists and strips whose stretches lie wholly outside one plane of the
+    /// view volume (passed over a chunk at a time, `outside_one_plane`), inside it, or
+    /// outside a different plane at each vertex (triangles that cross the view volume,
+    /// which must be drawn), in stretches not aligned to the chunks: sifted, they draw
+    /// the pixels of the walk in `draw_shaded`.
+    #[test]
+    fn sifted_chunks_outside_a_plane_draw_as_walked() {
+        let draw = |sift: bool| {
+            FORCE_LAYOUT.with(|f| f.set(Some(Layout::Interleaved)));
+            super::FORCE.with(|f| f.set(Some(sift)));
+            let mut r = TestRng(0x0C4A_11ED);
+            let mut c = Context::new(ContextConfig {
+                depth_bits: 24,
+                stencil_bits: 0,
+                accum_bits: 0,
+            });
+            c.bind_framebuffer(80, 150).unwrap();
+            c.set_enabled(GL_DEPTH_TEST, true);
+            c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            for mode in [GL_TRIANGLES, GL_TRIANGLE_STRIP] {
+                c.begin(mode);
+                let mut n = 0;
+                for stretch in 0..24 {
+                    // Every third stretch outside the right plane (x > w), every third
+                    // inside, and every third with each vertex beyond the left or the
+                    // right plane by turns, so that its triangles span the view.
+                    let kind = stretch % 3;
+                    // (Vertices: 100 to 900, three a triangle of a list, one of a
+                    // strip, so that stretches start anywhere in a chunk.)
+                    for _ in 0..100 + r.f(0.0, 800.0) as usize {
+                        let x = match kind {
+                            0 => r.f(1.5, 3.0),
+                            1 => r.f(-0.9, 0.9),
+                            _ if n % 2 == 0 => r.f(-3.0, -1.2),
+                            _ => r.f(1.2, 3.0),
+                        };
+                        c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
+                        c.vertex(x, r.f(-0.9, 0.9), r.f(-0.9, 0.9), 1.0);
+                        n += 1;
+                    }
+                }
+                c.end();
+                c.finish();
+            }
+            // Strips of 64 triangles, each a batch, outside the right plane up to vertex
+            // `inside` and inside from it on: for some, the first vertex inside is the
+            // last of a share's last triangle (whichever the thread count, the shares
+            // are 4 to 16 triangles long), which that triangle's chunk must test too.
+            for inside in 2..66 {
+                c.begin(GL_TRIANGLE_STRIP);
+                for i in 0..66 {
+                    let x = if i < inside {
+                        r.f(1.5, 3.0)
+                    } else {
+                        r.f(-0.9, 0.9)
+                    };
+                    c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
+                    c.vertex(x, r.f(-0.9, 0.9), r.f(-0.9, 0.9), 1.0);
+                }
+                c.end();
+                c.finish();
+            }
+            FORCE_LAYOUT.with(|f| f.set(None));
+            super::FORCE.with(|f| f.set(None));
+            let fb = c.framebuffer();
+            (fb.color().to_vec(), fb.depth().to_vec())
+        };
+        let (walked, sifted) = (draw(false), draw(true));
+        let drawn = walked.0.iter().filter(|p| **p != walked.0[0]).count();
+        assert!(drawn > 6000, "only {drawn} pixels drawn");
         assert!(walked == sifted, "the sift draws other pixels");
     }
 }
