@@ -143,7 +143,7 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             };
             let chunk = 3 * OUTSIDE_CHUNK;
             for (m, k) in m.chunks(chunk).zip(k.chunks(chunk)) {
-                if outside_one_plane(k) {
+                if outside_one_plane(k) || each_repeats_a_vertex(m) {
                     continue;
                 }
                 for (m, k) in m.chunks_exact(3).zip(k.chunks_exact(3)) {
@@ -224,6 +224,16 @@ const OUTSIDE_CHUNK: usize = 256;
 #[inline(always)]
 fn outside_one_plane(masks: &[u16]) -> bool {
     masks.first().is_some_and(|&k| k != 0) && masks.iter().fold(u16::MAX, |a, &b| a & b) != 0
+}
+
+/// Whether each triangle of a list's map entries `m` (triples) names a vertex twice:
+/// `sift_one` drops every one of them then (zero area, filled), as the API benchmark's
+/// degenerate triangles are. (Tested up to the first that does not: for a mesh's
+/// triangles, the first.)
+#[inline(always)]
+fn each_repeats_a_vertex(m: &[u32]) -> bool {
+    m.chunks_exact(3)
+        .all(|t| t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
 }
 
 /// Sifts one triangle (map entries `ids`, provoking `p`, clip masks `k`): dropped, or
@@ -514,22 +524,36 @@ mod tests {
             for mode in [GL_TRIANGLES, GL_TRIANGLE_STRIP] {
                 c.begin(mode);
                 let mut n = 0;
-                for stretch in 0..24 {
-                    // Every third stretch outside the right plane (x > w), every third
-                    // inside, and every third with each vertex beyond the left or the
-                    // right plane by turns, so that its triangles span the view.
-                    let kind = stretch % 3;
+                for stretch in 0..32 {
+                    // A stretch in four outside the right plane (x > w), one inside, one
+                    // with each vertex beyond the left or the right plane by turns (so
+                    // that its triangles span the view), and one whose every vertex is
+                    // sent twice (so that each list triangle names one vertex twice:
+                    // zero area).
+                    let kind = stretch % 4;
+                    let mut last = None;
                     // (Vertices: 100 to 900, three a triangle of a list, one of a
                     // strip, so that stretches start anywhere in a chunk.)
                     for _ in 0..100 + r.f(0.0, 800.0) as usize {
                         let x = match kind {
                             0 => r.f(1.5, 3.0),
-                            1 => r.f(-0.9, 0.9),
+                            1 | 3 => r.f(-0.9, 0.9),
                             _ if n % 2 == 0 => r.f(-3.0, -1.2),
                             _ => r.f(1.2, 3.0),
                         };
-                        c.color(r.f(0.0, 1.0), r.f(0.0, 1.0), r.f(0.0, 1.0), 1.0);
-                        c.vertex(x, r.f(-0.9, 0.9), r.f(-0.9, 0.9), 1.0);
+                        let v = match last.take() {
+                            Some(v) => v,
+                            None => {
+                                let (y, z) = (r.f(-0.9, 0.9), r.f(-0.9, 0.9));
+                                let v = ([r.f(0.0, 1.0), r.f(0.0, 1.0)], [x, y, z]);
+                                if kind == 3 {
+                                    last = Some(v);
+                                }
+                                v
+                            }
+                        };
+                        c.color(v.0[0], v.0[1], 0.5, 1.0);
+                        c.vertex(v.1[0], v.1[1], v.1[2], 1.0);
                         n += 1;
                     }
                 }
