@@ -452,6 +452,37 @@ mod tests {
     use crate::context::{Context, ContextConfig};
     use crate::pipeline::{FORCE_LAYOUT, Layout, TestRng};
 
+    /// What `scene` draws into a `width` x `height` framebuffer (colour and depth), its
+    /// numbers from `seed`, walked by every thread (`draw_shaded`) and sifted: the same
+    /// pixels, at least `least` of them drawn, or the test fails.
+    fn sifts_as_walked(
+        seed: u64,
+        (width, height): (i32, i32),
+        least: usize,
+        scene: impl Fn(&mut Context, &mut TestRng),
+    ) {
+        let draw = |sift: bool| {
+            FORCE_LAYOUT.with(|f| f.set(Some(Layout::Interleaved)));
+            super::FORCE.with(|f| f.set(Some(sift)));
+            let mut r = TestRng(seed);
+            let mut c = Context::new(ContextConfig {
+                depth_bits: 24,
+                stencil_bits: 0,
+                accum_bits: 0,
+            });
+            c.bind_framebuffer(width, height).unwrap();
+            scene(&mut c, &mut r);
+            FORCE_LAYOUT.with(|f| f.set(None));
+            super::FORCE.with(|f| f.set(None));
+            let fb = c.framebuffer();
+            (fb.color().to_vec(), fb.depth().to_vec())
+        };
+        let (walked, sifted) = (draw(false), draw(true));
+        let drawn = walked.0.iter().filter(|p| **p != walked.0[0]).count();
+        assert!(drawn > least, "only {drawn} pixels drawn");
+        assert!(walked == sifted, "the sift draws other pixels");
+    }
+
     /// Quads and quad strips, flat and smooth, inside the view volume and crossing it,
     /// non-planar (so that the diagonal a quad is split on shows in the depth buffer):
     /// sifted, they draw the colours and depths of the walk in `draw_shaded`. So do
@@ -460,17 +491,8 @@ mod tests {
     /// one).
     #[test]
     fn sifted_quads_split_as_drawn() {
-        let draw = |sift: bool| {
-            FORCE_LAYOUT.with(|f| f.set(Some(Layout::Interleaved)));
-            super::FORCE.with(|f| f.set(Some(sift)));
-            let mut r = TestRng(0x0A0D_5EED);
-            let mut c = Context::new(ContextConfig {
-                depth_bits: 24,
-                stencil_bits: 0,
-                accum_bits: 0,
-            });
-            // (200 rows: bands past the threads' count are drawn too.)
-            c.bind_framebuffer(96, 200).unwrap();
+        // (200 rows: bands past the threads' count are drawn too.)
+        sifts_as_walked(0x0A0D_5EED, (96, 200), 1000, |c, r| {
             c.matrix_mode(GL_PROJECTION);
             c.frustum(-1.0, 1.0, -0.8, 0.8, 1.0, 10.0);
             c.set_enabled(GL_DEPTH_TEST, true);
@@ -491,15 +513,7 @@ mod tests {
                 c.end();
                 c.finish();
             }
-            FORCE_LAYOUT.with(|f| f.set(None));
-            super::FORCE.with(|f| f.set(None));
-            let fb = c.framebuffer();
-            (fb.color().to_vec(), fb.depth().to_vec())
-        };
-        let (walked, sifted) = (draw(false), draw(true));
-        let drawn = walked.0.iter().filter(|p| **p != walked.0[0]).count();
-        assert!(drawn > 1000, "only {drawn} pixels drawn");
-        assert!(walked == sifted, "the sift draws other pixels");
+        });
     }
 
     /// Triangle lists and strips whose stretches lie wholly outside one plane of the
@@ -509,16 +523,7 @@ mod tests {
     /// the pixels of the walk in `draw_shaded`.
     #[test]
     fn sifted_chunks_outside_a_plane_draw_as_walked() {
-        let draw = |sift: bool| {
-            FORCE_LAYOUT.with(|f| f.set(Some(Layout::Interleaved)));
-            super::FORCE.with(|f| f.set(Some(sift)));
-            let mut r = TestRng(0x0C4A_11ED);
-            let mut c = Context::new(ContextConfig {
-                depth_bits: 24,
-                stencil_bits: 0,
-                accum_bits: 0,
-            });
-            c.bind_framebuffer(80, 150).unwrap();
+        sifts_as_walked(0x0C4A_11ED, (80, 150), 6000, |c, r| {
             c.set_enabled(GL_DEPTH_TEST, true);
             c.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             for mode in [GL_TRIANGLES, GL_TRIANGLE_STRIP] {
@@ -578,14 +583,6 @@ mod tests {
                 c.end();
                 c.finish();
             }
-            FORCE_LAYOUT.with(|f| f.set(None));
-            super::FORCE.with(|f| f.set(None));
-            let fb = c.framebuffer();
-            (fb.color().to_vec(), fb.depth().to_vec())
-        };
-        let (walked, sifted) = (draw(false), draw(true));
-        let drawn = walked.0.iter().filter(|p| **p != walked.0[0]).count();
-        assert!(drawn > 6000, "only {drawn} pixels drawn");
-        assert!(walked == sifted, "the sift draws other pixels");
+        });
     }
 }
