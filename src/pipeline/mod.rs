@@ -1285,20 +1285,15 @@ fn draw_shaded<'a>(
             // flags, `draw_decompose_tmp.h`).
             let mut stipple = 0.0f32;
             // A list of triangles is first screened by what the map and the masks alone
-            // tell, before a look at the vertices: one wholly outside one plane of the
-            // view volume draws nothing and touches no stipple (draw_polygon would draw
-            // nothing), and a filled one inside the volume (no user plane) with a vertex
-            // twice (a repeated vertex is shaded once: equal map entries) has zero area.
-            // (The API benchmark's triangles are all one or the other; this took their
-            // walk from ~80 instructions a triangle, on each drawing thread, to ~15. The
-            // other modes go without: a strip's triangles share vertices, and on screen
-            // the sifting cost a lit sphere's strip ~6%.)
+            // tell, before a look at the vertices (`draws_nothing`; one wholly outside
+            // one plane touches no stipple either). (The API benchmark's triangles are
+            // all dropped so; this took their walk from ~80 instructions a triangle, on
+            // each drawing thread, to ~15. The other modes go without: a strip's
+            // triangles share vertices, and on screen the sifting cost a lit sphere's
+            // strip ~6%.)
             let inside_only = filled && ds.user_planes.is_empty();
             let dropped = |m: &[u32], k: &[u16]| {
-                k[0] & k[1] & k[2] != 0
-                    || (inside_only
-                        && k[0] | k[1] | k[2] == 0
-                        && (m[0] == m[1] || m[1] == m[2] || m[0] == m[2]))
+                draws_nothing([m[0], m[1], m[2]], [k[0], k[1], k[2]], inside_only)
             };
             // (A triangle by its vertices' map entries; the shadings made once when the
             // same for all.)
@@ -1376,6 +1371,19 @@ fn draw_shaded<'a>(
             });
         }
     }
+}
+
+/// Whether a triangle draws nothing, known from its vertices' map entries `m` and clip
+/// masks `k` alone: wholly outside one plane of the clip volume (draw_polygon would draw
+/// nothing); or, with `inside_only` (filled, and no user plane: the masks then hold the
+/// view volume's planes alone), inside the volume with a vertex twice (a repeated vertex
+/// is shaded once: equal map entries), so of zero area.
+#[inline(always)]
+fn draws_nothing(m: [u32; 3], k: [u16; 3], inside_only: bool) -> bool {
+    k[0] & k[1] & k[2] != 0
+        || (inside_only
+            && k[0] | k[1] | k[2] == 0
+            && (m[0] == m[1] || m[1] == m[2] || m[0] == m[2]))
 }
 
 /// Clips a triangle if needed, then draws the resulting convex polygon as a fan.

@@ -143,7 +143,7 @@ pub(super) fn sift_share<'a, V: VertexSource<'a>>(
             };
             let chunk = 3 * OUTSIDE_CHUNK;
             for (m, k) in m.chunks(chunk).zip(k.chunks(chunk)) {
-                if outside_one_plane(k) || each_repeats_a_vertex(m) {
+                if outside_one_plane(k) || each_inside_with_a_vertex_twice(m, k) {
                     continue;
                 }
                 for (m, k) in m.chunks_exact(3).zip(k.chunks_exact(3)) {
@@ -226,14 +226,17 @@ fn outside_one_plane(masks: &[u16]) -> bool {
     masks.first().is_some_and(|&k| k != 0) && masks.iter().fold(u16::MAX, |a, &b| a & b) != 0
 }
 
-/// Whether each triangle of a list's map entries `m` (triples) names a vertex twice:
-/// `sift_one` drops every one of them then (zero area, filled), as the API benchmark's
-/// degenerate triangles are. (Tested up to the first that does not: for a mesh's
-/// triangles, the first.)
+/// Whether each triangle of a list's map entries `m` and masks `k` (triples) lies
+/// inside the view volume and names a vertex twice: `sift_one` drops every one of them
+/// then (`super::draws_nothing`), as the API benchmark's degenerate ones. (The entries
+/// are tested up to the first triangle without a vertex twice, for a mesh's the first;
+/// the masks, an or, only then. Tested triangle by triangle with `draws_nothing`, the
+/// degenerate scene's sift took as many instructions as `sift_one`'s.)
 #[inline(always)]
-fn each_repeats_a_vertex(m: &[u32]) -> bool {
+fn each_inside_with_a_vertex_twice(m: &[u32], k: &[u16]) -> bool {
     m.chunks_exact(3)
         .all(|t| t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+        && k.iter().fold(0, |a, &b| a | b) == 0
 }
 
 /// Sifts one triangle (map entries `ids`, provoking `p`, clip masks `k`): dropped, or
@@ -248,8 +251,9 @@ fn sift_one<'a, V: VertexSource<'a>>(
     dest: &Destination,
     lists: &mut [Vec<Survivor>],
 ) {
-    if k[0] & k[1] & k[2] != 0 {
-        // Wholly outside one plane of the view volume: no pixel.
+    // What the map entries and masks alone tell draws nothing, known without a look at
+    // the positions (filled, with no user plane: the sifted batches', `applies`).
+    if super::draws_nothing(ids, k, true) {
         return;
     }
     if k[0] | k[1] | k[2] != 0 {
@@ -266,13 +270,6 @@ fn sift_one<'a, V: VertexSource<'a>>(
         return;
     }
     let [a, b, c] = ids;
-    if a == b || b == c || a == c {
-        // A vertex twice (a repeated vertex is shaded once: equal map entries): zero
-        // area, no pixel (filled, as every sifted triangle is), known without a look at
-        // the positions. (The API benchmark's degenerate triangles took 1.5x the
-        // instructions before this test.)
-        return;
-    }
     let f = [v.snapped(a), v.snapped(b), v.snapped(c)];
     if f.contains(&NOT_SNAPPED) {
         // A position that cannot be rasterized: no pixel.
@@ -529,29 +526,31 @@ mod tests {
             for mode in [GL_TRIANGLES, GL_TRIANGLE_STRIP] {
                 c.begin(mode);
                 let mut n = 0;
-                for stretch in 0..32 {
-                    // A stretch in four outside the right plane (x > w), one inside, one
-                    // with each vertex beyond the left or the right plane by turns (so
-                    // that its triangles span the view), and one whose every vertex is
-                    // sent twice (so that each list triangle names one vertex twice:
-                    // zero area).
-                    let kind = stretch % 4;
+                for stretch in 0..40 {
+                    // A stretch in five outside the right plane (x > w); one inside, then
+                    // one inside with every vertex sent twice (so that each list triangle
+                    // names a vertex twice: zero area; chunks across the two hold both
+                    // kinds); one with each vertex beyond the left or the right plane by
+                    // turns (so that its triangles span the view), then the same with
+                    // every vertex sent twice.
+                    let kind = stretch % 5;
                     let mut last = None;
                     // (Vertices: 100 to 900, three a triangle of a list, one of a
                     // strip, so that stretches start anywhere in a chunk.)
                     for _ in 0..100 + r.f(0.0, 800.0) as usize {
-                        let x = match kind {
-                            0 => r.f(1.5, 3.0),
-                            1 | 3 => r.f(-0.9, 0.9),
-                            _ if n % 2 == 0 => r.f(-3.0, -1.2),
-                            _ => r.f(1.2, 3.0),
-                        };
                         let v = match last.take() {
                             Some(v) => v,
                             None => {
+                                let x = match kind {
+                                    0 => r.f(1.5, 3.0),
+                                    1 | 2 => r.f(-0.9, 0.9),
+                                    _ if n % 2 == 0 => r.f(-3.0, -1.2),
+                                    _ => r.f(1.2, 3.0),
+                                };
+                                n += 1;
                                 let (y, z) = (r.f(-0.9, 0.9), r.f(-0.9, 0.9));
                                 let v = ([r.f(0.0, 1.0), r.f(0.0, 1.0)], [x, y, z]);
-                                if kind == 3 {
+                                if kind == 2 || kind == 4 {
                                     last = Some(v);
                                 }
                                 v
@@ -559,7 +558,6 @@ mod tests {
                         };
                         c.color(v.0[0], v.0[1], 0.5, 1.0);
                         c.vertex(v.1[0], v.1[1], v.1[2], 1.0);
-                        n += 1;
                     }
                 }
                 c.end();
