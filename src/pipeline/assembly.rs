@@ -58,6 +58,138 @@ pub struct Draw {
 /// vertices, `VertexCache::BITS`.)
 pub const SEALED_RUN: usize = 1 << 13;
 
+/// Which emptied vector the next sealed run is recorded into (`RunBuffers`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Reuse {
+    /// The one given back last: its lines are still in the caches, the shading thread's
+    /// mostly (it read them last).
+    Recent,
+    /// The one given back longest ago: its lines are mostly in no cache any more.
+    Oldest,
+}
+
+/// The emptied vectors of a batch's sealed runs, and which of them each next run is
+/// recorded into.
+///
+/// Writing a line that the shading thread has just read takes it back from that
+/// thread's cache. On this VM the cost of that changes with where the host runs the two
+/// vCPUs: a line's round trip between two threads took ~135 ns most of the time, and
+/// ~500 ns in spells lasting seconds (a ping-pong of two pinned threads). In those
+/// spells, recording into the vector given back last made glVertex3f about three times
+/// slower: api_offscreen 14.3 ns a call, against 5.1 ns outside them (medians of 14 and
+/// 286 runs). Into a vector given back a batch earlier, whose lines the caches had let
+/// go, it took 7.0 ns in them, but 6.27 ns outside them. So both kinds are used: each
+/// run's time from its first vertex to its seal is kept, per vertex, for the kind of
+/// vector it was recorded into, and the next run takes the kind with the lower time
+/// (`Oldest` by a margin); one run in EXPLORE takes the other kind, so that a change of
+/// spell is seen. Against always the last vector, in 220 interleaved pairs: outside the
+/// spells api_offscreen 1.003, api_degenerate 0.994, sphere_tris_1 1.016 of the time
+/// (medians of the pairs' ratios); in them api_offscreen 0.33-0.59 and api_degenerate
+/// 0.56-0.96 (only 4 and 7 pairs fell in spells). `Oldest` needs many vectors in use:
+/// as many as the last batch sealed runs, at most HOLD (36 MiB for the API scenes' 122
+/// runs a batch, where there were three). (Which vector a run is recorded into changes
+/// nothing drawn, so a time measured never changes a pixel.)
+#[derive(Clone, Debug, Default)]
+struct RunBuffers {
+    /// The emptied vectors, in the order they were given back.
+    spare: std::collections::VecDeque<Vec<BatchVertex>>,
+    /// Per kind (`Reuse` as an index), the recent time a vertex took to record, in ns (a
+    /// moving average; None before one was measured).
+    cost: [Option<f64>; 2],
+    /// Runs started, for `EXPLORE`.
+    runs: u64,
+    /// The run being recorded: when it started and the kind of vector it went to (None
+    /// for a vector new to the batch, whose first writes take page faults, and before
+    /// a batch's first run: not measured).
+    current: Option<(std::time::Instant, Option<Reuse>)>,
+    /// How many runs the last batch sealed: `Oldest` keeps no more vectors than that
+    /// (nor HOLD) in use, so that a small batch does not hold many.
+    last_runs: usize,
+}
+
+impl RunBuffers {
+    /// One run in this many takes the kind of vector its times do not prefer.
+    const EXPLORE: u64 = 32;
+
+    /// `Oldest` is preferred only below this much of `Recent`'s time: outside the slow
+    /// spells (see above) the two differ by less than the runs' own spread for some
+    /// scenes, and `Oldest` is never the faster there by much.
+    const MARGIN: f64 = 0.8;
+
+    /// At most this many vectors are kept given back for `Oldest` to take the first of:
+    /// 96 runs of 384 KiB, 36 MiB, more than this VM's last-level cache (32 MiB).
+    const HOLD: usize = 96;
+
+    /// The weight of a new time in the moving average.
+    const WEIGHT: f64 = 1.0 / 8.0;
+
+    /// Keeps an emptied run's vector.
+    fn give_back(&mut self, mut v: Vec<BatchVertex>) {
+        v.clear();
+        self.spare.push_back(v);
+    }
+
+    /// The vector for the batch's run `k` (from 1), at its start: the previous run,
+    /// recorded since the last call, is timed first.
+    fn take(&mut self, k: usize) -> Vec<BatchVertex> {
+        let now = std::time::Instant::now();
+        if let Some((start, Some(kind))) = self.current {
+            let ns = now.duration_since(start).as_nanos() as f64 / SEALED_RUN as f64;
+            self.note(kind, ns);
+        }
+        let kind = self.choose();
+        let taken = self.take_kind(kind, k);
+        self.current = Some((now, taken.as_ref().map(|_| kind)));
+        taken.unwrap_or_else(|| Vec::with_capacity(SEALED_RUN))
+    }
+
+    /// The vector of `kind` for the batch's run `k`, if one is kept: for `Oldest`, only
+    /// once as many are kept as the last batch's runs or k (at most HOLD), so that it
+    /// is one given back that many runs ago (a new one is made meanwhile).
+    fn take_kind(&mut self, kind: Reuse, k: usize) -> Option<Vec<BatchVertex>> {
+        match kind {
+            Reuse::Recent => self.spare.pop_back(),
+            Reuse::Oldest if self.spare.len() >= Self::HOLD.min(self.last_runs.max(k)) => {
+                self.spare.pop_front()
+            }
+            Reuse::Oldest => None,
+        }
+    }
+
+    /// Records that a run recorded into `kind` took `ns` a vertex.
+    fn note(&mut self, kind: Reuse, ns: f64) {
+        let c = &mut self.cost[kind as usize];
+        *c = Some(c.map_or(ns, |c| c + (ns - c) * Self::WEIGHT));
+    }
+
+    /// The kind of vector for the next run.
+    fn choose(&mut self) -> Reuse {
+        self.runs += 1;
+        let preferred = match self.cost {
+            // Each kind until it is measured (`Oldest` is measured once enough vectors
+            // are in use, `take`).
+            [_, None] => return Reuse::Oldest,
+            [None, _] => return Reuse::Recent,
+            [Some(recent), Some(oldest)] if oldest < recent * Self::MARGIN => Reuse::Oldest,
+            _ => Reuse::Recent,
+        };
+        match (self.runs.is_multiple_of(Self::EXPLORE), preferred) {
+            (true, Reuse::Recent) => Reuse::Oldest,
+            (true, Reuse::Oldest) => Reuse::Recent,
+            (false, kind) => kind,
+        }
+    }
+
+    /// The batch was drawn, having sealed `runs` runs: the next run's time starts at the
+    /// next batch's first seal.
+    fn batch_done(&mut self, runs: usize) {
+        self.current = None;
+        if runs > 0 {
+            self.last_runs = runs;
+        }
+    }
+}
+
 /// Vertices and draws waiting to be drawn.
 #[derive(Clone, Debug, Default)]
 pub struct Batch {
@@ -74,7 +206,7 @@ pub struct Batch {
     /// (`recycle_next_run`).
     recycled: usize,
     /// Emptied vectors of sealed runs, kept for the next runs.
-    spare: Vec<Vec<BatchVertex>>,
+    buffers: RunBuffers,
     /// How many vertices `vertices` may hold before `push_within_capacity` refuses: its
     /// capacity, but first SEALED_RUN, so that a run can be sealed when it is full, and
     /// none while no primitive is open (so that glVertex3f's common case tests the room
@@ -168,9 +300,8 @@ impl Batch {
         }
         let taken = std::mem::take(run);
         match std::sync::Arc::try_unwrap(taken) {
-            Ok(mut v) => {
-                v.clear();
-                self.spare.push(v);
+            Ok(v) => {
+                self.buffers.give_back(v);
                 true
             }
             Err(shared) => {
@@ -216,7 +347,7 @@ impl Batch {
     /// was given back.
     pub fn unsealed(&self) -> Option<Batch> {
         let mut b = self.clone();
-        b.spare = Vec::new();
+        b.buffers = RunBuffers::default();
         b.unseal().then_some(b)
     }
 
@@ -245,10 +376,7 @@ impl Batch {
         if self.sealed.is_empty() {
             self.first = self.vertices.first().copied();
         }
-        let next = self
-            .spare
-            .pop()
-            .unwrap_or_else(|| Vec::with_capacity(SEALED_RUN));
+        let next = self.buffers.take(self.sealed.len() + 1);
         let run = std::sync::Arc::new(std::mem::replace(&mut self.vertices, next));
         self.sealed.push(run.clone());
         self.set_room();
@@ -471,16 +599,17 @@ impl Batch {
     pub fn clear(&mut self) {
         self.elements.clear();
         self.vertices.clear();
+        let runs = self.sealed.len();
         for run in self.sealed.drain(..) {
             // (Shared still only if its shading was abandoned: then it is let go. One
             // given back already is an empty vector, kept by no one.)
-            if let Ok(mut v) = std::sync::Arc::try_unwrap(run)
+            if let Ok(v) = std::sync::Arc::try_unwrap(run)
                 && v.capacity() >= SEALED_RUN
             {
-                v.clear();
-                self.spare.push(v);
+                self.buffers.give_back(v);
             }
         }
+        self.buffers.batch_done(runs);
         self.first = None;
         self.recycled = 0;
         self.open = None;
@@ -890,8 +1019,8 @@ mod tests {
         assert!(b.recycle_next_run());
         assert_eq!(b.recycled(), 2);
         // Its vector is the next run's to be recorded into.
-        assert_eq!(b.spare.len(), 1);
-        assert!(b.spare[0].is_empty() && b.spare[0].capacity() >= SEALED_RUN);
+        assert_eq!(b.buffers.spare.len(), 1);
+        assert!(b.buffers.spare[0].is_empty() && b.buffers.spare[0].capacity() >= SEALED_RUN);
         assert_eq!(x(b.vertex(SEALED_RUN)), None);
         assert_eq!(x(b.vertex(2 * SEALED_RUN)), Some(2.0 * SEALED_RUN as f32));
         assert_eq!(x(b.first_vertex().as_ref()), Some(0.0));
@@ -908,7 +1037,90 @@ mod tests {
         // Cleared, the batch keeps the run still whole for the next, not the emptied one.
         b.end();
         b.clear();
-        assert_eq!(b.spare.len(), 2);
-        assert!(b.spare.iter().all(|s| s.capacity() >= SEALED_RUN));
+        assert_eq!(b.buffers.spare.len(), 2);
+        assert!(b.buffers.spare.iter().all(|s| s.capacity() >= SEALED_RUN));
+    }
+
+    #[test]
+    fn run_buffers_take_the_kind_recorded_faster_and_try_the_other_now_and_then() {
+        let mut b = RunBuffers::default();
+        // Each kind first, until it is measured.
+        assert_eq!(b.choose(), Reuse::Oldest);
+        b.note(Reuse::Oldest, 7.0);
+        assert_eq!(b.choose(), Reuse::Recent);
+        b.note(Reuse::Recent, 5.0);
+        let kinds = |b: &mut RunBuffers| -> Vec<Reuse> {
+            (0..2 * RunBuffers::EXPLORE).map(|_| b.choose()).collect()
+        };
+        let count = |k: &[Reuse]| {
+            let recent = k.iter().filter(|&&x| x == Reuse::Recent).count();
+            (recent, k.len() - recent)
+        };
+        let most = 2 * RunBuffers::EXPLORE as usize - 2;
+        // The faster kind, the other one run in EXPLORE.
+        assert_eq!(count(&kinds(&mut b)), (most, 2));
+        // `Oldest` a little faster than `Recent` (6.4 against 7): not taken for that.
+        for _ in 0..64 {
+            b.note(Reuse::Recent, 7.0);
+        }
+        b.cost[Reuse::Oldest as usize] = Some(6.4);
+        assert_eq!(count(&kinds(&mut b)), (most, 2));
+        // A spell in which recording into the last vector given back is slow: once its
+        // average passes the other's by the margin, the other is taken.
+        b.cost = [Some(5.0), Some(7.0)];
+        for _ in 0..8 {
+            b.note(Reuse::Recent, 14.0);
+        }
+        assert_eq!(count(&kinds(&mut b)), (2, most));
+        // One slow run moves the average an eighth of the way only.
+        b.note(Reuse::Oldest, 100.0);
+        assert!(b.cost[Reuse::Oldest as usize].is_some_and(|c| (c - 18.625).abs() < 1e-9));
+    }
+
+    #[test]
+    fn run_buffers_give_the_last_back_or_the_first_once_enough_are_kept() {
+        let mut b = RunBuffers {
+            last_runs: 3,
+            ..RunBuffers::default()
+        };
+        let given: Vec<*const BatchVertex> = (0..3)
+            .map(|_| {
+                let v: Vec<BatchVertex> = vec![vertex(); SEALED_RUN];
+                let p = v.as_ptr();
+                b.give_back(v);
+                p
+            })
+            .collect();
+        assert!(b.spare.iter().all(|v| v.is_empty()));
+        let ptr = |v: Option<Vec<BatchVertex>>| v.map(|v| v.as_ptr());
+        assert_eq!(ptr(b.take_kind(Reuse::Recent, 1)), Some(given[2]));
+        // Two kept, fewer than the last batch's runs: none for `Oldest`...
+        assert_eq!(ptr(b.take_kind(Reuse::Oldest, 1)), None);
+        // ... and the first given back once three are.
+        b.give_back(Vec::with_capacity(SEALED_RUN));
+        assert_eq!(ptr(b.take_kind(Reuse::Oldest, 1)), Some(given[0]));
+        // A run of the batch past the last batch's runs asks for as many.
+        assert_eq!(ptr(b.take_kind(Reuse::Oldest, 3)), None);
+        // Each run taken is timed for its kind, at the next one's start; a new vector's
+        // is not (its first writes take page faults).
+        let mut b = RunBuffers::default();
+        assert!(b.take(1).capacity() >= SEALED_RUN);
+        assert_eq!(b.current.map(|(_, kind)| kind), Some(None));
+        let second = b.take(2);
+        b.give_back(second);
+        assert_eq!(b.cost, [None, None]);
+        b.batch_done(2);
+        assert_eq!((b.current.is_none(), b.last_runs), (true, 2));
+        let mut b = RunBuffers {
+            last_runs: 1,
+            ..RunBuffers::default()
+        };
+        b.give_back(Vec::with_capacity(SEALED_RUN));
+        let _ = b.take(1);
+        assert_eq!(b.current.map(|(_, kind)| kind), Some(Some(Reuse::Oldest)));
+        let _ = b.take(2);
+        assert!(
+            b.cost[Reuse::Oldest as usize].is_some() && b.cost[Reuse::Recent as usize].is_none()
+        );
     }
 }
