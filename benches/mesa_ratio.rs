@@ -3,7 +3,9 @@
 //! ratio Mesa/litgl per scene and its spread over the rounds. Each scene's last image is
 //! also compared between the two, so a fast wrong image cannot win. A third build, against
 //! bench/null_gl.c (a GL that draws nothing), runs in each round too: the program's own
-//! time, part of both others.
+//! time, part of both others. Before each litgl run, bench/round_trip.c measures a cache
+//! line's round trip between the two CPUs: the `far` column counts the runs that came in
+//! a spell when the host ran them far apart, which slows every thread that shares data.
 //!
 //! Run with `cargo bench --bench mesa_ratio` (LITGL_BENCH_ROUNDS sets the number of
 //! rounds, default 5). Mesa is run twice per round: with llvmpipe's default thread
@@ -106,6 +108,24 @@ fn build_floor(dir: &Path) -> Option<PathBuf> {
             .is_ok_and(|s| s.success());
     ok.then_some(exe)
 }
+
+/// Builds bench/round_trip.c: a cache line's round trip between CPUs 0 and 1.
+fn build_round_trip(dir: &Path) -> Option<PathBuf> {
+    let exe = dir.join("round_trip");
+    let ok = Command::new("gcc")
+        .args(["-std=c11", "-O2", "-pthread"])
+        .arg(root().join("bench/round_trip.c"))
+        .arg("-o")
+        .arg(&exe)
+        .status()
+        .is_ok_and(|s| s.success());
+    ok.then_some(exe)
+}
+
+/// A round trip above this many ns came in a spell when the host ran the two vCPUs far
+/// apart (~500 ns then against ~135 ns on the project's VM): the `far` column counts the
+/// litgl runs that followed one.
+const FAR_ROUND_TRIP: f64 = 300.0;
 
 /// Runs one scene, writing its last image to `image` if given; returns its time (ms per
 /// frame, or ns per call).
@@ -263,16 +283,28 @@ fn main() {
          loops, sin and cos, and calls: part of both other times)"
     );
     println!(
-        "{:20} {:>9} {:>9} {:>20} {:>9} {:>20} {:>8} {:>8}",
-        "scene", "litgl", "mesa", "ratio", "mesa lp2", "ratio lp2", "program", "pixels"
+        "far: of the litgl runs, how many came in a spell when a cache line's round trip \
+         between the CPUs took over {FAR_ROUND_TRIP} ns (bench/round_trip.c, run before each)"
     );
+    println!(
+        "{:20} {:>9} {:>9} {:>20} {:>9} {:>20} {:>8} {:>8} {:>4}",
+        "scene", "litgl", "mesa", "ratio", "mesa lp2", "ratio lp2", "program", "pixels", "far"
+    );
+    let round_trip = build_round_trip(&dir);
+    let mut trips = Vec::new();
     for scene in SCENES {
         let (mut l, mut m, mut m2, mut p) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let (li, mi) = (
             dir.join(format!("{scene}.litgl.pam")),
             dir.join(format!("{scene}.mesa.pam")),
         );
+        let mut far = 0;
         for _ in 0..rounds {
+            if let Some(exe) = &round_trip {
+                let t = run(exe, "", None, &[]);
+                far += usize::from(t > FAR_ROUND_TRIP);
+                trips.push(t);
+            }
             l.push(run(&litgl, scene, Some(&li), &[]));
             if have_mesa {
                 m.push(run(&mesa, scene, Some(&mi), &[]));
@@ -286,7 +318,26 @@ fn main() {
         } else {
             "-".into()
         };
-        print_row(scene, (&l, &m, &m2), &p, &differing);
+        let far = if round_trip.is_some() {
+            far.to_string()
+        } else {
+            "-".into()
+        };
+        print_row(scene, (&l, &m, &m2), &p, (&differing, &far));
+    }
+    trips.retain(|t| t.is_finite());
+    if trips.is_empty() {
+        println!("round_trip: not measured");
+    } else {
+        let (lo, hi) = trips
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+        println!(
+            "round_trip: {:.0} ns [{lo:.0}..{hi:.0}] for a cache line between CPUs 0 and 1, \
+             median of {} (bench/round_trip.c)",
+            median(&mut trips),
+            trips.len()
+        );
     }
     // The API scenes' floor on this machine, now: a call through the PLT that stores a
     // vertex (the issue's 3.5 ns target was set where it took about 2.2 ns).
@@ -337,13 +388,18 @@ fn main() {
         _ => "-".into(),
     };
     println!("glut_startup: ms from process start to image written ({GLUT_PROGRAM})");
-    print_row("glut_startup", (&l, &m, &m2), &[], &differing);
+    print_row("glut_startup", (&l, &m, &m2), &[], (&differing, "-"));
 }
 
 /// One line of the table: the medians, the ratios Mesa / litgl with their spread, the
 /// program's own time (`p`, none for the start-up scene), and how the last images differ
 /// (`difference`).
-fn print_row(scene: &str, (l, m, m2): (&[f64], &[f64], &[f64]), p: &[f64], differing: &str) {
+fn print_row(
+    scene: &str,
+    (l, m, m2): (&[f64], &[f64], &[f64]),
+    p: &[f64],
+    (differing, far): (&str, &str),
+) {
     let ratios = |m: &[f64]| {
         let mut r: Vec<f64> = m.iter().zip(l).map(|(a, b)| a / b).collect();
         if r.is_empty() {
@@ -362,7 +418,7 @@ fn print_row(scene: &str, (l, m, m2): (&[f64], &[f64], &[f64]), p: &[f64], diffe
         }
     };
     println!(
-        "{:20} {:9.3} {:9.3} {:>20} {:9.3} {:>20} {:>8} {:>8}",
+        "{:20} {:9.3} {:9.3} {:>20} {:9.3} {:>20} {:>8} {:>8} {:>4}",
         scene,
         med(l),
         med(m),
@@ -374,6 +430,7 @@ fn print_row(scene: &str, (l, m, m2): (&[f64], &[f64], &[f64]), p: &[f64], diffe
         } else {
             format!("{:.3}", med(p))
         },
-        differing
+        differing,
+        far
     );
 }
