@@ -85,41 +85,52 @@ fn build(exe: &Path, gl: Gl, dir: &Path) -> bool {
     cmd.status().map(|s| s.success()).unwrap_or(false)
 }
 
+/// Compiles `source` (from the project root) with gcc into `out`: `flags` before it,
+/// `after` (libraries) after it.
+fn gcc(flags: &[&str], source: &str, out: &Path, after: &[String]) -> bool {
+    Command::new("gcc")
+        .args(flags)
+        .arg(root().join(source))
+        .arg("-o")
+        .arg(out)
+        .args(after)
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
 /// Builds bench/call_floor.c against its library half: the API scenes' floor.
 fn build_floor(dir: &Path) -> Option<PathBuf> {
     let (lib, exe) = (dir.join("libcallfloor.so"), dir.join("call_floor"));
-    let ok = Command::new("gcc")
-        .args(["-O2", "-shared", "-fPIC"])
-        .arg(root().join("bench/call_floor_lib.c"))
-        .arg("-o")
-        .arg(&lib)
-        .status()
-        .is_ok_and(|s| s.success())
-        && Command::new("gcc")
-            .args(["-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L"])
-            .arg(root().join("bench/call_floor.c"))
-            .arg("-o")
-            .arg(&exe)
-            .arg("-L")
-            .arg(dir)
-            .arg("-lcallfloor")
-            .arg(format!("-Wl,-rpath,{}", dir.display()))
-            .status()
-            .is_ok_and(|s| s.success());
+    let libs = [
+        "-L".to_string(),
+        dir.display().to_string(),
+        "-lcallfloor".to_string(),
+        format!("-Wl,-rpath,{}", dir.display()),
+    ];
+    let ok = gcc(
+        &["-O2", "-shared", "-fPIC"],
+        "bench/call_floor_lib.c",
+        &lib,
+        &[],
+    ) && gcc(
+        &["-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L"],
+        "bench/call_floor.c",
+        &exe,
+        &libs,
+    );
     ok.then_some(exe)
 }
 
 /// Builds bench/round_trip.c: a cache line's round trip between CPUs 0 and 1.
 fn build_round_trip(dir: &Path) -> Option<PathBuf> {
     let exe = dir.join("round_trip");
-    let ok = Command::new("gcc")
-        .args(["-std=c11", "-O2", "-pthread"])
-        .arg(root().join("bench/round_trip.c"))
-        .arg("-o")
-        .arg(&exe)
-        .status()
-        .is_ok_and(|s| s.success());
-    ok.then_some(exe)
+    gcc(
+        &["-std=c11", "-O2", "-pthread"],
+        "bench/round_trip.c",
+        &exe,
+        &[],
+    )
+    .then_some(exe)
 }
 
 /// A round trip above this many ns came in a spell when the host ran the two vCPUs far
