@@ -376,8 +376,9 @@ impl Context {
         // the off-screen API scene's 1M vertices went to 61 vectors of 16384 in turn,
         // 48 MB, and storing them took ~1.3x the time of storing into a vector that
         // stays in cache; which vector given back a run takes is the batch's choice,
-        // `assembly::RunBuffers`). Not those holding a vertex of an open GL_QUADS primitive,
-        // which a display list may still take back to rewrite (`close_primitive`).
+        // `assembly::RunBuffers`). Not those holding a vertex of an open GL_QUADS
+        // primitive, which a display list may still take back to rewrite
+        // (`close_primitive`).
         let keep_from = match self.batch.open() {
             Some((PrimitiveMode::Quads, start)) => start / pipeline::SEALED_RUN,
             _ => usize::MAX,

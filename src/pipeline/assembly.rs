@@ -84,8 +84,10 @@ enum Reuse {
 /// (`Oldest` by a margin); one run in EXPLORE takes the other kind, so that a change of
 /// spell is seen. Against always the last vector, in 220 interleaved pairs: outside the
 /// spells api_offscreen 1.003, api_degenerate 0.994, sphere_tris_1 1.016 of the time
-/// (medians of the pairs' ratios); in them api_offscreen 0.33-0.59 and api_degenerate
-/// 0.56-0.96 (only 4 and 7 pairs fell in spells). `Oldest` needs many vectors in use:
+/// (medians of the pairs' ratios); in them api_offscreen 0.33, api_degenerate 0.96
+/// (only 4 pairs fell in spells; of 220 pairs with an earlier choice, which took the
+/// other kind one run in 16 and `Oldest` without a margin, 7 did, with 0.59 and 0.56,
+/// and outside them 1.02 and 1.03). `Oldest` needs many vectors in use:
 /// as many as the last batch sealed runs, at most HOLD (36 MiB for the API scenes' 122
 /// runs a batch, where there were three). (Which vector a run is recorded into changes
 /// nothing drawn, so a time measured never changes a pixel.)
@@ -129,8 +131,9 @@ impl RunBuffers {
         self.spare.push_back(v);
     }
 
-    /// The vector for the batch's run `k` (from 1), at its start: the previous run,
-    /// recorded since the last call, is timed first.
+    /// The vector for the run recorded after the batch's `k`-th seal, taken at that
+    /// seal: the run recorded since the last call (none at a batch's first seal) is
+    /// timed first.
     fn take(&mut self, k: usize) -> Vec<BatchVertex> {
         let now = std::time::Instant::now();
         if let Some((start, Some(kind))) = self.current {
@@ -143,9 +146,10 @@ impl RunBuffers {
         taken.unwrap_or_else(|| Vec::with_capacity(SEALED_RUN))
     }
 
-    /// The vector of `kind` for the batch's run `k`, if one is kept: for `Oldest`, only
-    /// once as many are kept as the last batch's runs or k (at most HOLD), so that it
-    /// is one given back that many runs ago (a new one is made meanwhile).
+    /// The vector of `kind` for the run after the batch's `k`-th seal, if one is kept:
+    /// for `Oldest`, only once as many are kept as the last batch's runs or k (at most
+    /// HOLD), so that it is one given back that many runs ago (a new one is made
+    /// meanwhile).
     fn take_kind(&mut self, kind: Reuse, k: usize) -> Option<Vec<BatchVertex>> {
         match kind {
             Reuse::Recent => self.spare.pop_back(),
