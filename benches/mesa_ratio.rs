@@ -309,12 +309,15 @@ fn main() {
             dir.join(format!("{scene}.litgl.pam")),
             dir.join(format!("{scene}.mesa.pam")),
         );
-        let mut far = 0;
+        // (None until a round trip is measured: with one CPU it prints none.)
+        let mut far: Option<usize> = None;
         for _ in 0..rounds {
             if let Some(exe) = &round_trip {
                 let t = run(exe, "", None, &[]);
-                far += usize::from(t > FAR_ROUND_TRIP);
-                trips.push(t);
+                if t.is_finite() {
+                    *far.get_or_insert(0) += usize::from(t > FAR_ROUND_TRIP);
+                    trips.push(t);
+                }
             }
             l.push(run(&litgl, scene, Some(&li), &[]));
             if have_mesa {
@@ -329,14 +332,9 @@ fn main() {
         } else {
             "-".into()
         };
-        let far = if round_trip.is_some() {
-            far.to_string()
-        } else {
-            "-".into()
-        };
+        let far = far.map_or("-".into(), |n| n.to_string());
         print_row(scene, (&l, &m, &m2), &p, (&differing, &far));
     }
-    trips.retain(|t| t.is_finite());
     if trips.is_empty() {
         println!("round_trip: not measured");
     } else {
