@@ -89,8 +89,13 @@ enum Reuse {
 /// other kind one run in 16 and `Oldest` without a margin, 7 did, with 0.59 and 0.56,
 /// and outside them 1.02 and 1.03). `Oldest` needs many vectors in use:
 /// as many as the last batch sealed runs, at most HOLD (36 MiB for the API scenes' 122
-/// runs a batch, where there were three). (Which vector a run is recorded into changes
-/// nothing drawn, so a time measured never changes a pixel.)
+/// runs a batch, where there were three), and the new ones' page faults fall in a
+/// program's first batch: the API scenes' first frame took 38-47 ms, against 28-35 ms
+/// with `Recent` alone. (Trying `Oldest` only once `Recent` had slowed took that away,
+/// but then a program that runs inside one spell, as the benchmark's do, a tenth of a
+/// second each, never tried it; trying it from the second batch on moved the cost to
+/// the second frame.) (Which vector a run is recorded into changes nothing drawn, so a
+/// time measured never changes a pixel.)
 #[derive(Clone, Debug, Default)]
 struct RunBuffers {
     /// The emptied vectors, in the order they were given back.
