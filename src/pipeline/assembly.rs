@@ -87,7 +87,10 @@ enum Reuse {
 /// (medians of the pairs' ratios); in them api_offscreen 0.33, api_degenerate 0.96
 /// (only 4 pairs fell in spells; of 220 pairs with an earlier choice, which took the
 /// other kind one run in 16 and `Oldest` without a margin, 7 did, with 0.59 and 0.56,
-/// and outside them 1.02 and 1.03). `Oldest` needs many vectors in use:
+/// and outside them 1.02 and 1.03). Against the library before this choice, in 500
+/// pairs: in the spells (23 pairs) api_offscreen 0.44, api_degenerate 0.51,
+/// sphere_tris_1 0.91; outside them 1.006, 1.010, 1.023. `Oldest` needs many vectors in
+/// use:
 /// as many as the last batch sealed runs, at most HOLD (36 MiB for the API scenes' 122
 /// runs a batch, where there were three), and the new ones' page faults fall in a
 /// program's first batch: the API scenes' first frame took 38-47 ms, against 28-35 ms
