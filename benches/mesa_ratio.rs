@@ -51,38 +51,31 @@ enum Gl {
 }
 
 fn build(exe: &Path, gl: Gl, dir: &Path) -> bool {
-    let mut cmd = Command::new("gcc");
-    cmd.args(["-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L"]);
-    cmd.arg(root().join("bench/bench.c")).arg("-o").arg(exe);
-    match gl {
-        Gl::Litgl => {
-            let lib = root().join("target/release");
-            cmd.arg("-I").arg(root().join("include"));
-            cmd.arg("-L").arg(&lib).arg("-llitgl");
-            cmd.arg(format!("-Wl,-rpath,{}", lib.display()));
-        }
-        Gl::Mesa => {
-            cmd.arg("-lOSMesa");
-        }
+    let include = format!("-I{}", root().join("include").display());
+    let mut after = match gl {
+        Gl::Litgl => linked(&root().join("target/release"), "litgl"),
+        Gl::Mesa => vec!["-lOSMesa".to_string()],
         Gl::Null => {
-            let ok = Command::new("gcc")
-                .args(["-O2", "-shared", "-fPIC", "-I"])
-                .arg(root().join("include"))
-                .arg(root().join("bench/null_gl.c"))
-                .arg("-o")
-                .arg(dir.join("libnull_gl.so"))
-                .status()
-                .is_ok_and(|s| s.success());
-            if !ok {
+            let lib = dir.join("libnull_gl.so");
+            let flags = ["-O2", "-shared", "-fPIC", include.as_str()];
+            if !gcc(&flags, "bench/null_gl.c", &lib, &[]) {
                 return false;
             }
-            cmd.arg("-I").arg(root().join("include"));
-            cmd.arg("-L").arg(dir).arg("-lnull_gl");
-            cmd.arg(format!("-Wl,-rpath,{}", dir.display()));
+            linked(dir, "null_gl")
         }
-    }
-    cmd.arg("-lm");
-    cmd.status().map(|s| s.success()).unwrap_or(false)
+    };
+    after.extend([include.clone(), "-lm".to_string()]);
+    let flags = ["-std=c99", "-O2", "-D_POSIX_C_SOURCE=199309L"];
+    gcc(&flags, "bench/bench.c", exe, &after)
+}
+
+/// The arguments that link against `lib{name}.so` in `lib`, found there at run time.
+fn linked(lib: &Path, name: &str) -> Vec<String> {
+    vec![
+        format!("-L{}", lib.display()),
+        format!("-l{name}"),
+        format!("-Wl,-rpath,{}", lib.display()),
+    ]
 }
 
 /// Compiles `source` (from the project root) with gcc into `out`: `flags` before it,
@@ -101,12 +94,7 @@ fn gcc(flags: &[&str], source: &str, out: &Path, after: &[String]) -> bool {
 /// Builds bench/call_floor.c against its library half: the API scenes' floor.
 fn build_floor(dir: &Path) -> Option<PathBuf> {
     let (lib, exe) = (dir.join("libcallfloor.so"), dir.join("call_floor"));
-    let libs = [
-        "-L".to_string(),
-        dir.display().to_string(),
-        "-lcallfloor".to_string(),
-        format!("-Wl,-rpath,{}", dir.display()),
-    ];
+    let libs = linked(dir, "callfloor");
     let ok = gcc(
         &["-O2", "-shared", "-fPIC"],
         "bench/call_floor_lib.c",
@@ -157,43 +145,28 @@ fn run(exe: &Path, scene: &str, image: Option<&Path>, env: &[(&str, &str)]) -> f
 /// Builds the start-up scene's program against litgl and, with freeglut and Mesa, with
 /// the capture shim that writes its first frame and exits; None without freeglut.
 fn build_glut(dir: &Path) -> (PathBuf, Option<(PathBuf, PathBuf)>) {
-    let src = root().join(GLUT_PROGRAM);
-    let lib = root().join("target/release");
     let litgl = dir.join("glut_litgl");
-    let ok = Command::new("gcc")
-        .args(["-O2", "-I"])
-        .arg(root().join("include"))
-        .arg(&src)
-        .arg("-o")
-        .arg(&litgl)
-        .arg("-L")
-        .arg(&lib)
-        .arg("-llitgl")
-        .arg(format!("-Wl,-rpath,{}", lib.display()))
-        .arg("-lm")
-        .status()
-        .is_ok_and(|s| s.success());
+    let include = format!("-I{}", root().join("include").display());
+    let mut after = linked(&root().join("target/release"), "litgl");
+    after.push("-lm".to_string());
+    let ok = gcc(&["-O2", include.as_str()], GLUT_PROGRAM, &litgl, &after);
     assert!(ok, "building {GLUT_PROGRAM} against litgl failed");
     if !xvfb::have_freeglut() {
         return (litgl, None);
     }
     let (mesa, shim) = (dir.join("glut_mesa"), dir.join("capture.so"));
-    let ok = Command::new("gcc")
-        .args(["-O2"])
-        .arg(&src)
-        .arg("-o")
-        .arg(&mesa)
-        .args(["-lglut", "-lGLU", "-lGL", "-lm"])
-        .status()
-        .is_ok_and(|s| s.success())
-        && Command::new("gcc")
-            .args(["-shared", "-fPIC"])
-            .arg(root().join("tests/glut_capture/capture.c"))
-            .arg("-o")
-            .arg(&shim)
-            .args(["-ldl", "-lGL", "-lglut"])
-            .status()
-            .is_ok_and(|s| s.success());
+    let libs = |l: &[&str]| l.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    let ok = gcc(
+        &["-O2"],
+        GLUT_PROGRAM,
+        &mesa,
+        &libs(&["-lglut", "-lGLU", "-lGL", "-lm"]),
+    ) && gcc(
+        &["-shared", "-fPIC"],
+        "tests/glut_capture/capture.c",
+        &shim,
+        &libs(&["-ldl", "-lGL", "-lglut"]),
+    );
     (litgl, ok.then_some((mesa, shim)))
 }
 

@@ -68,37 +68,41 @@ enum Reuse {
     Oldest,
 }
 
+impl Reuse {
+    /// The other kind.
+    fn other(self) -> Reuse {
+        match self {
+            Reuse::Recent => Reuse::Oldest,
+            Reuse::Oldest => Reuse::Recent,
+        }
+    }
+}
+
 /// The emptied vectors of a batch's sealed runs, and which of them each next run is
 /// recorded into.
 ///
 /// Writing a line that the shading thread has just read takes it back from that
 /// thread's cache. On this VM the cost of that changes with where the host runs the two
 /// vCPUs: a line's round trip between two threads took ~135 ns most of the time, and
-/// ~500 ns in spells lasting seconds (a ping-pong of two pinned threads). In those
-/// spells, recording into the vector given back last made glVertex3f about three times
-/// slower: api_offscreen 14.3 ns a call, against 5.1 ns outside them (medians of 14 and
-/// 286 runs). Into a vector given back a batch earlier, whose lines the caches had let
-/// go, it took 7.0 ns in them, but 6.27 ns outside them. So both kinds are used: each
-/// run's time from its first vertex to its seal is kept, per vertex, for the kind of
-/// vector it was recorded into, and the next run takes the kind with the lower time
-/// (`Oldest` by a margin); one run in EXPLORE takes the other kind, so that a change of
-/// spell is seen. Against always the last vector, in 220 interleaved pairs: outside the
-/// spells api_offscreen 1.003, api_degenerate 0.994, sphere_tris_1 1.016 of the time
-/// (medians of the pairs' ratios); in them api_offscreen 0.33, api_degenerate 0.96
-/// (only 4 pairs fell in spells; of 220 pairs with an earlier choice, which took the
-/// other kind one run in 16 and `Oldest` without a margin, 7 did, with 0.59 and 0.56,
-/// and outside them 1.02 and 1.03). Against the library before this choice, in 500
-/// pairs: in the spells (23 pairs) api_offscreen 0.44, api_degenerate 0.51,
-/// sphere_tris_1 0.91; outside them 1.006, 1.010, 1.023. `Oldest` needs many vectors in
-/// use:
-/// as many as the last batch sealed runs, at most HOLD (36 MiB for the API scenes' 122
-/// runs a batch, where there were three), and the new ones' page faults fall in a
-/// program's first batch: the API scenes' first frame took 38-47 ms, against 28-35 ms
-/// with `Recent` alone. (Trying `Oldest` only once `Recent` had slowed took that away,
-/// but then a program that runs inside one spell, as the benchmark's do, a tenth of a
-/// second each, never tried it; trying it from the second batch on moved the cost to
-/// the second frame.) (Which vector a run is recorded into changes nothing drawn, so a
-/// time measured never changes a pixel.)
+/// ~500 ns in spells lasting seconds (`bench/round_trip.c`). In those spells, recording
+/// into the vector given back last made glVertex3f about three times slower
+/// (api_offscreen 14.3 against 5.1 ns a call); into one given back a batch earlier,
+/// whose lines the caches had let go, 7.0 ns, but outside the spells that one is the
+/// slower (6.27 against 5.15 ns). So each run's time from its first vertex to its seal
+/// is kept, per vertex, for the kind of vector it was recorded into; the next run takes
+/// the kind with the lower time (`Oldest` only by MARGIN), and one run in EXPLORE the
+/// other kind, so that a change of spell is seen. Against always the last vector, in
+/// 500 interleaved pairs: in the spells (23 pairs) api_offscreen took 0.44 of the time,
+/// api_degenerate 0.51, sphere_tris_1 0.91; outside them 1.006, 1.010, 1.023.
+///
+/// The price: `Oldest` needs as many vectors kept as the last batch sealed runs (at most
+/// HOLD: 36 MiB for the API scenes' 122 runs a batch, where there were three), and the
+/// new ones' page faults fall in a program's first batch (the API scenes' first frame
+/// took 38-47 ms, against 28-35 ms with `Recent` alone). Trying `Oldest` only once
+/// `Recent` had slowed took that away, but a program that runs inside one spell (the
+/// benchmark's last a tenth of a second each) then never tried it; trying it from the
+/// second batch on moved the cost to the second frame. Which vector a run is recorded
+/// into changes nothing drawn, so a time measured never changes a pixel.
 #[derive(Clone, Debug, Default)]
 struct RunBuffers {
     /// The emptied vectors, in the order they were given back.
@@ -112,8 +116,8 @@ struct RunBuffers {
     /// for a vector new to the batch, whose first writes take page faults, and before
     /// a batch's first run: not measured).
     current: Option<(std::time::Instant, Option<Reuse>)>,
-    /// How many runs the last batch sealed: `Oldest` keeps no more vectors than that
-    /// (nor HOLD) in use, so that a small batch does not hold many.
+    /// How many runs the last batch sealed: `Oldest` takes a vector only once that many
+    /// (at most HOLD) are kept, so that a small batch does not make many.
     last_runs: usize,
 }
 
@@ -185,10 +189,10 @@ impl RunBuffers {
             [Some(recent), Some(oldest)] if oldest < recent * Self::MARGIN => Reuse::Oldest,
             _ => Reuse::Recent,
         };
-        match (self.runs.is_multiple_of(Self::EXPLORE), preferred) {
-            (true, Reuse::Recent) => Reuse::Oldest,
-            (true, Reuse::Oldest) => Reuse::Recent,
-            (false, kind) => kind,
+        if self.runs.is_multiple_of(Self::EXPLORE) {
+            preferred.other()
+        } else {
+            preferred
         }
     }
 
